@@ -1,0 +1,10 @@
+# The `granet` command line: thin drivers over the libraries.
+add_executable(granet
+  granet/main.cpp
+  granet/mpi_session.cpp
+  granet/packing_options.cpp
+  granet/json_output.cpp
+  granet/info_command.cpp)
+target_link_libraries(granet PRIVATE granet::network CLI11::CLI11 nlohmann_json::nlohmann_json
+  MPI::MPI_CXX granet_warnings)
+install(TARGETS granet EXPORT granetTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,98 @@
+#include "info_command.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "granet/network/contact_network.hpp"
+#include "granet/network/state_summary.hpp"
+#include "json_output.hpp"
+#include "packing_options.hpp"
+
+namespace granet::apps {
+namespace {
+
+struct InfoOptions {
+  PackingOptions packing;
+  bool json = false;
+};
+
+std::string number(double value, const char* format = "%.6g") {
+  if (!std::isfinite(value)) return "undefined";
+  char text[64];
+  std::snprintf(text, sizeof text, format, value);
+  return text;
+}
+
+std::string matrix_row(const Eigen::Matrix3d& m, int row, const char* format) {
+  return "[" + number(m(row, 0), format) + ", " + number(m(row, 1), format) + ", " + number(m(row, 2), format) + "]";
+}
+
+void print_table(const std::string& path, const ReadResult& read, const network::StateSummary& s) {
+  const Packing& p = read.packing;
+  auto line = [](const std::string& label, const std::string& value) {
+    std::printf("  %-34s %s\n", label.c_str(), value.c_str());
+  };
+  std::printf("%s (%s)\n", path.c_str(), format_name(read.format).c_str());
+  line("grains N", std::to_string(s.n_grains));
+  const Eigen::Vector3d w = p.cell.widths();
+  line("cell widths [m]", number(w[0]) + " x " + number(w[1]) + " x " + number(w[2]) +
+                              (p.cell.is_orthogonal() ? " (orthogonal)" : " (sheared)"));
+  line("material E [Pa], nu, mu, rho", number(p.material.youngs_modulus) + ", " + number(p.material.poisson_ratio) +
+                                           ", " + number(p.material.friction) + ", " + number(p.material.density));
+  line("solid fraction Phi", number(s.solid_fraction));
+  line("contacts: geometric / backbone Nc", std::to_string(s.n_geometric_contacts) + " / " + std::to_string(s.n_backbone_contacts));
+  line("coordination z = 2Nc/N", number(s.coordination));
+  line("rattlers: count, fraction x0", std::to_string(s.n_rattlers) + ", " + number(s.rattler_fraction));
+  line("backbone coordination z*", number(s.backbone_coordination));
+  for (int a = 0; a < 3; ++a) line(a == 0 ? "stress sigma [Pa]" : "", matrix_row(s.stress, a, "%.6g"));
+  line("pressure P [Pa]", number(s.pressure));
+  line("K0 = (s22 + s33) / (2 s11)", number(s.k0));
+  line("stiffness level kappa", number(s.stiffness_level));
+  for (int a = 0; a < 3; ++a) line(a == 0 ? "fabric <n n>" : "", matrix_row(s.fabric, a, "%.5f"));
+  line("fabric anisotropy c2", number(s.c2));
+  line("force anisotropy f2", number(s.f2));
+  line("mean normal force <F_N> [N]", number(s.mean_normal_force));
+  line("mean overlap <h>/<D>", number(s.mean_overlap));
+  line("force imbalance max|F|/<F_N>", number(s.force_imbalance));
+  line("torque imbalance max|T|/(<F_N><D>)", number(s.torque_imbalance));
+  line("kinetic energy per grain [J]", number(s.kinetic_energy_per_grain));
+  if (s.n_stale_stored_contacts > 0) {
+    line("stored contacts no longer touching", std::to_string(s.n_stale_stored_contacts) + " (ignored)");
+  }
+}
+
+void run_info(const InfoOptions& options, const MpiSession& mpi) {
+  // Every rank reads and analyses the (small) state; rank 0 alone prints.
+  const ReadResult read = read_packing(options.packing.path, options.packing.read_options());
+  const network::ContactNetwork contact_network = network::build_contact_network(read.packing);
+  const network::StateSummary summary = network::summarize(read.packing, contact_network);
+  if (!mpi.is_root()) return;
+  for (const std::string& note : read.notes) std::cerr << "note: " << options.packing.path << ": " << note << '\n';
+  if (!options.json) {
+    print_table(options.packing.path, read, summary);
+    return;
+  }
+  nlohmann::json out = to_json(summary);
+  out["file"] = options.packing.path;
+  out["format"] = format_name(read.format);
+  out["cell"] = to_json(Eigen::Matrix3d(read.packing.cell.h().transpose()));
+  const Material& m = read.packing.material;
+  out["material"] = {{"E", m.youngs_modulus}, {"nu", m.poisson_ratio}, {"mu", m.friction}, {"density", m.density}};
+  out["notes"] = read.notes;
+  std::cout << out.dump(2) << std::endl;
+}
+
+}  // namespace
+
+void register_info_command(CLI::App& app, const MpiSession& mpi) {
+  auto options = std::make_shared<InfoOptions>();
+  CLI::App* command = app.add_subcommand("info", "Describe a packing: density, coordination, stress, fabric, equilibrium");
+  options->packing.declare(*command);
+  command->add_flag("--json", options->json, "Print one JSON object instead of a table");
+  command->callback([options, &mpi] { run_info(*options, mpi); });
+}
+
+}  // namespace granet::apps

@@ -1,0 +1,30 @@
+// granet: elasticity of granular contact networks. The one place where errors are caught.
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "granet/core/error.hpp"
+#include "granet/version.hpp"
+#include "info_command.hpp"
+#include "mpi_session.hpp"
+
+int main(int argc, char** argv) {
+  granet::apps::MpiSession mpi(&argc, &argv);
+  CLI::App app{"granet: elastic moduli of granular contact networks"};
+  app.set_version_flag("--version", std::string("granet ") + granet::version_string);
+  app.require_subcommand(1);
+  granet::apps::register_info_command(app, mpi);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // Help and version requests exit 0 and are printed by rank 0 only.
+    if (mpi.is_root() || e.get_exit_code() != 0) return app.exit(e);
+    return e.get_exit_code();
+  } catch (const granet::InputError& e) {
+    if (mpi.is_root()) std::cerr << "granet: error: " << e.what() << '\n';
+    return 2;
+  } catch (const std::exception& e) {
+    if (mpi.is_root()) std::cerr << "granet: internal error: " << e.what() << '\n';
+    return 3;
+  }
+  return 0;
+}

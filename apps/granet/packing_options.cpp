@@ -1,0 +1,29 @@
+#include "packing_options.hpp"
+
+namespace granet::apps {
+
+void PackingOptions::declare(CLI::App& command) {
+  command.add_option("packing", path, "Packing file: granet HDF5, LAMMPS dump or plain text")->required();
+  command.add_option("--format", format, "File format: auto, granet, lammps, text")
+      ->check(CLI::IsMember({"auto", "granet", "hdf5", "lammps", "text"}))
+      ->capture_default_str();
+  command.add_option("--frame", frame, "LAMMPS dump frame, 0-based; negative counts from the end")
+      ->capture_default_str();
+  command.add_option("--state", state, "State of a granet HDF5 series, 0-based; negative counts from the end")
+      ->capture_default_str();
+  command.add_option("--E", material.youngs_modulus, "Young's modulus of the grains [Pa] (default: file, else 70e9)");
+  command.add_option("--nu", material.poisson_ratio, "Poisson's ratio of the grains (default: file, else 0.3)");
+  command.add_option("--mu", material.friction, "Friction coefficient (default: file, else 0.3)");
+  command.add_option("--density", material.density, "Grain density [kg/m^3] (default: file, else 2500)");
+}
+
+ReadOptions PackingOptions::read_options() const {
+  ReadOptions options;
+  options.format = parse_format_name(format);
+  options.frame = frame;
+  options.state = state;
+  options.material = material;
+  return options;
+}
+
+}  // namespace granet::apps

@@ -1,0 +1,19 @@
+# granet::core — the Trilinos-free data model shared by dynamics/ and network/: cell,
+# material, packing, the contact law, and the packing file formats.
+configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/granet/version.hpp @ONLY)
+
+granet_add_module(NAME core
+  SOURCES
+    src/cell.cpp
+    src/material.cpp
+    src/packing.cpp
+    src/text_lines.cpp
+    src/plain_text_format.cpp
+    src/lammps_dump_format.cpp
+    src/hdf5_handles.cpp
+    src/granet_hdf5_format.cpp
+    src/packing_reader.cpp
+  PUBLIC_DEPS Eigen3::Eigen
+  PRIVATE_DEPS HDF5::HDF5 MPI::MPI_CXX)  # Debian's HDF5 is the parallel build: its headers include mpi.h
+target_include_directories(granet_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/granet/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/granet)

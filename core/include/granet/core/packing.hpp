@@ -1,0 +1,64 @@
+#pragma once
+// The data model: a periodic packing of spheres, optionally with its contact state.
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "granet/core/cell.hpp"
+#include "granet/core/material.hpp"
+
+namespace granet {
+
+/// A contact as stored with a state (by the DEM, or read from a file): grains i and j
+/// (indices into the packing's arrays), the image shift of j (branch vector
+/// r_ij = x_j + h image - x_i), and its mechanical state. Forces are those exerted by i on j.
+struct StoredContact {
+  std::size_t i = 0;
+  std::size_t j = 0;
+  Eigen::Vector3i image = Eigen::Vector3i::Zero();
+  Eigen::Vector3d tangential_displacement = Eigen::Vector3d::Zero();  ///< [m]
+  double normal_force = 0.0;                                          ///< F_N [N]
+  Eigen::Vector3d tangential_force = Eigen::Vector3d::Zero();         ///< F_T [N]
+};
+
+/// N spheres in a periodic cell. All per-grain arrays have n_grains() entries, except
+/// `reported_force`, which is empty unless the source file carried per-grain net forces.
+struct Packing {
+  Cell cell;
+  Material material;
+  std::vector<std::int64_t> id;               ///< user-visible grain ids, unique
+  std::vector<Eigen::Vector3d> position;      ///< centres [m]
+  std::vector<double> diameter;               ///< [m]
+  std::vector<Eigen::Vector3d> velocity;      ///< [m/s]
+  std::vector<Eigen::Vector3d> angular_velocity;  ///< [rad/s]
+  std::vector<Eigen::Vector3d> reported_force;    ///< net force per grain from the file [N]
+  bool has_contacts = false;                  ///< whether `contacts` was stored
+  std::vector<StoredContact> contacts;
+
+  std::size_t n_grains() const { return position.size(); }
+  /// Appends a grain at rest.
+  void add_grain(std::int64_t grain_id, const Eigen::Vector3d& centre, double grain_diameter);
+  /// Checks sizes, finiteness, positive diameters, unique ids, contact indices and the
+  /// material; throws InputError with `source` as the location prefix.
+  void validate(const std::string& source = "packing") const;
+  /// Maps every centre into the cell; returns how many grains were moved.
+  std::size_t wrap_into_cell();
+};
+
+/// One state along a loading path, as the granet HDF5 format stores it.
+struct PackingState {
+  Packing packing;
+  std::string label;
+  std::int64_t step = 0;
+  double time = 0.0;
+  /// Imposed stress [Pa]; NaN entries are components not imposed (strain-controlled).
+  Eigen::Matrix3d imposed_stress = Eigen::Matrix3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  /// Cumulated strain of the cell from the path's start (compression positive).
+  Eigen::Matrix3d strain = Eigen::Matrix3d::Zero();
+};
+
+}  // namespace granet

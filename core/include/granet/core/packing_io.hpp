@@ -1,0 +1,75 @@
+#pragma once
+// Reading and writing packings: granet HDF5, LAMMPS/LIGGGHTS `dump custom`, plain text.
+// Formats are described in docs/formats.md and docs/hdf5_schema.md.
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "granet/core/packing.hpp"
+
+namespace granet {
+
+enum class PackingFormat { automatic, granet_hdf5, lammps_dump, plain_text };
+
+/// "auto", "granet", "lammps", "text"; throws InputError for anything else.
+PackingFormat parse_format_name(const std::string& name);
+std::string format_name(PackingFormat format);
+
+/// Material properties given on a command line; each one set replaces the file's value.
+struct MaterialOverride {
+  std::optional<double> youngs_modulus, poisson_ratio, friction, density;
+  void apply(Material& material) const;
+};
+
+struct ReadOptions {
+  PackingFormat format = PackingFormat::automatic;
+  /// LAMMPS frame, 0-based; negative counts from the end (-1: the last one).
+  long frame = -1;
+  /// State of a granet HDF5 series, 0-based; negative counts from the end.
+  long state = -1;
+  MaterialOverride material;
+};
+
+struct ReadResult {
+  Packing packing;
+  PackingFormat format = PackingFormat::automatic;
+  std::vector<std::string> notes;  ///< things the reader changed, e.g. grains wrapped
+};
+
+/// Looks at the first bytes: the HDF5 signature, a LAMMPS "ITEM:" header, else plain text.
+PackingFormat detect_format(const std::string& path);
+
+/// Reads one packing, validates it (Packing::validate) and wraps grains into the cell.
+/// Throws InputError naming file, line (or HDF5 object) and field on bad input.
+ReadResult read_packing(const std::string& path, const ReadOptions& options = {});
+
+// ---- Individual formats --------------------------------------------------------------------
+
+/// Plain text: first line "L1 L2 L3", then one "id x y z diameter" line per grain.
+Packing read_plain_text(const std::string& path);
+void write_plain_text(const std::string& path, const Packing& packing);
+
+/// LAMMPS `dump custom`: frame `frame` (negative from the end).
+Packing read_lammps_dump(const std::string& path, long frame = -1);
+/// Writes one frame with columns id type x y z radius vx vy vz omegax omegay omegaz.
+void write_lammps_dump(const std::string& path, const Packing& packing, std::int64_t timestep = 0);
+
+/// All states of a granet HDF5 file, in order.
+std::vector<PackingState> read_granet_hdf5(const std::string& path);
+/// One state (0-based; negative counts from the end) without reading the others.
+PackingState read_granet_hdf5_state(const std::string& path, long index = -1);
+/// Number of states without reading them.
+std::size_t count_granet_hdf5_states(const std::string& path);
+void write_granet_hdf5(const std::string& path, const std::vector<PackingState>& states);
+void write_granet_hdf5(const std::string& path, const Packing& packing);
+
+/// Schema version this build reads and writes.
+constexpr int granet_hdf5_schema_version = 1;
+
+/// Writes a file atomically: `write` fills a temporary file beside `path`, which is then
+/// renamed onto `path`. On any exception the temporary file is removed and `path` untouched.
+void write_atomically(const std::string& path, const std::function<void(const std::string&)>& write);
+
+}  // namespace granet

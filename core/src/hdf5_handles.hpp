@@ -1,0 +1,73 @@
+#pragma once
+// Thin RAII and typed helpers over the HDF5 C API, private to the granet HDF5 format.
+// Every failure becomes an InputError naming the file and the object path.
+#include <hdf5.h>
+
+#include <string>
+#include <vector>
+
+#include "granet/core/error.hpp"
+
+namespace granet::detail {
+
+/// Owns one HDF5 identifier and closes it with the matching H5*close.
+class Hid {
+public:
+  Hid() = default;
+  explicit Hid(hid_t id) : id_(id) {}
+  Hid(const Hid&) = delete;
+  Hid& operator=(const Hid&) = delete;
+  Hid(Hid&& other) noexcept : id_(other.id_) { other.id_ = -1; }
+  Hid& operator=(Hid&& other) noexcept;
+  ~Hid() { close(); }
+  hid_t get() const { return id_; }
+  bool valid() const { return id_ >= 0; }
+  void close();
+
+private:
+  hid_t id_ = -1;
+};
+
+/// An open group (or file root) with the file name kept for messages.
+struct H5Location {
+  hid_t id;
+  std::string file;
+  std::string path;  ///< HDF5 path of this group, "/" for the root
+  std::string where(const std::string& name) const {
+    return file + ": " + (path == "/" ? "/" + name : path + "/" + name);
+  }
+};
+
+/// Turns off HDF5's own error printing for the lifetime of the object.
+class QuietHdf5Errors {
+public:
+  QuietHdf5Errors();
+  ~QuietHdf5Errors();
+
+private:
+  H5E_auto2_t function_ = nullptr;
+  void* data_ = nullptr;
+};
+
+bool has_link(const H5Location& at, const std::string& name);
+Hid open_group(const H5Location& at, const std::string& name);
+Hid create_group(const H5Location& at, const std::string& name);
+
+void write_doubles(const H5Location& at, const std::string& name, const double* data, std::vector<hsize_t> dims);
+void write_int64s(const H5Location& at, const std::string& name, const long long* data, std::vector<hsize_t> dims);
+void write_int32s(const H5Location& at, const std::string& name, const int* data, std::vector<hsize_t> dims);
+
+/// Reads a dataset whose shape must be `dims` (a 0 entry accepts any extent and is filled in).
+std::vector<double> read_doubles(const H5Location& at, const std::string& name, std::vector<hsize_t>& dims);
+std::vector<long long> read_int64s(const H5Location& at, const std::string& name, std::vector<hsize_t>& dims);
+std::vector<int> read_int32s(const H5Location& at, const std::string& name, std::vector<hsize_t>& dims);
+
+void write_attribute(hid_t object, const std::string& name, const std::string& value);
+void write_attribute(hid_t object, const std::string& name, double value);
+void write_attribute(hid_t object, const std::string& name, long long value);
+bool has_attribute(hid_t object, const std::string& name);
+std::string read_string_attribute(hid_t object, const std::string& name, const std::string& where);
+double read_double_attribute(hid_t object, const std::string& name, const std::string& where);
+long long read_int_attribute(hid_t object, const std::string& name, const std::string& where);
+
+}  // namespace granet::detail

@@ -1,0 +1,73 @@
+#include "granet/core/packing.hpp"
+
+#include <cmath>
+#include <unordered_map>
+
+#include "granet/core/error.hpp"
+
+namespace granet {
+
+void Packing::add_grain(std::int64_t grain_id, const Eigen::Vector3d& centre, double grain_diameter) {
+  id.push_back(grain_id);
+  position.push_back(centre);
+  diameter.push_back(grain_diameter);
+  velocity.push_back(Eigen::Vector3d::Zero());
+  angular_velocity.push_back(Eigen::Vector3d::Zero());
+}
+
+void Packing::validate(const std::string& source) const {
+  const std::size_t n = n_grains();
+  GRANET_REQUIRE(n > 0, source + ": the packing has no grains");
+  GRANET_REQUIRE(id.size() == n && diameter.size() == n && velocity.size() == n &&
+                     angular_velocity.size() == n,
+                 source + ": per-grain arrays have different lengths");
+  GRANET_REQUIRE(reported_force.empty() || reported_force.size() == n,
+                 source + ": per-grain forces do not match the number of grains");
+  try {
+    material.validate();
+  } catch (const InputError& e) {
+    throw InputError(source + ": material: " + e.what());
+  }
+  std::unordered_map<std::int64_t, std::size_t> seen;
+  seen.reserve(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::string grain = source + ": grain " + std::to_string(id[k]);
+    GRANET_REQUIRE(position[k].allFinite(), grain + ": position is not finite");
+    GRANET_REQUIRE(std::isfinite(diameter[k]) && diameter[k] > 0.0,
+                   grain + ": diameter must be positive and finite");
+    GRANET_REQUIRE(velocity[k].allFinite() && angular_velocity[k].allFinite(),
+                   grain + ": velocity is not finite");
+    GRANET_REQUIRE(reported_force.empty() || reported_force[k].allFinite(),
+                   grain + ": force is not finite");
+    const auto [it, inserted] = seen.emplace(id[k], k);
+    GRANET_REQUIRE(inserted, grain + ": duplicate id (also grain number " + std::to_string(it->second + 1) + ")");
+  }
+  for (std::size_t c = 0; c < contacts.size(); ++c) {
+    const StoredContact& contact = contacts[c];
+    const std::string where = source + ": contact " + std::to_string(c);
+    GRANET_REQUIRE(contact.i < n && contact.j < n && contact.i != contact.j,
+                   where + ": grain indices must be distinct and below " + std::to_string(n));
+    GRANET_REQUIRE(contact.tangential_displacement.allFinite() && std::isfinite(contact.normal_force) &&
+                       contact.tangential_force.allFinite(),
+                   where + ": contact state is not finite");
+  }
+}
+
+std::size_t Packing::wrap_into_cell() {
+  // Moving grain k by h s_k changes the branch vector r_ij = x_j + h image - x_i unless the
+  // stored image shifts follow: image' = image + s_i - s_j.
+  std::vector<Eigen::Vector3i> shift(n_grains(), Eigen::Vector3i::Zero());
+  std::size_t moved = 0;
+  for (std::size_t k = 0; k < n_grains(); ++k) {
+    if (!cell.contains(position[k])) {
+      position[k] = cell.wrap(position[k], &shift[k]);
+      ++moved;
+    }
+  }
+  if (moved > 0) {
+    for (auto& contact : contacts) contact.image += shift[contact.i] - shift[contact.j];
+  }
+  return moved;
+}
+
+}  // namespace granet

@@ -1,0 +1,52 @@
+#pragma once
+// The contact network of a packing: geometric contacts under the minimum-image convention,
+// their Hertz forces (plus stored tangential forces), and the force-carrying backbone.
+#include <cstddef>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "granet/core/packing.hpp"
+
+namespace granet::network {
+
+/// Two grains i < j whose spheres overlap: h = (D_i + D_j)/2 - |r_ij| > 0.
+struct Contact {
+  std::size_t i = 0;
+  std::size_t j = 0;
+  Eigen::Vector3i image = Eigen::Vector3i::Zero();  ///< r_ij = x_j + h image - x_i
+  Eigen::Vector3d branch = Eigen::Vector3d::Zero();  ///< r_ij, from i to the nearest image of j [m]
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();  ///< n_ij = r_ij / |r_ij|
+  double overlap = 0.0;                              ///< h [m]
+  double contact_diameter = 0.0;                     ///< d_ij = 2 D_i D_j / (D_i + D_j) [m]
+};
+
+/// All overlapping pairs, sorted by (i, j). Linked-cell search, O(N).
+/// Throws InputError if a cell width is below twice the largest diameter, where the minimum
+/// image would not be unique.
+std::vector<Contact> find_contacts(const Packing& packing);
+
+/// Grains that carry no force: those left without contacts when grains with fewer than two
+/// contacts are removed repeatedly (docs/info.md says why). Returns one flag per grain.
+std::vector<bool> find_rattlers(std::size_t n_grains, const std::vector<Contact>& contacts);
+
+/// The network with its forces. Forces are those exerted by i on j:
+/// F_ij = normal_force n_ij + tangential_force.
+struct ContactNetwork {
+  std::vector<Contact> contacts;                  ///< every geometric contact
+  std::vector<double> normal_force;               ///< Hertz F_N of each contact [N]
+  std::vector<Eigen::Vector3d> tangential_force;  ///< stored F_T, zero if none [N]
+  std::vector<bool> is_rattler;                   ///< per grain
+  std::vector<std::size_t> backbone;              ///< indices of contacts between non-rattlers
+  std::size_t n_rattlers = 0;
+  /// Stored contacts (from the file) that no longer overlap; their forces are ignored.
+  std::size_t n_stale_stored_contacts = 0;
+
+  Eigen::Vector3d force(std::size_t c) const {
+    return normal_force[c] * contacts[c].normal + tangential_force[c];
+  }
+};
+
+ContactNetwork build_contact_network(const Packing& packing);
+
+}  // namespace granet::network

@@ -1,0 +1,26 @@
+include(granetTesting)
+
+add_library(granet_test_support STATIC support/scratch.cpp)
+target_include_directories(granet_test_support PUBLIC support)
+target_link_libraries(granet_test_support PUBLIC GTest::gtest granet::core MPI::MPI_CXX)
+add_library(granet_gtest_mpi_main STATIC support/gtest_mpi_main.cpp)
+target_link_libraries(granet_gtest_mpi_main PUBLIC GTest::gtest MPI::MPI_CXX)
+
+set(GRANET_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
+
+granet_add_gtest(NAME core_tests NP 1 2
+  SOURCES unit/core/test_cell.cpp
+          unit/core/test_hertz_mindlin.cpp
+          unit/core/test_plain_text.cpp
+          unit/core/test_lammps_dump.cpp
+          unit/core/test_granet_hdf5.cpp
+  LIBS granet::core HDF5::HDF5 MPI::MPI_CXX)
+target_compile_definitions(core_tests PRIVATE GRANET_TEST_DATA_DIR="${GRANET_TEST_DATA_DIR}")
+
+granet_add_gtest(NAME network_tests NP 1 2
+  SOURCES unit/network/test_contacts.cpp
+          unit/network/test_state_summary.cpp
+  LIBS granet::network)
+
+add_subdirectory(apps)
+add_subdirectory(downstream)

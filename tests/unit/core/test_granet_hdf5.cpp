@@ -1,0 +1,189 @@
+#include <gtest/gtest.h>
+#include <hdf5.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "granet/core/packing_io.hpp"
+#include "io_helpers.hpp"
+
+namespace granet {
+namespace {
+
+using testing::expect_input_error;
+
+Packing packing_with_contacts() {
+  Packing p = testing::simple_cubic(3, 1e-3, 1e-4);
+  p.material.friction = 0.1;
+  p.material.youngs_modulus = 5e9;
+  p.velocity[2] = Eigen::Vector3d(1, 2, 3);
+  p.angular_velocity[1] = Eigen::Vector3d(-4, 5, 6);
+  p.has_contacts = true;
+  StoredContact c;
+  c.i = 0;
+  c.j = 1;
+  c.image = Eigen::Vector3i(0, 0, 1);
+  c.tangential_displacement = Eigen::Vector3d(1e-9, 2e-9, 0);
+  c.normal_force = 0.5;
+  c.tangential_force = Eigen::Vector3d(0.01, -0.02, 0);
+  p.contacts.push_back(c);
+  return p;
+}
+
+TEST(GranetHdf5, SeriesRoundTripsEveryField) {
+  std::vector<PackingState> states(3);
+  for (std::size_t k = 0; k < states.size(); ++k) {
+    states[k].packing = packing_with_contacts();
+    states[k].packing.position[0][0] += 1e-6 * k;
+    states[k].label = "sigma1=" + std::to_string(k);
+    states[k].step = 1000 * static_cast<std::int64_t>(k);
+    states[k].time = 0.5 * k;
+    states[k].imposed_stress(0, 0) = 1e4 * (k + 1);
+    states[k].strain(0, 0) = 1e-3 * k;
+  }
+  const std::string path = testing::scratch_path("series.h5");
+  write_granet_hdf5(path, states);
+  EXPECT_EQ(count_granet_hdf5_states(path), 3u);
+  const auto back = read_granet_hdf5(path);
+  ASSERT_EQ(back.size(), 3u);
+  for (std::size_t k = 0; k < 3; ++k) {
+    const Packing& a = states[k].packing;
+    const Packing& b = back[k].packing;
+    EXPECT_EQ(back[k].label, states[k].label);
+    EXPECT_EQ(back[k].step, states[k].step);
+    EXPECT_EQ(back[k].time, states[k].time);
+    EXPECT_EQ(back[k].imposed_stress(0, 0), states[k].imposed_stress(0, 0));
+    EXPECT_TRUE(std::isnan(back[k].imposed_stress(1, 1)));  // not imposed
+    EXPECT_EQ(back[k].strain, states[k].strain);
+    EXPECT_EQ(b.cell.h(), a.cell.h());
+    EXPECT_EQ(b.material.friction, 0.1);
+    EXPECT_EQ(b.material.youngs_modulus, 5e9);
+    EXPECT_EQ(b.id, a.id);
+    EXPECT_EQ(b.position, a.position);
+    EXPECT_EQ(b.diameter, a.diameter);
+    EXPECT_EQ(b.velocity, a.velocity);
+    EXPECT_EQ(b.angular_velocity, a.angular_velocity);
+    ASSERT_TRUE(b.has_contacts);
+    ASSERT_EQ(b.contacts.size(), 1u);
+    EXPECT_EQ(b.contacts[0].image, a.contacts[0].image);
+    EXPECT_EQ(b.contacts[0].tangential_displacement, a.contacts[0].tangential_displacement);
+    EXPECT_EQ(b.contacts[0].normal_force, a.contacts[0].normal_force);
+    EXPECT_EQ(b.contacts[0].tangential_force, a.contacts[0].tangential_force);
+  }
+  ReadOptions options;
+  options.state = 1;
+  EXPECT_EQ(read_packing(path, options).packing.position[0], states[1].packing.position[0]);
+  EXPECT_EQ(read_packing(path).packing.position[0], states[2].packing.position[0]);  // last by default
+  options.state = 5;
+  expect_input_error([&] { read_packing(path, options); }, {"state 5", "3 state(s)"});
+  // The file material is used unless the command line overrides it.
+  options.state = 0;
+  options.material.friction = 0.7;
+  EXPECT_EQ(read_packing(path, options).packing.material.friction, 0.7);
+  EXPECT_EQ(read_packing(path, options).packing.material.youngs_modulus, 5e9);
+}
+
+TEST(GranetHdf5, WrappingUpdatesStoredContactImages) {
+  Packing p = packing_with_contacts();
+  const Eigen::Vector3d before = p.position[1] + p.cell.h() * p.contacts[0].image.cast<double>() - p.position[0];
+  p.position[0][2] -= p.cell.h()(2, 2);  // move grain 0 one period down: outside the cell
+  const std::string path = testing::scratch_path("unwrapped.h5");
+  Packing shifted = p;
+  shifted.contacts[0].image[2] -= 1;  // the same contact described from the shifted image
+  write_granet_hdf5(path, shifted);
+  const ReadResult r = read_packing(path);
+  ASSERT_EQ(r.notes.size(), 1u);
+  const StoredContact& c = r.packing.contacts[0];
+  const Eigen::Vector3d after = r.packing.position[1] + r.packing.cell.h() * c.image.cast<double>() - r.packing.position[0];
+  EXPECT_TRUE(after.isApprox(before, 1e-12));
+}
+
+/// Writes a good file, then lets `corrupt` damage it through the HDF5 C API.
+std::string corrupted(const std::string& name, const std::function<void(hid_t)>& corrupt) {
+  const std::string path = testing::scratch_path(name);
+  write_granet_hdf5(path, packing_with_contacts());
+  const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  corrupt(file);
+  H5Fclose(file);
+  return path;
+}
+
+void set_int_attribute(hid_t object, const char* name, long long value) {
+  H5Adelete(object, name);
+  const hid_t space = H5Screate(H5S_SCALAR);
+  const hid_t attribute = H5Acreate2(object, name, H5T_NATIVE_LLONG, space, H5P_DEFAULT, H5P_DEFAULT);
+  H5Awrite(attribute, H5T_NATIVE_LLONG, &value);
+  H5Aclose(attribute);
+  H5Sclose(space);
+}
+
+void replace_doubles(hid_t file, const char* path, std::vector<hsize_t> dims, double fill) {
+  H5Ldelete(file, path, H5P_DEFAULT);
+  hsize_t total = 1;
+  for (auto d : dims) total *= d;
+  std::vector<double> data(total, fill);
+  const hid_t space = H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr);
+  const hid_t dataset = H5Dcreate2(file, path, H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  H5Dwrite(dataset, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data());
+  H5Dclose(dataset);
+  H5Sclose(space);
+}
+
+TEST(GranetHdf5, BadFilesNameTheObject) {
+  expect_input_error([] { read_granet_hdf5(corrupted("version.h5", [](hid_t f) { set_int_attribute(f, "schema_version", 99); })); },
+                     {"version.h5", "schema_version 99", "not supported"});
+  expect_input_error([] { read_granet_hdf5(corrupted("noformat.h5", [](hid_t f) { H5Adelete(f, "format"); })); },
+                     {"noformat.h5", "not a granet HDF5 file"});
+  expect_input_error(
+      [] { read_granet_hdf5(corrupted("nodiam.h5", [](hid_t f) { H5Ldelete(f, "/states/000000/grains/diameter", H5P_DEFAULT); })); },
+      {"nodiam.h5: /states/000000/grains/diameter", "missing dataset"});
+  expect_input_error(
+      [] { read_granet_hdf5(corrupted("shape.h5", [](hid_t f) { replace_doubles(f, "/states/000000/grains/position", {27, 2}, 1e-3); })); },
+      {"/states/000000/grains/position", "expected shape (27,3), found (27,2)"});
+  expect_input_error(
+      [] { read_granet_hdf5(corrupted("nan.h5", [](hid_t f) { replace_doubles(f, "/states/000000/grains/velocity", {27, 3}, NAN); })); },
+      {"/states/000000/grains/velocity", "non-finite"});
+  expect_input_error(
+      [] { read_granet_hdf5(corrupted("neg.h5", [](hid_t f) { replace_doubles(f, "/states/000000/grains/diameter", {27}, -1.0); })); },
+      {"/states/000000/grains/diameter", "not positive"});
+  expect_input_error(
+      [] { read_granet_hdf5(corrupted("count.h5", [](hid_t f) { set_int_attribute(f, "n_states", 2); })); },
+      {"/states/000001", "missing group"});
+  ReadOptions as_hdf5;
+  as_hdf5.format = PackingFormat::granet_hdf5;
+  expect_input_error([&] { read_packing(testing::text_file("text.h5", "1 1 1\n1 0 0 0 0.1\n"), as_hdf5); },
+                     {"text.h5", "not an HDF5 file"});
+}
+
+TEST(GranetHdf5, TruncatedFileIsAnErrorNotACrash) {
+  const std::string path = testing::scratch_path("truncated.h5");
+  write_granet_hdf5(path, testing::simple_cubic(6, 1e-3, 1e-4));
+  std::filesystem::resize_file(path, std::filesystem::file_size(path) / 2);
+  try {
+    read_packing(path);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("truncated.h5"), std::string::npos) << e.what();
+  }
+}
+
+TEST(AtomicWrite, FailedWriteLeavesTargetUntouched) {
+  const std::string path = testing::text_file("atomic.txt", "original\n");
+  EXPECT_THROW(write_atomically(path,
+                                [](const std::string& temporary) {
+                                  std::ofstream(temporary) << "half";
+                                  throw InputError("simulated crash");
+                                }),
+               InputError);
+  std::ifstream in(path);
+  std::string content;
+  std::getline(in, content);
+  EXPECT_EQ(content, "original");
+  for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(path).parent_path())) {
+    EXPECT_EQ(entry.path().string().find(path + ".tmp"), std::string::npos) << "left behind: " << entry.path();
+  }
+}
+
+}  // namespace
+}  // namespace granet

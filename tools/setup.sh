@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Installs the Debian packages granet needs (only those missing), then configures and builds
+# granet in build/ (or $GRANET_BUILD_DIR). Idempotent: a second run only rebuilds what changed.
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+build=${GRANET_BUILD_DIR:-$root/build}
+
+packages=(build-essential cmake git ccache pkg-config
+  trilinos-all-dev libptscotch-dev libscotch-dev
+  libeigen3-dev libhdf5-openmpi-dev hdf5-tools libopenmpi-dev openmpi-bin
+  libgtest-dev libcli11-dev nlohmann-json3-dev libopenblas0-pthread)
+missing=()
+for package in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" || missing+=("$package")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "granet setup: installing ${missing[*]}" >&2
+  sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo=sudo
+  $sudo apt-get update
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y --no-install-recommends "${missing[@]}"
+fi
+
+# A compiler cache keeps rebuilds (and CI's fresh clones on the same machine) quick; the
+# base directory makes its hits independent of where the clone lives.
+export CCACHE_BASEDIR="$root"
+export CCACHE_MAXSIZE=${CCACHE_MAXSIZE:-5G}
+if [ ! -f "$build/CMakeCache.txt" ]; then
+  cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER_LAUNCHER=ccache \
+        -DCMAKE_C_COMPILER_LAUNCHER=ccache
+fi
+cmake --build "$build" --parallel "$(nproc)"
