@@ -37,6 +37,7 @@ target_compile_options(granet_warnings INTERFACE -Wall -Wextra -Wpedantic
 
 add_subdirectory(core)
 add_subdirectory(network)
+add_subdirectory(solvers)
 add_subdirectory(apps)
 
 if(GRANET_BUILD_TESTS)

@@ -1,6 +1,6 @@
 # Test helpers.
 #
-# granet_add_gtest(NAME <name> SOURCES ... LIBS ... [NP 1 2])
+# granet_add_gtest(NAME <name> SOURCES ... LIBS ... [NP 1 2] [MAIN <main library>])
 #   Builds one GoogleTest binary with the MPI-aware main of tests/support and registers
 #   <name>_np<N> for every N in NP (default: 1), run through mpiexec, so that every test
 #   runs on 1 and 2 ranks with the rank count in its name.
@@ -12,12 +12,15 @@ set(GRANET_MPI_TEST_ENV
   "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_btl_vader_single_copy_mechanism=none;OMP_NUM_THREADS=1;OPENBLAS_NUM_THREADS=1")
 
 function(granet_add_gtest)
-  cmake_parse_arguments(T "" "NAME" "SOURCES;LIBS;NP" ${ARGN})
+  cmake_parse_arguments(T "" "NAME;MAIN" "SOURCES;LIBS;NP" ${ARGN})
+  if(NOT T_MAIN)
+    set(T_MAIN granet_gtest_mpi_main)
+  endif()
   if(NOT T_NP)
     set(T_NP 1)
   endif()
   add_executable(${T_NAME} ${T_SOURCES})
-  target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} granet_test_support granet_gtest_mpi_main granet_warnings)
+  target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} granet_test_support ${T_MAIN} granet_warnings)
   foreach(np IN LISTS T_NP)
     add_test(NAME ${T_NAME}_np${np}
       COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${np} --oversubscribe

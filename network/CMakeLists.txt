@@ -1,8 +1,15 @@
-# granet::network — the contact network of a packing (contacts, rattlers, fabric, stress).
-# The Tpetra matrix assembly (G, local stiffness, K) joins this module with the moduli issue;
-# its headers stay out of the ones listed here.
+# granet::network — the contact network of a packing (contacts, rattlers, fabric, stress) and
+# its stiffness matrices. Only elastic_system.cpp and matrix_export.cpp include Tpetra; the
+# public headers use Tpetra's forward declarations (tpetra_types.hpp).
+include(granetTrilinos)
 granet_add_module(NAME network
   SOURCES
     src/contact_network.cpp
     src/state_summary.cpp
-  PUBLIC_DEPS granet::core)
+    src/contact_stiffness.cpp
+    src/rigidity_block.cpp
+    src/elastic_dofs.cpp
+    src/elastic_system.cpp
+    src/matrix_export.cpp
+  PUBLIC_DEPS granet::core granet::trilinos_headers
+  PRIVATE_DEPS granet::trilinos MPI::MPI_CXX)

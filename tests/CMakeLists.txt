@@ -5,6 +5,8 @@ target_include_directories(granet_test_support PUBLIC support)
 target_link_libraries(granet_test_support PUBLIC GTest::gtest granet::core MPI::MPI_CXX)
 add_library(granet_gtest_mpi_main STATIC support/gtest_mpi_main.cpp)
 target_link_libraries(granet_gtest_mpi_main PUBLIC GTest::gtest MPI::MPI_CXX)
+add_library(granet_gtest_trilinos_main STATIC support/gtest_trilinos_main.cpp)
+target_link_libraries(granet_gtest_trilinos_main PUBLIC GTest::gtest MPI::MPI_CXX granet::solvers)
 
 set(GRANET_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
@@ -21,6 +23,12 @@ granet_add_gtest(NAME network_tests NP 1 2
   SOURCES unit/network/test_contacts.cpp
           unit/network/test_state_summary.cpp
   LIBS granet::network)
+
+granet_add_gtest(NAME solver_tests NP 1 2 MAIN granet_gtest_trilinos_main
+  SOURCES unit/solvers/test_elastic_system.cpp
+          unit/solvers/test_moduli.cpp
+          unit/solvers/test_elastic_analysis.cpp
+  LIBS granet::solvers granet::trilinos)
 
 add_subdirectory(apps)
 add_subdirectory(downstream)

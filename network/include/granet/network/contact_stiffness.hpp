@@ -1,0 +1,35 @@
+#pragma once
+// Contact stiffnesses of the backbone for the stiffness-matrix method.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "granet/core/packing.hpp"
+#include "granet/network/contact_network.hpp"
+
+namespace granet::network {
+
+/// `hertz`: K_N of seed eq. (2) at each contact's overlap. `linear`: one K_N for every contact
+/// (the seed's Sec. VI.B.2 comparison). Both use K_T = alpha_T K_N (eq. 3).
+enum class StiffnessLaw { hertz, linear };
+
+/// "hertz" or "linear"; throws InputError otherwise.
+StiffnessLaw parse_stiffness_law(const std::string& name);
+std::string stiffness_law_name(StiffnessLaw law);
+
+struct StiffnessOptions {
+  StiffnessLaw law = StiffnessLaw::hertz;
+  /// K_N of the linear law [N/m]; default: the backbone mean of the Hertz K_N.
+  std::optional<double> linear_normal_stiffness;
+};
+
+struct ContactStiffness {
+  double normal = 0.0;      ///< K_N [N/m]
+  double tangential = 0.0;  ///< K_T [N/m]
+};
+
+/// One entry per backbone contact, in the order of network.backbone.
+std::vector<ContactStiffness> backbone_stiffnesses(const Packing& packing, const ContactNetwork& network,
+                                                   const StiffnessOptions& options);
+
+}  // namespace granet::network

@@ -1,0 +1,33 @@
+#pragma once
+// Numbering of the unknowns of the elastic problem (seed eq. 6): six per backbone grain
+// (translation u, rotation theta), grains in a spatially coherent order so that contiguous
+// blocks of them, one per MPI rank, are compact. Rattlers carry no stiffness and no unknowns.
+#include <cstddef>
+#include <vector>
+
+#include "granet/core/packing.hpp"
+#include "granet/network/contact_network.hpp"
+
+namespace granet::network {
+
+struct ElasticDofs {
+  std::vector<std::size_t> grain_of_node;  ///< node -> grain index in the packing
+  std::vector<long long> node_of_grain;    ///< grain -> node, or -1 for a rattler
+  /// The node whose translations are fixed (grounded) to remove the global translations.
+  std::size_t grounded_node = 0;
+
+  std::size_t n_nodes() const { return grain_of_node.size(); }
+  std::size_t n_dofs() const { return 6 * n_nodes(); }
+  long long dof(std::size_t node, int component) const { return 6 * static_cast<long long>(node) + component; }
+  bool is_grounded(long long dof_index) const {
+    return dof_index >= dof(grounded_node, 0) && dof_index < dof(grounded_node, 3);
+  }
+};
+
+ElasticDofs number_elastic_dofs(const Packing& packing, const ContactNetwork& network);
+
+/// Backbone grains with exactly two backbone contacts: each has one floppy mode (a rigid
+/// rotation about the line through its two contact points), which does not couple to strain.
+std::size_t count_two_coordinated(const ContactNetwork& network, std::size_t n_grains);
+
+}  // namespace granet::network

@@ -1,0 +1,38 @@
+#include "granet/network/contact_stiffness.hpp"
+
+#include <cmath>
+
+#include "granet/core/error.hpp"
+#include "granet/core/hertz_mindlin.hpp"
+
+namespace granet::network {
+
+StiffnessLaw parse_stiffness_law(const std::string& name) {
+  if (name == "hertz") return StiffnessLaw::hertz;
+  if (name == "linear") return StiffnessLaw::linear;
+  throw InputError("--law: unknown contact law '" + name + "' (expected hertz or linear)");
+}
+
+std::string stiffness_law_name(StiffnessLaw law) { return law == StiffnessLaw::hertz ? "hertz" : "linear"; }
+
+std::vector<ContactStiffness> backbone_stiffnesses(const Packing& packing, const ContactNetwork& network,
+                                                   const StiffnessOptions& options) {
+  const HertzMindlinLaw law(packing.material);
+  std::vector<ContactStiffness> stiffness(network.backbone.size());
+  double sum = 0.0;
+  for (std::size_t b = 0; b < network.backbone.size(); ++b) {
+    const Contact& c = network.contacts[network.backbone[b]];
+    stiffness[b].normal = law.normal_stiffness(c.contact_diameter, c.overlap);
+    sum += stiffness[b].normal;
+  }
+  if (options.law == StiffnessLaw::linear) {
+    const double uniform = options.linear_normal_stiffness.value_or(
+        stiffness.empty() ? 0.0 : sum / static_cast<double>(stiffness.size()));
+    GRANET_REQUIRE(std::isfinite(uniform) && uniform > 0.0, "linear contact law: K_N must be positive");
+    for (auto& s : stiffness) s.normal = uniform;
+  }
+  for (auto& s : stiffness) s.tangential = law.tangential_stiffness(s.normal);
+  return stiffness;
+}
+
+}  // namespace granet::network

@@ -1,0 +1,22 @@
+# granet::solvers — moduli by the Schur complement, linear solvers (CHOLMOD, Amesos2, Belos with
+# Ifpack2 or MueLu), estimates. Trilinos appears only in the .cpp files and in
+# linear_solver.hpp / schur_complement.hpp (forward declarations and ParameterList).
+include(granetTrilinos)
+find_path(CHOLMOD_INCLUDE_DIR suitesparse/cholmod.h REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+granet_add_module(NAME solvers
+  SOURCES
+    src/trilinos_session.cpp
+    src/linear_solver.cpp
+    src/direct_solver.cpp
+    src/cholmod_factorization.cpp
+    src/amesos2_factorization.cpp
+    src/iterative_solver.cpp
+    src/muelu_preconditioner.cpp
+    src/schur_complement.cpp
+    src/moduli.cpp
+    src/elastic_analysis.cpp
+    src/estimates.cpp
+  PUBLIC_DEPS granet::network MPI::MPI_CXX
+  PRIVATE_DEPS granet::trilinos ${CHOLMOD_LIBRARY})
+target_include_directories(granet_solvers PRIVATE ${CHOLMOD_INCLUDE_DIR})

@@ -1,0 +1,35 @@
+#pragma once
+// Solvers of K~ X = B for the distributed, symmetric positive semi-definite K~ (its kernel holds
+// the floppy modes; right-hand sides of the moduli problem are orthogonal to it). Created from
+// a Teuchos::ParameterList (docs/solvers.md lists the parameters); every solve measures its own
+// residual, and the caller checks it.
+#include <memory>
+#include <string>
+
+#include "granet/network/tpetra_types.hpp"
+#include "granet/solvers/solve_report.hpp"
+
+namespace Teuchos {
+class ParameterList;
+}
+
+namespace granet::solvers {
+
+class LinearSolver {
+public:
+  virtual ~LinearSolver() = default;
+  /// Solves for all columns of b at once; x is overwritten.
+  virtual SolveReport solve(const tpetra::MultiVector& b, tpetra::MultiVector& x) = 0;
+};
+
+/// The default parameters (docs/solvers.md).
+Teuchos::ParameterList default_solver_parameters();
+
+/// `parameters` "Solver" = "direct" or "iterative" and the matching sublist. Collective.
+std::unique_ptr<LinearSolver> make_linear_solver(const Teuchos::RCP<const tpetra::CrsMatrix>& matrix,
+                                                 const Teuchos::ParameterList& parameters);
+
+/// max_j ||A x_j - b_j|| / max_j ||b_j||.
+double relative_residual(const tpetra::CrsMatrix& matrix, const tpetra::MultiVector& x, const tpetra::MultiVector& b);
+
+}  // namespace granet::solvers

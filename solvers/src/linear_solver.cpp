@@ -1,0 +1,67 @@
+#include "granet/solvers/linear_solver.hpp"
+
+#include <Teuchos_ParameterList.hpp>
+#include <Tpetra_CrsMatrix.hpp>
+#include <Tpetra_MultiVector.hpp>
+
+#include <algorithm>
+
+#include "granet/core/error.hpp"
+#include "solver_internals.hpp"
+
+namespace granet::solvers {
+
+Teuchos::ParameterList default_solver_parameters() {
+  Teuchos::ParameterList p("granet solver");
+  p.set("Solver", "direct", "direct or iterative");
+  p.set("Residual Tolerance", 1e-9, "a solve whose relative residual exceeds this is an error");
+  Teuchos::ParameterList& direct = p.sublist("Direct");
+  direct.set("Factorization", "cholmod", "cholmod (SuiteSparse), klu2 or tacho (Amesos2), on rank 0");
+  direct.set("Regularization", 1e-10, "alpha in K~ + alpha diag(K~), factored; refinement removes it");
+  direct.set("Refinement Tolerance", 1e-12, "refine until the relative residual is below this");
+  direct.set("Maximum Refinement Steps", 50);
+  Teuchos::ParameterList& iterative = p.sublist("Iterative");
+  iterative.set("Belos Solver", "Pseudo Block CG", "any Belos::SolverFactory name: Block CG, MINRES, ...");
+  iterative.set("Preconditioner", "ifpack2", "ifpack2, muelu or none");
+  iterative.set("Ifpack2 Type", "RELAXATION");
+  iterative.sublist("Ifpack2").set("relaxation: type", "Symmetric Gauss-Seidel");
+  iterative.sublist("MueLu").set("number of equations", 6);
+  Teuchos::ParameterList& belos = iterative.sublist("Belos");
+  belos.set("Convergence Tolerance", 1e-12);
+  belos.set("Maximum Iterations", 20000);
+  return p;
+}
+
+std::unique_ptr<LinearSolver> make_linear_solver(const Teuchos::RCP<const tpetra::CrsMatrix>& matrix,
+                                                 const Teuchos::ParameterList& parameters) {
+  Teuchos::ParameterList p = default_solver_parameters();
+  p.setParameters(parameters);
+  const std::string kind = p.get<std::string>("Solver");
+  if (kind == "direct") return make_direct_solver(matrix, p.sublist("Direct"));
+  if (kind == "iterative") return make_iterative_solver(matrix, p.sublist("Iterative"));
+  throw InputError("solver parameters: \"Solver\" must be direct or iterative, got '" + kind + "'");
+}
+
+namespace detail {
+double residual_ratio(const tpetra::MultiVector& r, const tpetra::MultiVector& b) {
+  // Relative to the largest right-hand side: the six columns of the moduli problem share their
+  // units, and a column that vanishes by symmetry (its b is round-off) must not make the ratio
+  // of two round-off numbers look like a failed solve.
+  const std::size_t n = b.getNumVectors();
+  std::vector<double> r_norm(n), b_norm(n);
+  r.norm2(Teuchos::ArrayView<double>(r_norm));
+  b.norm2(Teuchos::ArrayView<double>(b_norm));
+  const double scale = *std::max_element(b_norm.begin(), b_norm.end());
+  const double worst = *std::max_element(r_norm.begin(), r_norm.end());
+  return scale > 0.0 ? worst / scale : worst;
+}
+}  // namespace detail
+
+double relative_residual(const tpetra::CrsMatrix& matrix, const tpetra::MultiVector& x, const tpetra::MultiVector& b) {
+  tpetra::MultiVector r(b.getMap(), b.getNumVectors());
+  matrix.apply(x, r);
+  r.update(1.0, b, -1.0);
+  return detail::residual_ratio(r, b);
+}
+
+}  // namespace granet::solvers

@@ -1,0 +1,24 @@
+// GoogleTest main for tests that use Tpetra: MPI, then Kokkos through TrilinosSession.
+#include <gtest/gtest.h>
+#include <mpi.h>
+
+#include "granet/solvers/trilinos_session.hpp"
+
+int main(int argc, char** argv) {
+  MPI_Init(&argc, &argv);
+  int global = 0;
+  {
+    granet::solvers::TrilinosSession trilinos(&argc, &argv);
+    ::testing::InitGoogleTest(&argc, argv);
+    int rank = 0;
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    if (rank != 0) {
+      auto& listeners = ::testing::UnitTest::GetInstance()->listeners();
+      delete listeners.Release(listeners.default_result_printer());
+    }
+    const int local = RUN_ALL_TESTS();
+    MPI_Allreduce(&local, &global, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+  }
+  MPI_Finalize();
+  return global;
+}
