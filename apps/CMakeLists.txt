@@ -4,7 +4,8 @@ add_executable(granet
   granet/mpi_session.cpp
   granet/packing_options.cpp
   granet/json_output.cpp
-  granet/info_command.cpp)
-target_link_libraries(granet PRIVATE granet::network CLI11::CLI11 nlohmann_json::nlohmann_json
+  granet/info_command.cpp
+  granet/moduli_command.cpp)
+target_link_libraries(granet PRIVATE granet::network granet::solvers CLI11::CLI11 nlohmann_json::nlohmann_json
   MPI::MPI_CXX granet_warnings)
 install(TARGETS granet EXPORT granetTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

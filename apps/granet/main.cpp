@@ -4,15 +4,19 @@
 
 #include "granet/core/error.hpp"
 #include "granet/version.hpp"
+#include "granet/solvers/trilinos_session.hpp"
 #include "info_command.hpp"
+#include "moduli_command.hpp"
 #include "mpi_session.hpp"
 
 int main(int argc, char** argv) {
   granet::apps::MpiSession mpi(&argc, &argv);
+  granet::solvers::TrilinosSession trilinos(&argc, &argv);
   CLI::App app{"granet: elastic moduli of granular contact networks"};
   app.set_version_flag("--version", std::string("granet ") + granet::version_string);
   app.require_subcommand(1);
   granet::apps::register_info_command(app, mpi);
+  granet::apps::register_moduli_command(app, mpi);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -22,6 +26,9 @@ int main(int argc, char** argv) {
   } catch (const granet::InputError& e) {
     if (mpi.is_root()) std::cerr << "granet: error: " << e.what() << '\n';
     return 2;
+  } catch (const granet::NumericalError& e) {
+    if (mpi.is_root()) std::cerr << "granet: numerical error: " << e.what() << '\n';
+    return 4;
   } catch (const std::exception& e) {
     if (mpi.is_root()) std::cerr << "granet: internal error: " << e.what() << '\n';
     return 3;

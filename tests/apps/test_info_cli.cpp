@@ -9,28 +9,14 @@
 #include <string>
 
 #include "granet/core/packing_io.hpp"
+#include "cli_runner.hpp"
 #include "lattice_factory.hpp"
 
 namespace granet {
 namespace {
 
-struct CommandResult {
-  int exit_code;
-  std::string out;
-};
-
-/// Runs a shell command, capturing stdout (stderr is folded in when `with_stderr`).
-CommandResult run(const std::string& command, bool with_stderr = false) {
-  const std::string full = command + (with_stderr ? " 2>&1" : " 2>/dev/null");
-  FILE* pipe = popen(full.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buffer;
-  while (std::fgets(buffer.data(), buffer.size(), pipe)) out += buffer.data();
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
-
-std::string granet_command(const std::string& arguments) { return std::string(GRANET_EXECUTABLE) + " " + arguments; }
+using testing::granet_command;
+using testing::run;
 
 nlohmann::json info_json(const std::string& path, const std::string& extra = "") {
   const CommandResult r = run(granet_command("info --json " + extra + " " + path));
