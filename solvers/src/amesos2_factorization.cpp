@@ -24,14 +24,26 @@ public:
   Amesos2Factorization(const std::string& solver, const CsrMatrix& a) {
     const auto comm = Teuchos::rcp(new Teuchos::SerialComm<int>());
     map_ = Teuchos::rcp(new Map(static_cast<Tpetra::global_size_t>(a.n), GO(0), comm));
+    // The CSR holds one triangle; KLU2 and Tacho take the whole matrix: mirror it.
+    std::vector<std::vector<std::pair<GO, double>>> rows(a.n);
+    for (long long r = 0; r < a.n; ++r)
+      for (long long k = a.row_start[r]; k < a.row_start[r + 1]; ++k) {
+        rows[r].emplace_back(a.column[k], a.value[k]);
+        if (a.column[k] != r) rows[a.column[k]].emplace_back(r, a.value[k]);
+      }
     Teuchos::Array<std::size_t> counts(a.n);
-    for (long long r = 0; r < a.n; ++r) counts[r] = static_cast<std::size_t>(a.row_start[r + 1] - a.row_start[r]);
+    for (long long r = 0; r < a.n; ++r) counts[r] = rows[r].size();
     matrix_ = Teuchos::rcp(new CrsMatrix(map_, counts()));
+    std::vector<GO> columns;
+    std::vector<double> values;
     for (long long r = 0; r < a.n; ++r) {
-      const auto begin = a.row_start[r], count = a.row_start[r + 1] - begin;
-      std::vector<GO> columns(a.column.begin() + begin, a.column.begin() + begin + count);
-      matrix_->insertGlobalValues(GO(r), Teuchos::ArrayView<const GO>(columns),
-                                  Teuchos::ArrayView<const double>(a.value.data() + begin, count));
+      columns.clear();
+      values.clear();
+      for (const auto& [column, value] : rows[r]) {
+        columns.push_back(column);
+        values.push_back(value);
+      }
+      matrix_->insertGlobalValues(GO(r), Teuchos::ArrayView<const GO>(columns), Teuchos::ArrayView<const double>(values));
     }
     matrix_->fillComplete();
     x_ = Teuchos::rcp(new MultiVector(map_, 1));

@@ -14,7 +14,8 @@ public:
     cholmod_l_start(&common_);
     common_.supernodal = CHOLMOD_SUPERNODAL;
     common_.print = 0;
-    // CSR of a symmetric matrix read as CSC is the same matrix; stype = 1 uses its upper part.
+    // Row r of the CSR holds the columns c <= r; read as compressed columns, column r holds the
+    // rows c <= r: the upper triangle, CHOLMOD's stype = 1.
     matrix_ = cholmod_l_allocate_sparse(a.n, a.n, a.value.size(), 1, 1, 1, CHOLMOD_REAL, &common_);
     auto* p = static_cast<SuiteSparse_long*>(matrix_->p);
     auto* i = static_cast<SuiteSparse_long*>(matrix_->i);

@@ -30,47 +30,55 @@ double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-/// K~ on rank 0 as CSR, both triangles, plus alpha D on the diagonal: D = diag(K~), except
-/// that a zero diagonal entry (a rotation that deforms no contact, as the spin of a
-/// two-coordinated grain about its chord) takes the mean diagonal of its DOF component.
-detail::CsrMatrix gather_to_root(const CrsMatrix& a, const Tpetra::Import<>& importer,
-                                 const Teuchos::RCP<const Map>& root_map, double alpha) {
-  CrsMatrix root(root_map, 0);
-  root.doImport(a, importer, Tpetra::INSERT);
-  root.fillComplete(a.getDomainMap(), a.getRangeMap());
+/// The upper triangle of K~ + alpha D as CSR (row r holds the columns c <= r), on rank 0:
+/// D = diag(K~), except that a zero diagonal entry (a rotation that deforms no contact, as the
+/// spin of a two-coordinated grain about its chord) takes the mean diagonal of its DOF component.
+/// On one rank the matrix is read in place; otherwise it is first gathered onto rank 0.
+detail::CsrMatrix upper_triangle_on_root(const CrsMatrix& a, const Tpetra::Import<>* importer,
+                                         const Teuchos::RCP<const Map>& root_map, double alpha) {
+  Teuchos::RCP<const CrsMatrix> local = Teuchos::rcpFromRef(a);
+  if (importer) {
+    auto root = Teuchos::rcp(new CrsMatrix(root_map, 0));
+    root->doImport(a, *importer, Tpetra::INSERT);
+    root->fillComplete(root_map, root_map);
+    local = root;
+  }
   detail::CsrMatrix csr;
   if (a.getComm()->getRank() != 0) return csr;
-  const auto col_map = root.getColMap();
-  csr.n = static_cast<long long>(root_map->getNodeNumElements());
-  csr.row_start.assign(csr.n + 1, 0);
-  std::vector<double> diagonal(csr.n, 0.0);
+  const auto matrix = local->getLocalMatrixHost();
+  const auto col_map = local->getColMap();
+  const long long n = static_cast<long long>(local->getRowMap()->getNodeNumElements());
+  std::vector<long long> global_column(col_map->getNodeNumElements());
+  for (std::size_t k = 0; k < global_column.size(); ++k) global_column[k] = col_map->getGlobalElement(static_cast<int>(k));
+  const bool sorted = std::is_sorted(global_column.begin(), global_column.end());
+  std::vector<double> diagonal(n, 0.0);
   double component_sum[6] = {}, component_count[6] = {};
-  for (long long r = 0; r < csr.n; ++r) {
-    CrsMatrix::local_inds_host_view_type indices;
-    CrsMatrix::values_host_view_type values;
-    root.getLocalRowView(static_cast<int>(r), indices, values);
-    for (std::size_t k = 0; k < indices.extent(0); ++k)
-      if (col_map->getGlobalElement(indices(k)) == r) diagonal[r] = values(k);
+  for (long long r = 0; r < n; ++r) {
+    for (auto k = matrix.graph.row_map(r); k < matrix.graph.row_map(r + 1); ++k)
+      if (global_column[matrix.graph.entries(k)] == r) diagonal[r] = matrix.values(k);
     if (diagonal[r] > 0.0) {
       component_sum[r % 6] += diagonal[r];
       component_count[r % 6] += 1.0;
     }
   }
-  for (long long r = 0; r < csr.n; ++r)
+  for (long long r = 0; r < n; ++r)
     if (!(diagonal[r] > 0.0) && component_count[r % 6] > 0.0) diagonal[r] = component_sum[r % 6] / component_count[r % 6];
-  for (long long r = 0; r < csr.n; ++r) {
-    CrsMatrix::local_inds_host_view_type indices;
-    CrsMatrix::values_host_view_type values;
-    root.getLocalRowView(static_cast<int>(r), indices, values);
-    std::vector<std::pair<long long, double>> row;
+  csr.n = n;
+  csr.row_start.assign(n + 1, 0);
+  csr.column.reserve(matrix.values.extent(0) / 2 + n);
+  csr.value.reserve(matrix.values.extent(0) / 2 + n);
+  std::vector<std::pair<long long, double>> row;
+  for (long long r = 0; r < n; ++r) {
+    row.clear();
     bool has_diagonal = false;
-    for (std::size_t k = 0; k < indices.extent(0); ++k) {
-      const long long column = col_map->getGlobalElement(indices(k));
+    for (auto k = matrix.graph.row_map(r); k < matrix.graph.row_map(r + 1); ++k) {
+      const long long column = global_column[matrix.graph.entries(k)];
+      if (column > r) continue;
       has_diagonal = has_diagonal || column == r;
-      row.emplace_back(column, column == r ? values(k) + alpha * diagonal[r] : values(k));
+      row.emplace_back(column, column == r ? matrix.values(k) + alpha * diagonal[r] : matrix.values(k));
     }
     if (!has_diagonal) row.emplace_back(r, alpha * diagonal[r]);
-    std::sort(row.begin(), row.end());
+    if (!sorted || !has_diagonal) std::sort(row.begin(), row.end());
     for (const auto& [column, value] : row) {
       csr.column.push_back(column);
       csr.value.push_back(value);
@@ -91,9 +99,13 @@ public:
     max_steps_ = parameters.get<int>("Maximum Refinement Steps");
     const auto comm = matrix->getComm();
     const auto n = matrix->getRowMap()->getGlobalNumElements();
-    root_map_ = Teuchos::rcp(new Map(n, comm->getRank() == 0 ? n : 0, GO(0), comm));
-    importer_ = Teuchos::rcp(new Tpetra::Import<>(matrix->getRowMap(), root_map_));
-    const detail::CsrMatrix csr = gather_to_root(*matrix, *importer_, root_map_, alpha_);
+    if (comm->getSize() > 1) {
+      root_map_ = Teuchos::rcp(new Map(n, comm->getRank() == 0 ? n : 0, GO(0), comm));
+      importer_ = Teuchos::rcp(new Tpetra::Import<>(matrix->getRowMap(), root_map_));
+    } else {
+      root_map_ = matrix->getRowMap();  // one rank: K~ is already whole, nothing to move
+    }
+    const detail::CsrMatrix csr = upper_triangle_on_root(*matrix, importer_.get(), root_map_, alpha_);
     // Factor on rank 0; a failure there must stop every rank, not leave them waiting.
     std::string failure;
     if (comm->getRank() == 0) {
@@ -114,12 +126,14 @@ public:
     const int n_rhs = static_cast<int>(b.getNumVectors());
     MultiVector residual(b, Teuchos::Copy), correction(b.getMap(), n_rhs);
     MultiVector root_residual(root_map_, n_rhs), root_correction(root_map_, n_rhs);
+    const bool gather = importer_ != Teuchos::null;
     x.putScalar(0.0);
     SolveReport report;
     report.name = "direct:" + kind_;
     report.setup_seconds = setup_seconds_;
     for (int step = 1; step <= max_steps_; ++step) {
-      root_residual.doImport(residual, *importer_, Tpetra::INSERT);
+      if (gather) root_residual.doImport(residual, *importer_, Tpetra::INSERT);
+      else root_residual.assign(residual);
       if (matrix_->getComm()->getRank() == 0) {
         const std::size_t n = root_map_->getNodeNumElements();
         std::vector<double> rhs(n * n_rhs), solution(n * n_rhs);
@@ -133,7 +147,8 @@ public:
         for (int j = 0; j < n_rhs; ++j)
           for (std::size_t i = 0; i < n; ++i) view(i, j) = solution[j * n + i];
       }
-      correction.doExport(root_correction, *importer_, Tpetra::INSERT);
+      if (gather) correction.doExport(root_correction, *importer_, Tpetra::INSERT);
+      else correction.assign(root_correction);
       x.update(1.0, correction, 1.0);
       matrix_->apply(x, residual);
       residual.update(1.0, b, -1.0);  // residual = b - K x

@@ -17,7 +17,7 @@ Teuchos::ParameterList default_solver_parameters() {
   p.set("Residual Tolerance", 1e-9, "a solve whose relative residual exceeds this is an error");
   Teuchos::ParameterList& direct = p.sublist("Direct");
   direct.set("Factorization", "cholmod", "cholmod (SuiteSparse), klu2 or tacho (Amesos2), on rank 0");
-  direct.set("Regularization", 1e-10, "alpha in K~ + alpha diag(K~), factored; refinement removes it");
+  direct.set("Regularization", 1e-12, "alpha in K~ + alpha diag(K~), factored; refinement removes it");
   direct.set("Refinement Tolerance", 1e-12, "refine until the relative residual is below this");
   direct.set("Maximum Refinement Steps", 50);
   Teuchos::ParameterList& iterative = p.sublist("Iterative");

@@ -8,7 +8,8 @@
 
 namespace granet::solvers::detail {
 
-/// Compressed sparse rows of a symmetric matrix, both triangles stored, sorted columns.
+/// Compressed sparse rows of the upper triangle of a symmetric matrix: row r holds the
+/// columns c <= r, sorted (equivalently, the lower triangle in compressed columns).
 struct CsrMatrix {
   long long n = 0;
   std::vector<long long> row_start;  ///< n + 1 entries
