@@ -36,6 +36,7 @@ target_compile_options(granet_warnings INTERFACE -Wall -Wextra -Wpedantic
   $<$<BOOL:${GRANET_WARNINGS_AS_ERRORS}>:-Werror>)
 
 add_subdirectory(core)
+add_subdirectory(dynamics)
 add_subdirectory(network)
 add_subdirectory(solvers)
 add_subdirectory(apps)

@@ -155,7 +155,7 @@ int report(const std::string& path) {
   std::map<std::pair<int, std::string>, std::vector<nlohmann::json>> runs;
   std::vector<std::pair<int, std::string>> order;
   for (std::string line; std::getline(in, line);) {
-    if (line.empty()) continue;
+    if (line.empty() || line[0] != '{') continue;  // only result lines; libraries may chatter
     const auto j = nlohmann::json::parse(line);
     const auto key = std::make_pair(j.value("ranks", 1), j.value("variant", std::string("?")));
     if (!runs.count(key)) order.push_back(key);

@@ -7,6 +7,7 @@ granet_add_module(NAME core
     src/cell.cpp
     src/material.cpp
     src/packing.cpp
+    src/rattlers.cpp
     src/text_lines.cpp
     src/plain_text_format.cpp
     src/lammps_dump_format.cpp

@@ -19,6 +19,14 @@ granet_add_gtest(NAME core_tests NP 1 2
   LIBS granet::core HDF5::HDF5 MPI::MPI_CXX)
 target_compile_definitions(core_tests PRIVATE GRANET_TEST_DATA_DIR="${GRANET_TEST_DATA_DIR}")
 
+granet_add_gtest(NAME dynamics_tests NP 1 2
+  SOURCES unit/dynamics/test_tangential_law.cpp
+          unit/dynamics/test_collision.cpp
+          unit/dynamics/test_periodicity.cpp
+          unit/dynamics/test_cell_control.cpp
+          unit/dynamics/test_checkpoint.cpp
+  LIBS granet::dynamics)
+
 granet_add_gtest(NAME network_tests NP 1 2
   SOURCES unit/network/test_contacts.cpp
           unit/network/test_state_summary.cpp

@@ -14,7 +14,7 @@ using detail::H5Location;
 using detail::Hid;
 
 std::string state_name(std::size_t index) {
-  char name[16];
+  char name[32];
   std::snprintf(name, sizeof name, "%06zu", index);
   return name;
 }
@@ -83,9 +83,10 @@ void write_state(const H5Location& states, std::size_t index, const PackingState
     std::vector<long long> i(nc), j(nc);
     std::vector<int> image(3 * nc);
     std::vector<Eigen::Vector3d> displacement(nc), tangential(nc);
-    std::vector<double> normal(nc);
+    std::vector<double> normal(nc), stiffness(nc);
     for (std::size_t c = 0; c < nc; ++c) {
       const StoredContact& s = p.contacts[c];
+      stiffness[c] = s.tangential_stiffness;
       i[c] = static_cast<long long>(s.i);
       j[c] = static_cast<long long>(s.j);
       for (int d = 0; d < 3; ++d) image[3 * c + d] = s.image[d];
@@ -99,12 +100,19 @@ void write_state(const H5Location& states, std::size_t index, const PackingState
     detail::write_doubles(contacts, "tangential_displacement", flatten(displacement).data(), {nc, 3});
     detail::write_doubles(contacts, "normal_force", normal.data(), {nc});
     detail::write_doubles(contacts, "tangential_force", flatten(tangential).data(), {nc, 3});
+    detail::write_doubles(contacts, "tangential_stiffness", stiffness.data(), {nc});
   }
 
   Hid loading_group = detail::create_group(at, "loading");
   const H5Location loading{loading_group.get(), at.file, at.path + "/loading"};
   detail::write_doubles(loading, "imposed_stress", rows_of(state.imposed_stress).data(), {3, 3});
   detail::write_doubles(loading, "strain", rows_of(state.strain).data(), {3, 3});
+  detail::write_doubles(loading, "cell_rate", rows_of(state.cell_rate).data(), {3, 3});
+  if (!state.run_numbers.empty() || !state.run_texts.empty()) {
+    Hid run = detail::create_group(at, "run");
+    for (const auto& [name, value] : state.run_numbers) detail::write_attribute(run.get(), name, value);
+    for (const auto& [name, value] : state.run_texts) detail::write_attribute(run.get(), name, value);
+  }
   detail::create_group(at, "results");  // room for results (moduli, spectra) written later
 }
 
@@ -186,6 +194,11 @@ PackingState read_state(const H5Location& states, std::size_t index) {
     std::vector<hsize_t> dn_c{nc};
     const auto normal = detail::read_doubles(contacts, "normal_force", dn_c);
     require_finite(normal, contacts.where("normal_force"));
+    std::vector<double> stiffness(nc, 0.0);
+    if (detail::has_link(contacts, "tangential_stiffness")) {
+      stiffness = detail::read_doubles(contacts, "tangential_stiffness", dn_c);
+      require_finite(stiffness, contacts.where("tangential_stiffness"));
+    }
     p.has_contacts = true;
     p.contacts.resize(nc);
     for (std::size_t c = 0; c < nc; ++c) {
@@ -199,6 +212,7 @@ PackingState read_state(const H5Location& states, std::size_t index) {
       s.tangential_displacement = displacement[c];
       s.tangential_force = tangential[c];
       s.normal_force = normal[c];
+      s.tangential_stiffness = stiffness[c];
     }
   }
   if (detail::has_link(at, "loading")) {
@@ -207,6 +221,20 @@ PackingState read_state(const H5Location& states, std::size_t index) {
     std::vector<hsize_t> dims{3, 3};
     state.imposed_stress = matrix_of(detail::read_doubles(loading, "imposed_stress", dims));
     state.strain = matrix_of(detail::read_doubles(loading, "strain", dims));
+    if (detail::has_link(loading, "cell_rate")) {
+      state.cell_rate = matrix_of(detail::read_doubles(loading, "cell_rate", dims));
+      require_finite(rows_of(state.cell_rate), loading.where("cell_rate"));
+    }
+  }
+  if (detail::has_link(at, "run")) {
+    Hid run = detail::open_group(at, "run");
+    const std::string run_where = where + "/run";
+    for (const std::string& name : detail::attribute_names(run.get())) {
+      if (detail::is_string_attribute(run.get(), name))
+        state.run_texts[name] = detail::read_string_attribute(run.get(), name, run_where);
+      else
+        state.run_numbers[name] = detail::read_double_attribute(run.get(), name, run_where);
+    }
   }
   return state;
 }

@@ -146,6 +146,23 @@ void write_attribute(hid_t object, const std::string& name, long long value) {
 
 bool has_attribute(hid_t object, const std::string& name) { return H5Aexists(object, name.c_str()) > 0; }
 
+std::vector<std::string> attribute_names(hid_t object) {
+  std::vector<std::string> names;
+  auto collect = [](hid_t, const char* name, const H5A_info_t*, void* data) -> herr_t {
+    static_cast<std::vector<std::string>*>(data)->emplace_back(name);
+    return 0;
+  };
+  hsize_t position = 0;
+  H5Aiterate2(object, H5_INDEX_NAME, H5_ITER_INC, &position, collect, &names);
+  return names;
+}
+
+bool is_string_attribute(hid_t object, const std::string& name) {
+  Hid attribute(H5Aopen(object, name.c_str(), H5P_DEFAULT));
+  Hid type(H5Aget_type(attribute.get()));
+  return H5Tget_class(type.get()) == H5T_STRING;
+}
+
 std::string read_string_attribute(hid_t object, const std::string& name, const std::string& where) {
   Hid attribute = open_attribute(object, name, where);
   Hid type(H5Aget_type(attribute.get()));

@@ -66,6 +66,10 @@ void write_attribute(hid_t object, const std::string& name, const std::string& v
 void write_attribute(hid_t object, const std::string& name, double value);
 void write_attribute(hid_t object, const std::string& name, long long value);
 bool has_attribute(hid_t object, const std::string& name);
+/// Names of an object's attributes, in creation-independent (name) order.
+std::vector<std::string> attribute_names(hid_t object);
+/// Whether the attribute holds a string (else a number).
+bool is_string_attribute(hid_t object, const std::string& name);
 std::string read_string_attribute(hid_t object, const std::string& name, const std::string& where);
 double read_double_attribute(hid_t object, const std::string& name, const std::string& where);
 long long read_int_attribute(hid_t object, const std::string& name, const std::string& where);

@@ -8,6 +8,7 @@
 
 #include "granet/core/error.hpp"
 #include "granet/core/hertz_mindlin.hpp"
+#include "granet/core/rattlers.hpp"
 
 namespace granet::network {
 namespace {
@@ -112,32 +113,10 @@ std::vector<Contact> find_contacts(const Packing& packing) {
 }
 
 std::vector<bool> find_rattlers(std::size_t n_grains, const std::vector<Contact>& contacts) {
-  std::vector<std::vector<std::size_t>> incident(n_grains);
-  std::vector<std::size_t> degree(n_grains, 0);
-  for (std::size_t c = 0; c < contacts.size(); ++c) {
-    incident[contacts[c].i].push_back(c);
-    incident[contacts[c].j].push_back(c);
-    ++degree[contacts[c].i];
-    ++degree[contacts[c].j];
-  }
-  std::vector<bool> removed(n_grains, false), contact_removed(contacts.size(), false);
-  std::vector<std::size_t> queue;
-  for (std::size_t k = 0; k < n_grains; ++k)
-    if (degree[k] < 2) queue.push_back(k);
-  while (!queue.empty()) {
-    const std::size_t k = queue.back();
-    queue.pop_back();
-    if (removed[k]) continue;
-    removed[k] = true;
-    for (std::size_t c : incident[k]) {
-      if (contact_removed[c]) continue;
-      contact_removed[c] = true;
-      const std::size_t other = contacts[c].i == k ? contacts[c].j : contacts[c].i;
-      --degree[k];
-      if (--degree[other] < 2 && !removed[other]) queue.push_back(other);
-    }
-  }
-  return removed;
+  std::vector<std::pair<std::size_t, std::size_t>> edges;
+  edges.reserve(contacts.size());
+  for (const Contact& c : contacts) edges.emplace_back(c.i, c.j);
+  return granet::find_rattlers(n_grains, edges);
 }
 
 ContactNetwork build_contact_network(const Packing& packing) {

@@ -26,6 +26,7 @@ Teuchos::ParameterList default_solver_parameters() {
   iterative.set("Ifpack2 Type", "RELAXATION");
   iterative.sublist("Ifpack2").set("relaxation: type", "Symmetric Gauss-Seidel");
   iterative.sublist("MueLu").set("number of equations", 6);
+  iterative.sublist("MueLu").set("verbosity", "none");
   Teuchos::ParameterList& belos = iterative.sublist("Belos");
   belos.set("Convergence Tolerance", 1e-12);
   belos.set("Maximum Iterations", 20000);

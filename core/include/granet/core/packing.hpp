@@ -3,6 +3,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,9 @@ struct StoredContact {
   Eigen::Vector3d tangential_displacement = Eigen::Vector3d::Zero();  ///< [m]
   double normal_force = 0.0;                                          ///< F_N [N]
   Eigen::Vector3d tangential_force = Eigen::Vector3d::Zero();         ///< F_T [N]
+  /// K_T at which F_T was last updated [N/m] (a DEM's history, needed to resume it exactly);
+  /// 0 when unknown.
+  double tangential_stiffness = 0.0;
 };
 
 /// N spheres in a periodic cell. All per-grain arrays have n_grains() entries, except
@@ -59,6 +63,13 @@ struct PackingState {
   Eigen::Matrix3d imposed_stress = Eigen::Matrix3d::Constant(std::numeric_limits<double>::quiet_NaN());
   /// Cumulated strain of the cell from the path's start (compression positive).
   Eigen::Matrix3d strain = Eigen::Matrix3d::Zero();
+  /// Velocity gradient of the cell, L = (dh/dt) h^-1 [1/s]; zero for a state at rest.
+  Eigen::Matrix3d cell_rate = Eigen::Matrix3d::Zero();
+  /// Named numbers and texts of the run that produced the state: engine parameters, the
+  /// equilibrium criteria and whether they were met, checkpoint data. Stored as attributes of
+  /// the state's `run` group; granet never requires them to read a packing.
+  std::map<std::string, double> run_numbers;
+  std::map<std::string, std::string> run_texts;
 };
 
 }  // namespace granet

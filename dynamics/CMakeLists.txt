@@ -1,0 +1,8 @@
+# granet::dynamics — the DEM engine that produces equilibrated packings. Trilinos-free and
+# MPI-free: it depends on the data model and the contact law of granet::core only.
+granet_add_module(NAME dynamics
+  SOURCES
+    src/engine.cpp
+    src/engine_state.cpp
+    src/relaxation.cpp
+  PUBLIC_DEPS granet::core)

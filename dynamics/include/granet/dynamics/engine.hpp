@@ -1,0 +1,132 @@
+#pragma once
+// The DEM engine: frictional Hertz-Mindlin spheres in a periodic, homogeneously deforming
+// cell, integrated by velocity Verlet (docs/dynamics.md). Serial and deterministic: the same
+// state and parameters give a bitwise-identical trajectory.
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "granet/core/hertz_mindlin.hpp"
+#include "granet/core/packing.hpp"
+#include "granet/dynamics/cell_control.hpp"
+#include "granet/dynamics/engine_parameters.hpp"
+
+namespace granet::dynamics {
+
+class Engine {
+public:
+  /// Starts from a packing (its velocities, spins and stored tangential forces are kept).
+  Engine(const Packing& packing, const EngineParameters& parameters, const CellControl& control);
+  /// Resumes exactly from a checkpoint: a state taken by `state()` inside the rebuild hook.
+  /// Parameters, control and friction come from the checkpoint.
+  static Engine resume(const PackingState& checkpoint);
+
+  /// Called right after each neighbour rebuild, in the middle of a step, where `state()` is a
+  /// checkpoint from which `resume` continues bitwise-identically. Empty: none.
+  using RebuildHook = std::function<void(const Engine&)>;
+  void set_rebuild_hook(RebuildHook hook) { rebuild_hook_ = std::move(hook); }
+
+  /// Advances `steps` time steps.
+  void run(std::int64_t steps);
+  void step();
+
+  void set_control(const CellControl& control);
+  const CellControl& control() const { return control_; }
+  /// Changes the friction coefficient (protocols switch it off and on); the tangential forces
+  /// above the new Coulomb limit are capped at the next step.
+  void set_friction(double mu);
+  double friction() const { return law_.friction; }
+  const EngineParameters& parameters() const { return parameters_; }
+
+  /// Homogeneous strain applied at once (compression positive, tensor components): the cell
+  /// and every grain move affinely, x -> x - E x, and the tangential springs take up the
+  /// affine relative displacement of each contact (the probe of `granet probe`).
+  void apply_strain(const Eigen::Matrix3d& strain);
+  /// Zeroes every velocity, spin and the cell rate.
+  void stop_motion();
+
+  EquilibriumReport equilibrium(const EquilibriumCriteria& criteria) const;
+
+  /// The current state as a packing with its contacts, and as a restartable state.
+  Packing packing() const;
+  PackingState state() const;
+
+  /// Internal stress of eq. (5) with its kinetic part, compression positive [Pa].
+  const Eigen::Matrix3d& stress() const { return stress_; }
+  /// Cell matrix (columns are the cell vectors) and its velocity gradient.
+  const Eigen::Matrix3d& cell_matrix() const { return h_; }
+  const Eigen::Matrix3d& cell_rate() const { return velocity_gradient_; }
+  /// Cumulated strain since the start (integral of -sym(L) dt; compression positive).
+  const Eigen::Matrix3d& strain() const { return strain_; }
+  double volume() const;
+  double solid_fraction() const;
+  std::int64_t step_count() const { return step_; }
+  double time() const { return time_; }
+  double time_step() const { return dt_; }
+  std::size_t n_grains() const { return position_.size(); }
+  std::size_t n_contacts() const;
+  std::size_t n_sliding() const { return sliding_; }
+  std::size_t n_neighbour_rebuilds() const { return rebuilds_; }
+  /// Fraction of contacts whose |F_T| is within `margin` of mu F_N.
+  double fraction_near_coulomb(double margin = 0.01) const;
+
+private:
+  struct Pair {
+    std::uint32_t i, j;
+    Eigen::Vector3i image;  ///< r_ij = x_j + h image - x_i
+  };
+
+  struct ResumeTag {};
+  Engine(const PackingState& checkpoint, ResumeTag);
+  void initialise(const Packing& packing);
+  void rebuild_neighbours(bool wrap);
+  bool neighbours_stale() const;
+  void compute_forces();
+  void compute_forces_without_history();
+  void finish_step();
+  void update_cell_rate();
+  void update_time_step();
+  void kick(double half_step);
+
+  EngineParameters parameters_;
+  CellControl control_;
+  HertzMindlinLaw law_;
+  Material material_;
+  Packing template_;  ///< ids and other per-grain data carried through unchanged
+
+  // Grains (structure of arrays).
+  std::vector<Eigen::Vector3d> position_, velocity_, spin_, force_, torque_;
+  std::vector<double> radius_, inverse_mass_, inverse_inertia_, mass_;
+  // Cell.
+  Eigen::Matrix3d h_ = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d velocity_gradient_ = Eigen::Matrix3d::Zero();
+  Eigen::Matrix3d strain_ = Eigen::Matrix3d::Zero();
+  double cell_mass_ = 0.0;
+  Eigen::Vector3d cell_modulus_ = Eigen::Vector3d::Zero();  ///< sum K_N (n_a r_a)^2 / Omega
+  Eigen::Matrix3d stress_ = Eigen::Matrix3d::Zero();
+  // Neighbour list with the tangential history of each pair.
+  std::vector<Pair> pairs_;
+  std::vector<Eigen::Vector3d> pair_force_;  ///< tangential force (by i on j)
+  std::vector<double> pair_stiffness_;        ///< K_T at the last step; 0 = not in contact
+  std::vector<double> pair_normal_force_;     ///< elastic F_N at the last step
+  std::vector<Eigen::Vector3d> reference_position_;
+  Eigen::Matrix3d reference_h_inverse_ = Eigen::Matrix3d::Identity();
+  double skin_ = 0.0;
+  double largest_radius_ = 0.0;
+  double smallest_radius_ = 0.0;
+  bool inside_rebuild_hook_ = false;
+  RebuildHook rebuild_hook_;
+  // Time.
+  double dt_ = 0.0;
+  double pending_dt_ = 0.0;  ///< step to use from the next step on (set at rebuilds)
+  double time_ = 0.0;
+  std::int64_t step_ = 0;
+  std::size_t sliding_ = 0;
+  std::size_t rebuilds_ = 0;
+};
+
+}  // namespace granet::dynamics

@@ -1,0 +1,55 @@
+#pragma once
+// Numerical and dissipation parameters of the DEM engine, and the equilibrium criteria.
+// Every default is documented in docs/dynamics.md.
+#include <cstddef>
+#include <limits>
+
+namespace granet::dynamics {
+
+struct EngineParameters {
+  /// Viscous normal damping, as a fraction of the critical damping 2 sqrt(m* K_N).
+  double normal_damping = 0.98;
+  /// Viscous tangential damping, fraction of 2 sqrt(m* K_T) (not stored in the spring).
+  double tangential_damping = 0.0;
+  /// Cundall's local non-viscous damping: each force and torque component is reduced by
+  /// this fraction of its magnitude when it accelerates the grain. 0 = off.
+  double global_damping = 0.0;
+  /// Time step = fraction * min over contacts of sqrt(m* / K_N) (the period is 2 pi times that).
+  double time_step_fraction = 0.1;
+  /// Verlet skin, as a fraction of the smallest diameter.
+  double skin_fraction = 0.1;
+  /// Cell inertia W = factor * total grain mass: the cell length l_a moves like a piston of
+  /// mass W pushed by the face area times (internal - imposed) stress.
+  double cell_mass_factor = 1.0;
+  /// Damping of the cell motion, as a fraction of critical for the current cell stiffness.
+  double cell_damping = 1.0;
+  /// Cap on |strain rate| of stress-controlled directions [1/s]; infinity = none.
+  double max_strain_rate = std::numeric_limits<double>::infinity();
+  /// Stress scale [Pa] that sets the time step while there are no contacts (a gas): the
+  /// stiffness of a contact under that stress. 0 = use the imposed stress (or 10 kPa).
+  double reference_stress = 0.0;
+  void validate() const;
+};
+
+/// Thresholds of static equilibrium, on the force-carrying grains (not rattlers).
+struct EquilibriumCriteria {
+  double force = 1e-4;    ///< max |net force| / <F_N>
+  double torque = 1e-4;   ///< max |net torque| / (<F_N> <D>)
+  double stress = 1e-4;   ///< max |sigma_aa - imposed| / imposed, on stress-controlled directions
+  double kinetic = 1e-5;  ///< kinetic energy per grain / mean elastic energy per contact
+};
+
+/// How far a state is from equilibrium, and which criteria it meets.
+struct EquilibriumReport {
+  double force_imbalance = 0.0;
+  double torque_imbalance = 0.0;
+  double stress_error = 0.0;
+  double kinetic_ratio = 0.0;
+  bool force_met = false, torque_met = false, stress_met = false, kinetic_met = false;
+  std::size_t force_carrying_grains = 0;
+  std::size_t contacts = 0;
+  double mean_normal_force = 0.0;
+  bool met() const { return force_met && torque_met && stress_met && kinetic_met; }
+};
+
+}  // namespace granet::dynamics

@@ -1,0 +1,245 @@
+// The engine's state in and out: packings, checkpoints (run/ attributes of a granet HDF5
+// state, docs/hdf5_schema.md), and the equilibrium report.
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+
+#include "granet/core/error.hpp"
+#include "granet/core/rattlers.hpp"
+#include "granet/dynamics/engine.hpp"
+
+namespace granet::dynamics {
+namespace {
+
+const char* const kAxis[3] = {"1", "2", "3"};
+
+void put_parameters(std::map<std::string, double>& out, const EngineParameters& p) {
+  out["normal_damping"] = p.normal_damping;
+  out["tangential_damping"] = p.tangential_damping;
+  out["global_damping"] = p.global_damping;
+  out["time_step_fraction"] = p.time_step_fraction;
+  out["skin_fraction"] = p.skin_fraction;
+  out["cell_mass_factor"] = p.cell_mass_factor;
+  out["cell_damping"] = p.cell_damping;
+  out["max_strain_rate"] = p.max_strain_rate;
+  out["reference_stress"] = p.reference_stress;
+}
+
+double take(const std::map<std::string, double>& in, const std::string& name) {
+  const auto it = in.find(name);
+  GRANET_REQUIRE(it != in.end(), "resume: the checkpoint lacks run/" + name);
+  return it->second;
+}
+
+EngineParameters get_parameters(const std::map<std::string, double>& in) {
+  EngineParameters p;
+  p.normal_damping = take(in, "normal_damping");
+  p.tangential_damping = take(in, "tangential_damping");
+  p.global_damping = take(in, "global_damping");
+  p.time_step_fraction = take(in, "time_step_fraction");
+  p.skin_fraction = take(in, "skin_fraction");
+  p.cell_mass_factor = take(in, "cell_mass_factor");
+  p.cell_damping = take(in, "cell_damping");
+  p.max_strain_rate = take(in, "max_strain_rate");
+  p.reference_stress = take(in, "reference_stress");
+  return p;
+}
+
+void put_control(std::map<std::string, double>& out, const CellControl& c) {
+  for (int a = 0; a < 3; ++a) {
+    out[std::string("control_stress_controlled_") + kAxis[a]] = c.stress_controlled(a) ? 1.0 : 0.0;
+    out[std::string("control_stress_") + kAxis[a]] = c.stress[a];
+    for (int b = 0; b < 3; ++b) out[std::string("control_strain_rate_") + kAxis[a] + kAxis[b]] = c.strain_rate(a, b);
+  }
+}
+
+CellControl get_control(const std::map<std::string, double>& in) {
+  CellControl c;
+  for (int a = 0; a < 3; ++a) {
+    c.mode[static_cast<std::size_t>(a)] =
+        take(in, std::string("control_stress_controlled_") + kAxis[a]) != 0.0 ? Control::stress : Control::strain_rate;
+    c.stress[a] = take(in, std::string("control_stress_") + kAxis[a]);
+    for (int b = 0; b < 3; ++b) c.strain_rate(a, b) = take(in, std::string("control_strain_rate_") + kAxis[a] + kAxis[b]);
+  }
+  return c;
+}
+
+}  // namespace
+
+std::string CellControl::describe() const {
+  std::ostringstream out;
+  for (int a = 0; a < 3; ++a) {
+    if (a) out << ", ";
+    if (stress_controlled(a))
+      out << "sigma" << kAxis[a] << kAxis[a] << " = " << stress[a] << " Pa";
+    else
+      out << "strain rate" << kAxis[a] << kAxis[a] << " = " << strain_rate(a, a) << " /s";
+  }
+  return out.str();
+}
+
+void EngineParameters::validate() const {
+  auto check = [](bool ok, const std::string& what) { GRANET_REQUIRE(ok, "engine parameters: " + what); };
+  check(normal_damping >= 0.0 && std::isfinite(normal_damping), "normal damping must be finite and >= 0");
+  check(tangential_damping >= 0.0 && std::isfinite(tangential_damping), "tangential damping must be finite and >= 0");
+  check(global_damping >= 0.0 && global_damping < 1.0, "global damping must lie in [0, 1)");
+  check(time_step_fraction > 0.0 && time_step_fraction <= 0.5, "time-step fraction must lie in (0, 0.5]");
+  check(skin_fraction > 0.0 && skin_fraction <= 1.0, "skin fraction must lie in (0, 1]");
+  check(cell_mass_factor > 0.0 && std::isfinite(cell_mass_factor), "cell mass factor must be finite and > 0");
+  check(cell_damping >= 0.0 && std::isfinite(cell_damping), "cell damping must be finite and >= 0");
+  check(max_strain_rate > 0.0, "maximum strain rate must be > 0");
+  check(reference_stress >= 0.0 && std::isfinite(reference_stress), "reference stress must be finite and >= 0");
+}
+
+Engine::Engine(const PackingState& checkpoint, ResumeTag)
+    : parameters_(get_parameters(checkpoint.run_numbers)),
+      control_(get_control(checkpoint.run_numbers)),
+      law_(checkpoint.packing.material),
+      material_(checkpoint.packing.material) {
+  parameters_.validate();
+  initialise(checkpoint.packing);
+  law_.friction = take(checkpoint.run_numbers, "friction");
+  dt_ = take(checkpoint.run_numbers, "time_step");
+  time_ = checkpoint.time;
+  step_ = checkpoint.step;
+  velocity_gradient_ = checkpoint.cell_rate;
+  strain_ = checkpoint.strain;
+  for (const StoredContact& c : checkpoint.packing.contacts) {
+    GRANET_REQUIRE(c.i < c.j, "resume: checkpoint contacts must have i < j");
+    pairs_.push_back({static_cast<std::uint32_t>(c.i), static_cast<std::uint32_t>(c.j), c.image});
+    pair_force_.push_back(c.tangential_force);
+    pair_stiffness_.push_back(c.tangential_stiffness);
+  }
+  rebuild_neighbours(/*wrap=*/false);
+  rebuilds_ = static_cast<std::size_t>(take(checkpoint.run_numbers, "neighbour_rebuilds"));
+  update_time_step();
+  finish_step();  // the checkpoint was taken after a rebuild, in the middle of a step
+}
+
+Engine Engine::resume(const PackingState& checkpoint) {
+  const auto found = checkpoint.run_texts.find("checkpoint");
+  GRANET_REQUIRE(found != checkpoint.run_texts.end() && found->second == "after-rebuild",
+                 "resume: the state is not a granet checkpoint (its run/checkpoint attribute is missing)");
+  return Engine(checkpoint, ResumeTag{});
+}
+
+Packing Engine::packing() const {
+  Packing p = template_;
+  p.cell = Cell(h_, origin_);
+  p.material = material_;
+  p.material.friction = law_.friction;
+  p.position = position_;
+  p.velocity = velocity_;
+  p.angular_velocity = spin_;
+  p.reported_force = force_;
+  p.has_contacts = true;
+  p.contacts.clear();
+  for (std::size_t q = 0; q < pairs_.size(); ++q) {
+    if (pair_stiffness_[q] <= 0.0) continue;
+    StoredContact c;
+    c.i = pairs_[q].i;
+    c.j = pairs_[q].j;
+    c.image = pairs_[q].image;
+    c.tangential_force = pair_force_[q];
+    c.tangential_stiffness = pair_stiffness_[q];
+    c.tangential_displacement = -pair_force_[q] / pair_stiffness_[q];
+    c.normal_force = pair_normal_force_[q];
+    p.contacts.push_back(c);
+  }
+  // Outside a checkpoint, hand out grains inside the cell (images follow).
+  if (!inside_rebuild_hook_) p.wrap_into_cell();
+  return p;
+}
+
+PackingState Engine::state() const {
+  PackingState s;
+  s.packing = packing();
+  s.step = step_;
+  s.time = time_;
+  s.strain = strain_;
+  s.cell_rate = velocity_gradient_;
+  for (int a = 0; a < 3; ++a)
+    if (control_.stress_controlled(a)) s.imposed_stress(a, a) = control_.stress[a];
+  put_parameters(s.run_numbers, parameters_);
+  put_control(s.run_numbers, control_);
+  s.run_numbers["friction"] = law_.friction;
+  s.run_numbers["time_step"] = dt_;
+  s.run_numbers["neighbour_rebuilds"] = static_cast<double>(rebuilds_);
+  s.run_texts["control"] = control_.describe();
+  if (inside_rebuild_hook_) s.run_texts["checkpoint"] = "after-rebuild";
+  return s;
+}
+
+EquilibriumReport Engine::equilibrium(const EquilibriumCriteria& criteria) const {
+  EquilibriumReport report;
+  const std::size_t n = position_.size();
+  std::vector<std::pair<std::size_t, std::size_t>> edges;
+  // A grain whose contact normals all lie on one line can spin about that line without any
+  // contact resisting it (no twisting resistance in the law): a zero mode of the network
+  // (seed, Sec. III), left out of the kinetic criterion. `axis` holds the first normal, and
+  // is zeroed once a normal off that line is seen.
+  std::vector<Eigen::Vector3d> axis(n, Eigen::Vector3d::Zero());
+  std::vector<bool> axis_set(n, false);
+  auto see_normal = [&](std::size_t k, const Eigen::Vector3d& normal) {
+    if (!axis_set[k]) {
+      axis[k] = normal;
+      axis_set[k] = true;
+    } else if (axis[k].cross(normal).norm() > 1e-3) {
+      axis[k].setZero();
+    }
+  };
+  double sum_fn = 0.0, sum_energy = 0.0;
+  for (std::size_t q = 0; q < pairs_.size(); ++q) {
+    if (pair_stiffness_[q] <= 0.0) continue;
+    const std::size_t i = pairs_[q].i, j = pairs_[q].j;
+    edges.emplace_back(i, j);
+    const Eigen::Vector3d normal =
+        (position_[j] - position_[i] + h_ * pairs_[q].image.cast<double>()).normalized();
+    see_normal(i, normal);
+    see_normal(j, normal);
+    const double fn = pair_normal_force_[q];
+    sum_fn += fn;
+    // Hertz energy 2/5 F_N h, with h from F_N = (E~ sqrt(d) / 3) h^(3/2).
+    const double d = 4.0 * radius_[i] * radius_[j] / (radius_[i] + radius_[j]);
+    const double overlap = std::pow(3.0 * fn / (law_.effective_modulus * std::sqrt(d)), 2.0 / 3.0);
+    sum_energy += 0.4 * fn * overlap;
+  }
+  report.contacts = edges.size();
+  const std::vector<bool> rattler = find_rattlers(n, edges);
+  double sum_diameter = 0.0, kinetic = 0.0, largest_force = 0.0, largest_torque = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (rattler[k]) continue;
+    ++report.force_carrying_grains;
+    sum_diameter += 2.0 * radius_[k];
+    const Eigen::Vector3d resisted_spin = spin_[k] - spin_[k].dot(axis[k]) * axis[k];
+    kinetic += 0.5 * mass_[k] * velocity_[k].squaredNorm() + 0.5 * resisted_spin.squaredNorm() / inverse_inertia_[k];
+    largest_force = std::max(largest_force, force_[k].norm());
+    largest_torque = std::max(largest_torque, torque_[k].norm());
+  }
+  if (report.contacts == 0 || report.force_carrying_grains == 0) {
+    report.force_imbalance = report.torque_imbalance = report.kinetic_ratio = std::numeric_limits<double>::infinity();
+  } else {
+    report.mean_normal_force = sum_fn / static_cast<double>(report.contacts);
+    const double mean_diameter = sum_diameter / static_cast<double>(report.force_carrying_grains);
+    report.force_imbalance = largest_force / report.mean_normal_force;
+    report.torque_imbalance = largest_torque / (report.mean_normal_force * mean_diameter);
+    const double energy_per_contact = sum_energy / static_cast<double>(report.contacts);
+    report.kinetic_ratio = kinetic / static_cast<double>(report.force_carrying_grains) / energy_per_contact;
+  }
+  for (int a = 0; a < 3; ++a) {
+    if (!control_.stress_controlled(a)) continue;
+    const double target = control_.stress[a];
+    const double scale = target != 0.0 ? std::abs(target) : 1.0;
+    report.stress_error = std::max(report.stress_error, std::abs(stress_(a, a) - target) / scale);
+  }
+  report.force_met = report.force_imbalance < criteria.force;
+  report.torque_met = report.torque_imbalance < criteria.torque;
+  report.stress_met = report.stress_error < criteria.stress;
+  report.kinetic_met = report.kinetic_ratio < criteria.kinetic;
+  return report;
+}
+
+}  // namespace granet::dynamics
