@@ -5,4 +5,5 @@ granet_add_module(NAME dynamics
     src/engine.cpp
     src/engine_state.cpp
     src/relaxation.cpp
+    src/probe.cpp
   PUBLIC_DEPS granet::core)

@@ -38,5 +38,11 @@ granet_add_gtest(NAME solver_tests NP 1 2 MAIN granet_gtest_trilinos_main
           unit/solvers/test_elastic_analysis.cpp
   LIBS granet::solvers granet::trilinos)
 
+# The DEM against the stiffness-matrix method. One rank: the probe is serial, and the moduli
+# are computed on MPI_COMM_SELF.
+granet_add_gtest(NAME integration_tests NP 1 MAIN granet_gtest_trilinos_main
+  SOURCES integration/test_probe_vs_moduli.cpp
+  LIBS granet::dynamics granet::solvers)
+
 add_subdirectory(apps)
 add_subdirectory(downstream)

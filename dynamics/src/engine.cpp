@@ -406,7 +406,7 @@ void Engine::run(std::int64_t steps) {
 void Engine::set_control(const CellControl& control) { control_ = control; }
 
 void Engine::set_friction(double mu) {
-  GRANET_REQUIRE(std::isfinite(mu) && mu >= 0.0, "engine: friction must be finite and >= 0");
+  GRANET_REQUIRE(!std::isnan(mu) && mu >= 0.0, "engine: friction must be >= 0 (infinity: no sliding)");
   law_.friction = mu;
 }
 

@@ -5,23 +5,30 @@
 
 namespace granet::dynamics {
 
-RelaxationResult relax(Engine& engine, const RelaxationOptions& options, const ProgressCallback& progress) {
+RelaxationResult relax(Engine& engine, const RelaxationOptions& options, const ProgressCallback& progress,
+                       RelaxationProgress* progress_state) {
   const auto start = std::chrono::steady_clock::now();
+  RelaxationProgress local;
+  RelaxationProgress& state = progress_state ? *progress_state : local;
+  const std::int64_t interval = std::max<std::int64_t>(1, options.check_interval);
+  const std::int64_t first = engine.step_count();
   RelaxationResult result;
-  int held = 0;
   while (true) {
-    result.report = engine.equilibrium(options.criteria);
-    if (progress) progress(engine, result.report);
-    held = result.report.met() ? held + 1 : 0;
-    if (held >= std::max(1, options.consecutive_checks)) {
-      result.converged = true;
-      break;
+    if (engine.step_count() % interval == 0 || engine.step_count() >= options.max_steps) {
+      result.report = engine.equilibrium(options.criteria);
+      if (progress) progress(engine, result.report);
+      state.consecutive_met = result.report.met() ? state.consecutive_met + 1 : 0;
+      if (state.consecutive_met >= std::max(1, options.consecutive_checks)) {
+        result.converged = true;
+        break;
+      }
+      if (engine.step_count() >= options.max_steps) break;
     }
-    if (result.steps >= options.max_steps) break;
-    const std::int64_t chunk = std::min(options.check_interval, options.max_steps - result.steps);
-    engine.run(chunk);
-    result.steps += chunk;
+    // Up to the next check.
+    const std::int64_t next = std::min(options.max_steps, (engine.step_count() / interval + 1) * interval);
+    engine.run(next - engine.step_count());
   }
+  result.steps = engine.step_count() - first;
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

@@ -9,11 +9,18 @@ namespace granet::dynamics {
 
 struct RelaxationOptions {
   EquilibriumCriteria criteria;
+  /// Limit on the engine's step count (counted from the start of the run, across resumes).
   std::int64_t max_steps = 10'000'000;
-  /// Steps between equilibrium checks (and progress reports).
+  /// Equilibrium is checked at engine steps that are multiples of this.
   std::int64_t check_interval = 200;
-  /// The criteria must hold at this many consecutive checks (1: the first time they hold).
+  /// The criteria must hold at this many consecutive checks.
   int consecutive_checks = 2;
+};
+
+/// What the relaxation loop carries besides the engine; a checkpoint stores it, so that a
+/// resumed run stops at the same step as an uninterrupted one.
+struct RelaxationProgress {
+  int consecutive_met = 0;
 };
 
 struct RelaxationResult {
@@ -26,8 +33,9 @@ struct RelaxationResult {
 /// Called at every check with the engine and its current report.
 using ProgressCallback = std::function<void(const Engine&, const EquilibriumReport&)>;
 
-/// Steps until the equilibrium criteria hold (on `consecutive_checks` successive checks) or
-/// `max_steps` is reached. Deterministic: checks only read the state.
-RelaxationResult relax(Engine& engine, const RelaxationOptions& options, const ProgressCallback& progress = {});
+/// Steps until the equilibrium criteria hold on `consecutive_checks` successive checks, or the
+/// engine reaches `max_steps`. Deterministic: checks only read the state, at fixed step counts.
+RelaxationResult relax(Engine& engine, const RelaxationOptions& options, const ProgressCallback& progress = {},
+                       RelaxationProgress* progress_state = nullptr);
 
 }  // namespace granet::dynamics
