@@ -5,7 +5,11 @@ add_executable(granet
   granet/packing_options.cpp
   granet/json_output.cpp
   granet/info_command.cpp
-  granet/moduli_command.cpp)
-target_link_libraries(granet PRIVATE granet::network granet::solvers CLI11::CLI11 nlohmann_json::nlohmann_json
+  granet/moduli_command.cpp
+  granet/progress_line.cpp
+  granet/engine_options.cpp
+  granet/relax_command.cpp
+  granet/probe_command.cpp)
+target_link_libraries(granet PRIVATE granet::dynamics granet::network granet::solvers CLI11::CLI11 nlohmann_json::nlohmann_json
   MPI::MPI_CXX granet_warnings)
 install(TARGETS granet EXPORT granetTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -5,9 +5,12 @@
 #include "granet/core/error.hpp"
 #include "granet/version.hpp"
 #include "granet/solvers/trilinos_session.hpp"
+#include "exit_status.hpp"
 #include "info_command.hpp"
 #include "moduli_command.hpp"
 #include "mpi_session.hpp"
+#include "probe_command.hpp"
+#include "relax_command.hpp"
 
 int main(int argc, char** argv) {
   granet::apps::MpiSession mpi(&argc, &argv);
@@ -17,6 +20,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   granet::apps::register_info_command(app, mpi);
   granet::apps::register_moduli_command(app, mpi);
+  granet::apps::register_relax_command(app, mpi);
+  granet::apps::register_probe_command(app, mpi);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -25,13 +30,13 @@ int main(int argc, char** argv) {
     return e.get_exit_code();
   } catch (const granet::InputError& e) {
     if (mpi.is_root()) std::cerr << "granet: error: " << e.what() << '\n';
-    return 2;
+    return granet::apps::exit_input;
   } catch (const granet::NumericalError& e) {
     if (mpi.is_root()) std::cerr << "granet: numerical error: " << e.what() << '\n';
-    return 4;
+    return granet::apps::exit_numerical;
   } catch (const std::exception& e) {
     if (mpi.is_root()) std::cerr << "granet: internal error: " << e.what() << '\n';
-    return 3;
+    return granet::apps::exit_internal;
   }
-  return 0;
+  return granet::apps::command_exit_status();
 }

@@ -79,7 +79,7 @@ Engine::Engine(const Packing& packing, const EngineParameters& parameters, const
   }
   update_time_step();
   dt_ = pending_dt_;
-  compute_forces();
+  compute_forces_without_history();  // constructing an engine does not advance the springs
 }
 
 void Engine::initialise(const Packing& packing) {
@@ -313,9 +313,11 @@ void Engine::compute_forces() {
     const double kn = 0.5 * e_tilde * root;
     const double fn_elastic = e_tilde * root * overlap / 3.0;
     const double kt = alpha * kn;
-    // Lever arms to the contact point, which splits the overlap evenly: a_i + a_j = |r|, so a
-    // rigid rotation of the pair gives no relative velocity there.
-    const double arm_i = radius_[i] - 0.5 * overlap, arm_j = radius_[j] - 0.5 * overlap;
+    // Lever arms R_i and R_j, as in the rigidity matrix (seed eq. A3), so that the DEM's
+    // torque balance is the network's. (Arms to the mid-overlap point would differ by h/2,
+    // which shifts torque balances by about (h/D)(F_T/F_N) z/2, the size of the equilibrium
+    // threshold; the price is a relative velocity h |omega| under rigid rotation of a pair.)
+    const double arm_i = radius_[i], arm_j = radius_[j];
     // Relative velocity of j with respect to i at the contact point, including the affine part
     // L r_ij of the cell's deformation (velocities are fluctuations about it).
     const Eigen::Vector3d relative =

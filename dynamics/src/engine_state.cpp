@@ -191,6 +191,9 @@ EquilibriumReport Engine::equilibrium(const EquilibriumCriteria& criteria) const
       axis[k].setZero();
     }
   };
+  // Static balance: the elastic contact forces only (viscous and Cundall damping forces vanish
+  // at rest, but while grains still move they can mask an imbalance).
+  std::vector<Eigen::Vector3d> net_force(n, Eigen::Vector3d::Zero()), net_torque(n, Eigen::Vector3d::Zero());
   double sum_fn = 0.0, sum_energy = 0.0;
   for (std::size_t q = 0; q < pairs_.size(); ++q) {
     if (pair_stiffness_[q] <= 0.0) continue;
@@ -200,6 +203,12 @@ EquilibriumReport Engine::equilibrium(const EquilibriumCriteria& criteria) const
         (position_[j] - position_[i] + h_ * pairs_[q].image.cast<double>()).normalized();
     see_normal(i, normal);
     see_normal(j, normal);
+    const Eigen::Vector3d contact_force = pair_normal_force_[q] * normal + pair_force_[q];
+    const Eigen::Vector3d moment = normal.cross(contact_force);
+    net_force[j] += contact_force;
+    net_force[i] -= contact_force;
+    net_torque[i] -= radius_[i] * moment;
+    net_torque[j] -= radius_[j] * moment;
     const double fn = pair_normal_force_[q];
     sum_fn += fn;
     // Hertz energy 2/5 F_N h, with h from F_N = (E~ sqrt(d) / 3) h^(3/2).
@@ -216,8 +225,8 @@ EquilibriumReport Engine::equilibrium(const EquilibriumCriteria& criteria) const
     sum_diameter += 2.0 * radius_[k];
     const Eigen::Vector3d resisted_spin = spin_[k] - spin_[k].dot(axis[k]) * axis[k];
     kinetic += 0.5 * mass_[k] * velocity_[k].squaredNorm() + 0.5 * resisted_spin.squaredNorm() / inverse_inertia_[k];
-    largest_force = std::max(largest_force, force_[k].norm());
-    largest_torque = std::max(largest_torque, torque_[k].norm());
+    largest_force = std::max(largest_force, net_force[k].norm());
+    largest_torque = std::max(largest_torque, net_torque[k].norm());
   }
   if (report.contacts == 0 || report.force_carrying_grains == 0) {
     report.force_imbalance = report.torque_imbalance = report.kinetic_ratio = std::numeric_limits<double>::infinity();

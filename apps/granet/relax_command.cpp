@@ -1,0 +1,221 @@
+#include "relax_command.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "engine_options.hpp"
+#include "exit_status.hpp"
+#include "granet/core/error.hpp"
+#include "granet/core/packing_io.hpp"
+#include "granet/dynamics/relaxation.hpp"
+#include "granet/network/contact_network.hpp"
+#include "granet/network/state_summary.hpp"
+#include "json_output.hpp"
+#include "packing_options.hpp"
+#include "progress_line.hpp"
+
+namespace granet::apps {
+namespace {
+
+struct RelaxCommandOptions {
+  PackingOptions packing;
+  EngineOptions engine;
+  ImposedState imposed;
+  std::string out;
+  std::string checkpoint;
+  long checkpoint_every = 0;
+  double checkpoint_minutes = 0.0;
+  bool resume = false;
+  bool json = false;
+  bool quiet = false;
+};
+
+void put_criteria(PackingState& s, const dynamics::RelaxationOptions& r) {
+  s.run_numbers["criterion_force"] = r.criteria.force;
+  s.run_numbers["criterion_torque"] = r.criteria.torque;
+  s.run_numbers["criterion_stress"] = r.criteria.stress;
+  s.run_numbers["criterion_kinetic"] = r.criteria.kinetic;
+  s.run_numbers["relax_check_interval"] = static_cast<double>(r.check_interval);
+  s.run_numbers["relax_consecutive_checks"] = r.consecutive_checks;
+}
+
+void get_criteria(const PackingState& s, dynamics::RelaxationOptions& r) {
+  auto take = [&](const char* name) {
+    const auto it = s.run_numbers.find(name);
+    GRANET_REQUIRE(it != s.run_numbers.end(), std::string("resume: the checkpoint lacks run/") + name);
+    return it->second;
+  };
+  r.criteria.force = take("criterion_force");
+  r.criteria.torque = take("criterion_torque");
+  r.criteria.stress = take("criterion_stress");
+  r.criteria.kinetic = take("criterion_kinetic");
+  r.check_interval = static_cast<std::int64_t>(take("relax_check_interval"));
+  r.consecutive_checks = static_cast<int>(take("relax_consecutive_checks"));
+}
+
+void put_report(PackingState& s, const dynamics::EquilibriumReport& e) {
+  s.run_numbers["equilibrium_force_imbalance"] = e.force_imbalance;
+  s.run_numbers["equilibrium_torque_imbalance"] = e.torque_imbalance;
+  s.run_numbers["equilibrium_stress_error"] = e.stress_error;
+  s.run_numbers["equilibrium_kinetic_ratio"] = e.kinetic_ratio;
+  s.run_numbers["equilibrium_force_met"] = e.force_met;
+  s.run_numbers["equilibrium_torque_met"] = e.torque_met;
+  s.run_numbers["equilibrium_stress_met"] = e.stress_met;
+  s.run_numbers["equilibrium_kinetic_met"] = e.kinetic_met;
+  s.run_texts["equilibrium"] = e.met() ? "met" : "not met";
+}
+
+std::string progress_text(const dynamics::Engine& e, const dynamics::EquilibriumReport& r, double seconds,
+                          double tolerance, double first_imbalance, double first_seconds) {
+  char text[320];
+  const Eigen::Matrix3d& s = e.stress();
+  const double z = e.n_grains() ? 2.0 * static_cast<double>(r.contacts) / static_cast<double>(e.n_grains()) : 0.0;
+  // Time left: from the decay rate of the force imbalance so far (log-linear), if it decays.
+  std::string left = "?";
+  if (std::isfinite(r.force_imbalance) && std::isfinite(first_imbalance) && r.force_imbalance < first_imbalance &&
+      seconds > first_seconds && r.force_imbalance > tolerance) {
+    const double rate = std::log(first_imbalance / r.force_imbalance) / (seconds - first_seconds);
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.0f s", std::log(r.force_imbalance / tolerance) / rate);
+    left = buffer;
+  }
+  std::snprintf(text, sizeof text,
+                "step %lld  phi %.5f  sigma %.4g %.4g %.4g Pa  z %.3f  force imbalance %.2e  kinetic %.1e  %.0f s, left ~%s",
+                static_cast<long long>(e.step_count()), e.solid_fraction(), s(0, 0), s(1, 1), s(2, 2), z,
+                r.force_imbalance, r.kinetic_ratio, seconds, left.c_str());
+  return text;
+}
+
+void run_relax(RelaxCommandOptions& o, const MpiSession& mpi) {
+  GRANET_REQUIRE(!o.out.empty(), "relax: --out FILE.h5 is required");
+  if (o.checkpoint.empty() && (o.checkpoint_every > 0 || o.checkpoint_minutes > 0.0 || o.resume))
+    o.checkpoint = o.out + ".checkpoint.h5";
+  // The engine is serial: rank 0 runs it; the other ranks have nothing to do.
+  if (!mpi.is_root()) return;
+  dynamics::RelaxationOptions relaxation = o.engine.relaxation;
+  dynamics::RelaxationProgress progress_state;
+  std::unique_ptr<dynamics::Engine> engine;
+  std::string source = o.packing.path;
+  if (o.resume) {
+    GRANET_REQUIRE(std::filesystem::exists(o.checkpoint), o.checkpoint + ": no checkpoint to resume from");
+    const PackingState checkpoint = read_granet_hdf5_state(o.checkpoint, -1);
+    engine = std::make_unique<dynamics::Engine>(dynamics::Engine::resume(checkpoint));
+    get_criteria(checkpoint, relaxation);
+    const auto held = checkpoint.run_numbers.find("relax_consecutive_met");
+    if (held != checkpoint.run_numbers.end()) progress_state.consecutive_met = static_cast<int>(held->second);
+    source = o.checkpoint;
+  } else {
+    GRANET_REQUIRE(!o.packing.path.empty(), "relax: a PACKING file is required (or --resume)");
+    const ReadResult read = read_packing(o.packing.path, o.packing.read_options());
+    for (const std::string& note : read.notes) std::cerr << "note: " << o.packing.path << ": " << note << '\n';
+    engine = std::make_unique<dynamics::Engine>(read.packing, o.engine.parameters, o.imposed.control());
+  }
+
+  ProgressLine progress(!o.quiet);
+  std::int64_t last_checkpoint_step = engine->step_count();
+  double last_checkpoint_seconds = 0.0;
+  if (!o.checkpoint.empty() && (o.checkpoint_every > 0 || o.checkpoint_minutes > 0.0)) {
+    engine->set_rebuild_hook([&](const dynamics::Engine& e) {
+      const bool by_steps = o.checkpoint_every > 0 && e.step_count() - last_checkpoint_step >= o.checkpoint_every;
+      const bool by_time = o.checkpoint_minutes > 0.0 && progress.elapsed() - last_checkpoint_seconds >= 60.0 * o.checkpoint_minutes;
+      if (!by_steps && !by_time) return;
+      PackingState s = e.state();
+      put_criteria(s, relaxation);
+      s.run_numbers["relax_consecutive_met"] = progress_state.consecutive_met;
+      s.label = "checkpoint";
+      write_granet_hdf5(o.checkpoint, std::vector<PackingState>{s});
+      last_checkpoint_step = e.step_count();
+      last_checkpoint_seconds = progress.elapsed();
+    });
+  }
+  double first_imbalance = NAN, first_seconds = 0.0;
+  const auto result = dynamics::relax(
+      *engine, relaxation,
+      [&](const dynamics::Engine& e, const dynamics::EquilibriumReport& r) {
+        const double seconds = progress.elapsed();
+        if (!std::isfinite(first_imbalance) && std::isfinite(r.force_imbalance)) {
+          first_imbalance = r.force_imbalance;
+          first_seconds = seconds;
+        }
+        progress.update(progress_text(e, r, seconds, relaxation.criteria.force, first_imbalance, first_seconds));
+      },
+      &progress_state);
+  progress.finish();
+
+  PackingState state = engine->state();
+  state.label = "relaxed";
+  put_criteria(state, relaxation);
+  put_report(state, result.report);
+  state.run_texts["source"] = source;
+  write_granet_hdf5(o.out, std::vector<PackingState>{state});
+
+  const network::ContactNetwork net = network::build_contact_network(state.packing);
+  const network::StateSummary summary = network::summarize(state.packing, net);
+  if (o.json) {
+    nlohmann::json out = {
+        {"converged", result.converged},
+        {"steps", engine->step_count()},
+        {"seconds", result.seconds},
+        {"phi", to_json(summary.solid_fraction)},
+        {"z", to_json(summary.coordination)},
+        {"z_star", to_json(summary.backbone_coordination)},
+        {"x0", to_json(summary.rattler_fraction)},
+        {"P", to_json(summary.pressure)},
+        {"K0", to_json(summary.k0)},
+        {"sigma", to_json(summary.stress)},
+        {"force_imbalance", to_json(result.report.force_imbalance)},
+        {"torque_imbalance", to_json(result.report.torque_imbalance)},
+        {"stress_error", to_json(result.report.stress_error)},
+        {"kinetic_ratio", to_json(result.report.kinetic_ratio)},
+        {"criteria",
+         {{"force", relaxation.criteria.force},
+          {"torque", relaxation.criteria.torque},
+          {"stress", relaxation.criteria.stress},
+          {"kinetic", relaxation.criteria.kinetic}}},
+        {"control", engine->control().describe()},
+        {"time_step", engine->time_step()},
+        {"out", o.out},
+    };
+    std::cout << out.dump(2) << std::endl;
+  } else {
+    std::printf("%s: %s after %lld steps (%.2f s)\n", o.out.c_str(), result.converged ? "equilibrium" : "NOT in equilibrium",
+                static_cast<long long>(engine->step_count()), result.seconds);
+    std::printf("  imposed: %s\n", engine->control().describe().c_str());
+    std::printf("  phi %.5f  z %.4f  z* %.4f  x0 %.4f  P %.6g Pa  K0 %.4f\n", summary.solid_fraction, summary.coordination,
+                summary.backbone_coordination, summary.rattler_fraction, summary.pressure, summary.k0);
+    std::printf("  force imbalance %.2e (< %.0e)  torque %.2e (< %.0e)  stress error %.2e (< %.0e)  kinetic %.2e (< %.0e)\n",
+                result.report.force_imbalance, relaxation.criteria.force, result.report.torque_imbalance,
+                relaxation.criteria.torque, result.report.stress_error, relaxation.criteria.stress,
+                result.report.kinetic_ratio, relaxation.criteria.kinetic);
+  }
+  if (!result.converged) {
+    std::cerr << "granet: relax: the criteria were not met within " << relaxation.max_steps
+              << " steps; the state was written, marked 'not met'\n";
+    command_exit_status() = exit_not_converged;
+  }
+}
+
+}  // namespace
+
+void register_relax_command(CLI::App& app, const MpiSession& mpi) {
+  auto o = std::make_shared<RelaxCommandOptions>();
+  CLI::App* command = app.add_subcommand("relax", "Take a packing to static equilibrium under an imposed stress (DEM)");
+  o->packing.declare(*command);
+  command->get_option("packing")->required(false);
+  o->imposed.declare(*command);
+  o->engine.declare(*command);
+  command->add_option("--out", o->out, "Output granet HDF5 file for the equilibrated state")->required();
+  command->add_option("--checkpoint", o->checkpoint, "Checkpoint file (default: OUT.checkpoint.h5)");
+  command->add_option("--checkpoint-every", o->checkpoint_every, "Checkpoint every this many steps (0: off)");
+  command->add_option("--checkpoint-minutes", o->checkpoint_minutes, "Checkpoint every this many minutes (0: off)");
+  command->add_flag("--resume", o->resume, "Continue from the checkpoint file (bitwise as if never stopped)");
+  command->add_flag("--json", o->json, "Print one JSON object");
+  command->add_flag("--quiet", o->quiet, "No progress on stderr");
+  command->callback([o, &mpi] { run_relax(*o, mpi); });
+}
+
+}  // namespace granet::apps
