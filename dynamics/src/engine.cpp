@@ -207,6 +207,14 @@ void Engine::rebuild_neighbours(bool wrap) {
   pair_force_ = std::move(fresh_force);
   pair_stiffness_ = std::move(fresh_stiffness);
   pair_normal_force_.assign(pairs_.size(), 0.0);
+  // Constants of each pair, so that the force loop neither divides nor looks them up.
+  pair_diameter_.resize(pairs_.size());
+  pair_reduced_mass_.resize(pairs_.size());
+  for (std::size_t p = 0; p < pairs_.size(); ++p) {
+    const std::size_t i = pairs_[p].i, j = pairs_[p].j;
+    pair_diameter_[p] = 4.0 * radius_[i] * radius_[j] / (radius_[i] + radius_[j]);  // d of eq. (1)
+    pair_reduced_mass_[p] = 1.0 / (inverse_mass_[i] + inverse_mass_[j]);
+  }
   reference_position_ = position_;
   reference_h_inverse_ = h_inverse;
   ++rebuilds_;
@@ -291,6 +299,10 @@ void Engine::compute_forces() {
   const double zeta_n = parameters_.normal_damping;
   const double zeta_t = parameters_.tangential_damping;
   const Eigen::Matrix3d& grad = velocity_gradient_;
+  const bool deforming = !grad.isZero(0.0);
+  // The cell stiffness only serves the piston of stress-controlled directions.
+  const bool need_modulus = control_.stress_controlled(0) || control_.stress_controlled(1) || control_.stress_controlled(2);
+  const double e_third = e_tilde / 3.0, e_half = 0.5 * e_tilde, damping_n = 2.0 * zeta_n;
   std::size_t sliding = 0;
   for (std::size_t p = 0; p < pairs_.size(); ++p) {
     const std::size_t i = pairs_[p].i, j = pairs_[p].j;
@@ -300,18 +312,19 @@ void Engine::compute_forces() {
     const double sum_radii = radius_[i] + radius_[j];
     const double distance2 = r.squaredNorm();
     if (distance2 >= sum_radii * sum_radii) {
-      pair_stiffness_[p] = 0.0;
-      pair_normal_force_[p] = 0.0;
-      pair_force_[p].setZero();
+      if (pair_stiffness_[p] != 0.0) {  // the contact just opened: it forgets its history
+        pair_stiffness_[p] = 0.0;
+        pair_normal_force_[p] = 0.0;
+        pair_force_[p].setZero();
+      }
       continue;
     }
     const double distance = std::sqrt(distance2);
-    const Eigen::Vector3d normal = r / distance;
+    const Eigen::Vector3d normal = r * (1.0 / distance);
     const double overlap = sum_radii - distance;
-    const double d = 4.0 * radius_[i] * radius_[j] / sum_radii;
-    const double root = std::sqrt(d * overlap);
-    const double kn = 0.5 * e_tilde * root;
-    const double fn_elastic = e_tilde * root * overlap / 3.0;
+    const double root = std::sqrt(pair_diameter_[p] * overlap);
+    const double kn = e_half * root;
+    const double fn_elastic = e_third * root * overlap;
     const double kt = alpha * kn;
     // Lever arms R_i and R_j, as in the rigidity matrix (seed eq. A3), so that the DEM's
     // torque balance is the network's. (Arms to the mid-overlap point would differ by h/2,
@@ -320,11 +333,11 @@ void Engine::compute_forces() {
     const double arm_i = radius_[i], arm_j = radius_[j];
     // Relative velocity of j with respect to i at the contact point, including the affine part
     // L r_ij of the cell's deformation (velocities are fluctuations about it).
-    const Eigen::Vector3d relative =
-        velocity_[j] - velocity_[i] + grad * r - (arm_i * spin_[i] + arm_j * spin_[j]).cross(normal);
+    Eigen::Vector3d relative = velocity_[j] - velocity_[i] - (arm_i * spin_[i] + arm_j * spin_[j]).cross(normal);
+    if (deforming) relative.noalias() += grad * r;
     const double normal_rate = relative.dot(normal);
-    const double reduced_mass = 1.0 / (inverse_mass_[i] + inverse_mass_[j]);
-    double fn = fn_elastic - zeta_n * 2.0 * std::sqrt(reduced_mass * kn) * normal_rate;
+    const double reduced_mass = pair_reduced_mass_[p];
+    double fn = fn_elastic - damping_n * std::sqrt(reduced_mass * kn) * normal_rate;
     if (fn < 0.0) fn = 0.0;  // no attraction, even while separating fast
     const double twist = 0.5 * dt_ * (spin_[i] + spin_[j]).dot(normal);
     if (advance_tangential_force(pair_force_[p], pair_stiffness_[p], normal, twist, relative * dt_, kt,
@@ -342,7 +355,7 @@ void Engine::compute_forces() {
     torque_[i] -= arm_i * moment;
     torque_[j] -= arm_j * moment;
     stress.noalias() += contact_force * r.transpose();
-    modulus += kn * normal.cwiseProduct(r).cwiseAbs2();
+    if (need_modulus) modulus += kn * normal.cwiseProduct(r).cwiseAbs2();
   }
   sliding_ = sliding;
   const double omega_volume = volume();

@@ -113,6 +113,8 @@ private:
   std::vector<Eigen::Vector3d> pair_force_;  ///< tangential force (by i on j)
   std::vector<double> pair_stiffness_;        ///< K_T at the last step; 0 = not in contact
   std::vector<double> pair_normal_force_;     ///< elastic F_N at the last step
+  std::vector<double> pair_diameter_;         ///< d_ij of eq. (1)
+  std::vector<double> pair_reduced_mass_;     ///< m_i m_j / (m_i + m_j)
   std::vector<Eigen::Vector3d> reference_position_;
   Eigen::Matrix3d reference_h_inverse_ = Eigen::Matrix3d::Identity();
   double skin_ = 0.0;
