@@ -18,8 +18,9 @@ run() {  # ranks variant
   local line status
   for repetition in 1 2 3; do
     status=0
+    mpiexec -np "$1" --oversubscribe "$bench" "$2" "$packing" > "$results.run" 2>/dev/null || status=$?
     # The last JSON line: a library may print its own chatter on stdout.
-    line=$(mpiexec -np "$1" --oversubscribe "$bench" "$2" "$packing" 2>/dev/null | grep "^{" | tail -n 1) || status=$?
+    line=$(grep "^{" "$results.run" | tail -n 1 || true)
     if [ "$status" -ne 0 ] || [ -z "$line" ]; then
       line="{\"variant\":\"$2\",\"ranks\":$1,\"error\":\"process died (exit status $status)\"}"
     fi
