@@ -6,4 +6,6 @@ granet_add_module(NAME dynamics
     src/engine_state.cpp
     src/relaxation.cpp
     src/probe.cpp
+    src/granular_gas.cpp
+    src/preparation.cpp
   PUBLIC_DEPS granet::core)

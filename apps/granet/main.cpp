@@ -9,6 +9,7 @@
 #include "info_command.hpp"
 #include "moduli_command.hpp"
 #include "mpi_session.hpp"
+#include "prepare_command.hpp"
 #include "probe_command.hpp"
 #include "relax_command.hpp"
 
@@ -22,6 +23,7 @@ int main(int argc, char** argv) {
   granet::apps::register_moduli_command(app, mpi);
   granet::apps::register_relax_command(app, mpi);
   granet::apps::register_probe_command(app, mpi);
+  granet::apps::register_prepare_command(app, mpi);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -465,6 +465,18 @@ void Engine::compute_forces_without_history() {
   velocity_gradient_ = saved_gradient;
 }
 
+void Engine::agitate(const std::function<double()>& draw) {
+  Eigen::Vector3d momentum = Eigen::Vector3d::Zero();
+  double total = 0.0;
+  for (std::size_t k = 0; k < velocity_.size(); ++k) {
+    for (int a = 0; a < 3; ++a) velocity_[k][a] += draw();
+    momentum += mass_[k] * velocity_[k];
+    total += mass_[k];
+  }
+  const Eigen::Vector3d drift = momentum / total;
+  for (auto& v : velocity_) v -= drift;
+}
+
 void Engine::stop_motion() {
   for (auto& v : velocity_) v.setZero();
   for (auto& w : spin_) w.setZero();

@@ -47,6 +47,9 @@ public:
   void apply_strain(const Eigen::Matrix3d& strain);
   /// Zeroes every velocity, spin and the cell rate.
   void stop_motion();
+  /// Adds to every velocity component a value drawn from `draw` (in grain order, components in
+  /// order), then removes the mean velocity so the packing does not drift.
+  void agitate(const std::function<double()>& draw);
 
   EquilibriumReport equilibrium(const EquilibriumCriteria& criteria) const;
 

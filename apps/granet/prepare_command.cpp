@@ -1,0 +1,106 @@
+#include "prepare_command.hpp"
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "exit_status.hpp"
+#include "granet/core/error.hpp"
+#include "granet/core/packing_io.hpp"
+#include "granet/dynamics/preparation.hpp"
+#include "granet/network/contact_network.hpp"
+#include "granet/network/state_summary.hpp"
+#include "json_output.hpp"
+#include "progress_line.hpp"
+
+namespace granet::apps {
+namespace {
+
+struct PrepareCommandOptions {
+  dynamics::PreparationOptions preparation;
+  MaterialOverride material;
+  std::string out;
+  bool json = false;
+  bool quiet = false;
+};
+
+void run_prepare(PrepareCommandOptions& o, const MpiSession& mpi) {
+  if (!mpi.is_root()) return;  // the DEM is serial
+  GRANET_REQUIRE(o.preparation.n >= 10, "prepare: --n must be at least 10");
+  o.material.apply(o.preparation.material);
+  o.preparation.material.validate();
+  ProgressLine progress(!o.quiet);
+  const auto result = dynamics::prepare(o.preparation, [&](const std::string& stage, const dynamics::Engine& e,
+                                                           const dynamics::EquilibriumReport& r) {
+    char text[256];
+    const Eigen::Matrix3d& s = e.stress();
+    std::snprintf(text, sizeof text, "%s %s: step %lld  phi %.5f  sigma %.4g %.4g %.4g Pa  z %.3f  force imbalance %.2e  %.0f s",
+                  o.preparation.state.c_str(), stage.c_str(), static_cast<long long>(e.step_count()), e.solid_fraction(),
+                  s(0, 0), s(1, 1), s(2, 2), 2.0 * r.contacts / static_cast<double>(e.n_grains()), r.force_imbalance,
+                  progress.elapsed());
+    progress.update(text);
+  });
+  progress.finish();
+  write_granet_hdf5(o.out, std::vector<PackingState>{result.state});
+  const network::ContactNetwork net = network::build_contact_network(result.state.packing);
+  const network::StateSummary summary = network::summarize(result.state.packing, net);
+  double seconds = 0.0;
+  nlohmann::json stages = nlohmann::json::array();
+  for (const auto& s : result.stages) {
+    seconds += s.seconds;
+    stages.push_back({{"name", s.name}, {"description", s.description}, {"friction", s.friction}, {"steps", s.steps},
+                      {"seconds", s.seconds}, {"converged", s.converged}, {"phi", s.solid_fraction}});
+  }
+  if (o.json) {
+    const nlohmann::json out = {{"state", o.preparation.state}, {"n", o.preparation.n}, {"seed", o.preparation.seed},
+                                {"converged", result.converged}, {"phi", to_json(summary.solid_fraction)},
+                                {"z", to_json(summary.coordination)}, {"z_star", to_json(summary.backbone_coordination)},
+                                {"x0", to_json(summary.rattler_fraction)}, {"K0", to_json(summary.k0)},
+                                {"c2", to_json(summary.c2)}, {"f2", to_json(summary.f2)}, {"P", to_json(summary.pressure)},
+                                {"sigma", to_json(summary.stress)}, {"force_imbalance", to_json(summary.force_imbalance)},
+                                {"stages", stages}, {"seconds", seconds}, {"out", o.out}};
+    std::cout << out.dump(2) << std::endl;
+  } else {
+    std::printf("%s: %s, %zu grains, seed %llu, %s in %.1f s\n", o.out.c_str(), o.preparation.state.c_str(),
+                o.preparation.n, static_cast<unsigned long long>(o.preparation.seed),
+                result.converged ? "equilibrium" : "NOT in equilibrium", seconds);
+    for (const auto& s : result.stages)
+      std::printf("  %-10s mu %.2g  %9lld steps %7.1f s  phi %.5f  %s\n", s.name.c_str(), s.friction,
+                  static_cast<long long>(s.steps), s.seconds, s.solid_fraction, s.converged ? "met" : "NOT met");
+    std::printf("  phi %.4f  z %.3f  z* %.3f  x0 %.3f  K0 %.3f  c2 %.4f  f2 %.4f  sigma11 %.5g Pa\n", summary.solid_fraction,
+                summary.coordination, summary.backbone_coordination, summary.rattler_fraction, summary.k0, summary.c2,
+                summary.f2, summary.stress(0, 0));
+  }
+  if (!result.converged) command_exit_status() = exit_not_converged;
+}
+
+}  // namespace
+
+void register_prepare_command(CLI::App& app, const MpiSession& mpi) {
+  auto o = std::make_shared<PrepareCommandOptions>();
+  auto& p = o->preparation;
+  CLI::App* command = app.add_subcommand("prepare", "Make one of the seed's initial states from a granular gas (DEM)");
+  command->add_option("--state", p.state, "DHi, DHo, DLi, DLo, LLi or LLo")
+      ->required()
+      ->check(CLI::IsMember(dynamics::preparation_states()));
+  command->add_option("--n", p.n, "Number of grains")->capture_default_str();
+  command->add_option("--seed", p.seed, "Seed of the random gas (and of the agitation)")->capture_default_str();
+  command->add_option("--out", o->out, "Output granet HDF5 file")->required();
+  command->add_option("--sigma1", p.sigma1, "Stress of the final state [Pa]")->capture_default_str();
+  command->add_option("--inertia", p.inertia, "Inertia number capping the assembly's strain rate")->capture_default_str();
+  command->add_option("--dilation", p.dilation, "DL: dilation of the frictionless dense state")->capture_default_str();
+  command->add_option("--d1", p.smallest_diameter, "Smallest diameter D1 [m] (diameters in [D1, 1.2 D1])")
+      ->capture_default_str();
+  command->add_option("--gas-fraction", p.gas_solid_fraction, "Solid fraction of the initial gas")->capture_default_str();
+  command->add_option("--force-tol", p.criteria.force, "Equilibrium: max |net force| / <F_N>")->capture_default_str();
+  command->add_option("--max-steps", p.max_steps_per_stage, "Give up a stage after this many steps")->capture_default_str();
+  command->add_option("--E", o->material.youngs_modulus, "Young's modulus of the grains [Pa] (default 70e9)");
+  command->add_option("--nu", o->material.poisson_ratio, "Poisson's ratio (default 0.3)");
+  command->add_option("--mu", o->material.friction, "Friction coefficient of the final state (default 0.3)");
+  command->add_option("--density", o->material.density, "Grain density [kg/m^3] (default 2500)");
+  command->add_flag("--json", o->json, "Print one JSON object");
+  command->add_flag("--quiet", o->quiet, "No progress on stderr");
+  command->callback([o, &mpi] { run_prepare(*o, mpi); });
+}
+
+}  // namespace granet::apps

@@ -1,0 +1,58 @@
+#pragma once
+// The seed's six initial states (DHi, DHo, DLi, DLo, LLi, LLo): documented sequences of engine
+// stages that take a granular gas to an equilibrated packing under sigma_1 (docs/preparation.md).
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "granet/core/packing.hpp"
+#include "granet/dynamics/relaxation.hpp"
+
+namespace granet::dynamics {
+
+struct PreparationOptions {
+  std::string state = "DHi";  ///< DHi, DHo, DLi, DLo, LLi, LLo
+  std::size_t n = 1000;
+  std::uint64_t seed = 1;
+  double sigma1 = 1e4;             ///< [Pa]; the seed's 10 kPa (kappa ~ 39000 for glass)
+  double smallest_diameter = 1e-3; ///< D1 [m]; diameters in [D1, 1.2 D1]
+  double gas_solid_fraction = 0.35;
+  Material material;               ///< mu is the friction of the final state (0.3)
+  /// Inertia number of the assembly: the strain rate of stress-controlled directions is capped
+  /// at I / (<D> sqrt(rho / sigma_1)).
+  double inertia = 1e-3;
+  /// DL: homogeneous dilation (linear strain) of the frictionless dense state before it is
+  /// agitated and recompressed with friction.
+  double dilation = 2e-3;
+  EquilibriumCriteria criteria;
+  std::int64_t max_steps_per_stage = 50'000'000;
+  EngineParameters parameters;  ///< damping etc.; the strain-rate cap is set by `inertia`
+};
+
+struct StageReport {
+  std::string name;
+  std::string description;
+  double friction = 0.0;
+  std::int64_t steps = 0;
+  double seconds = 0.0;
+  bool converged = false;
+  EquilibriumReport report;
+  double solid_fraction = 0.0;
+};
+
+struct PreparationResult {
+  PackingState state;  ///< final state, with the protocol and its parameters under run/
+  std::vector<StageReport> stages;
+  bool converged = false;  ///< every stage met its criteria
+};
+
+using StageProgress = std::function<void(const std::string& stage, const Engine&, const EquilibriumReport&)>;
+
+/// Throws InputError for an unknown state name or bad parameters.
+PreparationResult prepare(const PreparationOptions& options, const StageProgress& progress = {});
+
+/// The six names, in the seed's order.
+const std::vector<std::string>& preparation_states();
+
+}  // namespace granet::dynamics
