@@ -8,4 +8,5 @@ granet_add_module(NAME dynamics
     src/probe.cpp
     src/granular_gas.cpp
     src/preparation.cpp
+    src/compression.cpp
   PUBLIC_DEPS granet::core)

@@ -5,6 +5,7 @@
 #include "granet/core/error.hpp"
 #include "granet/version.hpp"
 #include "granet/solvers/trilinos_session.hpp"
+#include "compress_command.hpp"
 #include "exit_status.hpp"
 #include "info_command.hpp"
 #include "moduli_command.hpp"
@@ -24,6 +25,7 @@ int main(int argc, char** argv) {
   granet::apps::register_relax_command(app, mpi);
   granet::apps::register_probe_command(app, mpi);
   granet::apps::register_prepare_command(app, mpi);
+  granet::apps::register_compress_command(app, mpi);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -92,6 +92,14 @@ void register_prepare_command(CLI::App& app, const MpiSession& mpi) {
   command->add_option("--d1", p.smallest_diameter, "Smallest diameter D1 [m] (diameters in [D1, 1.2 D1])")
       ->capture_default_str();
   command->add_option("--gas-fraction", p.gas_solid_fraction, "Solid fraction of the initial gas")->capture_default_str();
+  command->add_option("--global-damping", p.parameters.global_damping, "Cundall damping of frictionless stages")
+      ->capture_default_str();
+  command->add_option("--settling-damping", p.settling_damping, "Cundall damping of frictionless stages once jammed")
+      ->capture_default_str();
+  command->add_option("--frictional-damping", p.frictional_damping, "Cundall damping of stages with friction")
+      ->capture_default_str();
+  command->add_option("--dt-fraction", p.parameters.time_step_fraction, "Time step as a fraction of min sqrt(m*/K_N)")
+      ->capture_default_str();
   command->add_option("--force-tol", p.criteria.force, "Equilibrium: max |net force| / <F_N>")->capture_default_str();
   command->add_option("--max-steps", p.max_steps_per_stage, "Give up a stage after this many steps")->capture_default_str();
   command->add_option("--E", o->material.youngs_modulus, "Young's modulus of the grains [Pa] (default 70e9)");

@@ -420,6 +420,16 @@ void Engine::run(std::int64_t steps) {
 
 void Engine::set_control(const CellControl& control) { control_ = control; }
 
+void Engine::set_max_strain_rate(double rate) {
+  GRANET_REQUIRE(rate > 0.0, "engine: the strain-rate cap must be positive");
+  parameters_.max_strain_rate = rate;
+}
+
+void Engine::set_global_damping(double fraction) {
+  GRANET_REQUIRE(fraction >= 0.0 && fraction < 1.0, "engine: global damping must lie in [0, 1)");
+  parameters_.global_damping = fraction;
+}
+
 void Engine::set_friction(double mu) {
   GRANET_REQUIRE(!std::isnan(mu) && mu >= 0.0, "engine: friction must be >= 0 (infinity: no sliding)");
   law_.friction = mu;

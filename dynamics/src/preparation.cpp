@@ -1,6 +1,8 @@
 #include "granet/dynamics/preparation.hpp"
 
 #include <algorithm>
+#include <chrono>
+#include <limits>
 #include <cmath>
 #include <numeric>
 #include <random>
@@ -63,10 +65,27 @@ PreparationResult prepare(const PreparationOptions& o, const StageProgress& prog
 
   auto run_stage = [&](const std::string& name, const std::string& description, double friction) {
     engine.set_friction(friction);
+    engine.set_global_damping(friction > 0.0 ? o.frictional_damping : o.parameters.global_damping);
     relaxation.max_steps = engine.step_count() + o.max_steps_per_stage;
-    const RelaxationResult r = relax(engine, relaxation, [&](const Engine& e, const EquilibriumReport& report) {
-      if (progress) progress(name, e, report);
-    });
+    const auto report = [&](const Engine& e, const EquilibriumReport& r) {
+      if (progress) progress(name, e, r);
+    };
+    const std::int64_t first_step = engine.step_count();
+    const auto begin = std::chrono::steady_clock::now();
+    if (friction == 0.0 && o.settling_damping > 0.0) {
+      // Frictionless: compress undamped until the stress is within 10 % of the target (the
+      // packing has jammed near random close packing), then let it settle with Cundall damping,
+      // which shortens the slow creep of a frictionless packing to its target stress without
+      // changing its density (docs/preparation.md).
+      RelaxationOptions jam = relaxation;
+      jam.criteria.force = jam.criteria.torque = jam.criteria.kinetic = std::numeric_limits<double>::infinity();
+      jam.criteria.stress = 0.1;
+      relax(engine, jam, report);
+      engine.set_global_damping(o.settling_damping);
+    }
+    RelaxationResult r = relax(engine, relaxation, report);
+    r.steps = engine.step_count() - first_step;
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
     StageReport s;
     s.name = name;
     s.description = description;
@@ -115,7 +134,8 @@ PreparationResult prepare(const PreparationOptions& o, const StageProgress& prog
   std::ostringstream stages;
   for (std::size_t k = 0; k < result.stages.size(); ++k) {
     const StageReport& s = result.stages[k];
-    stages << (k ? "; " : "") << s.name << ": " << s.description << " (mu = " << s.friction << ", " << s.steps
+    stages << (k ? "; " : "") << s.name << ": " << s.description << " (mu = " << s.friction
+           << ", Cundall damping " << (s.friction > 0.0 ? o.frictional_damping : o.parameters.global_damping) << ", " << s.steps
            << " steps, " << (s.converged ? "equilibrium met" : "NOT met") << ")";
     state.run_numbers["stage_" + std::to_string(k) + "_steps"] = static_cast<double>(s.steps);
     state.run_numbers["stage_" + std::to_string(k) + "_solid_fraction"] = s.solid_fraction;
@@ -124,6 +144,7 @@ PreparationResult prepare(const PreparationOptions& o, const StageProgress& prog
   state.run_numbers["seed"] = static_cast<double>(o.seed);
   state.run_numbers["sigma1"] = o.sigma1;
   state.run_numbers["inertia_number"] = o.inertia;
+  state.run_numbers["frictional_damping"] = o.frictional_damping;
   state.run_numbers["strain_rate_cap"] = rate_cap;
   state.run_numbers["gas_solid_fraction"] = o.gas_solid_fraction;
   state.run_numbers["smallest_diameter"] = o.smallest_diameter;

@@ -25,6 +25,12 @@ struct PreparationOptions {
   /// DL: homogeneous dilation (linear strain) of the frictionless dense state before it is
   /// agitated and recompressed with friction.
   double dilation = 2e-3;
+  /// Cundall damping of the stages with friction (their slow creep to equilibrium needs it);
+  /// frictionless stages run without, which lets them reach random close packing.
+  double frictional_damping = 0.3;
+  /// Cundall damping of a frictionless stage once it has jammed (stress within 10 % of the
+  /// target); 0 keeps it undamped to the end.
+  double settling_damping = 0.3;
   EquilibriumCriteria criteria;
   std::int64_t max_steps_per_stage = 50'000'000;
   EngineParameters parameters;  ///< damping etc.; the strain-rate cap is set by `inertia`

@@ -1,0 +1,127 @@
+#include "compress_command.hpp"
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "exit_status.hpp"
+#include "granet/core/error.hpp"
+#include "granet/core/packing_io.hpp"
+#include "granet/dynamics/compression.hpp"
+#include "granet/network/contact_network.hpp"
+#include "granet/network/state_summary.hpp"
+#include "json_output.hpp"
+#include "packing_options.hpp"
+#include "progress_line.hpp"
+
+namespace granet::apps {
+namespace {
+
+struct CompressCommandOptions {
+  PackingOptions packing;
+  dynamics::CompressionOptions path;
+  std::vector<double> sigma1;
+  std::string decades;
+  std::string out;
+  bool json = false;
+  bool quiet = false;
+};
+
+std::vector<double> parse_decades(const std::string& text) {
+  double first = 0.0, last = 0.0;
+  int per_decade = 0;
+  char colon1 = 0, colon2 = 0;
+  std::istringstream in(text);
+  in >> first >> colon1 >> last >> colon2 >> per_decade;
+  GRANET_REQUIRE(in && colon1 == ':' && colon2 == ':' && in.peek() == EOF,
+                 "option --decades: expected a:b:n (log10 of the first and last sigma1 in Pa, levels per decade), got '" +
+                     text + "'");
+  return dynamics::levels_by_decades(first, last, per_decade);
+}
+
+/// The quantities of the seed's tables, stored with each state and printed.
+void describe(PackingState& state, const network::StateSummary& s) {
+  state.run_numbers["phi"] = s.solid_fraction;
+  state.run_numbers["z"] = s.coordination;
+  state.run_numbers["z_star"] = s.backbone_coordination;
+  state.run_numbers["x0"] = s.rattler_fraction;
+  state.run_numbers["K0"] = s.k0;
+  state.run_numbers["c2"] = s.c2;
+  state.run_numbers["f2"] = s.f2;
+  for (int a = 0; a < 3; ++a) state.run_numbers["sigma_measured_" + std::to_string(a + 1)] = s.stress(a, a);
+}
+
+void run_compress(CompressCommandOptions& o, const MpiSession& mpi) {
+  if (!mpi.is_root()) return;  // the DEM is serial
+  GRANET_REQUIRE(o.sigma1.empty() || o.decades.empty(), "compress: give --sigma1 or --decades, not both");
+  o.path.levels = !o.sigma1.empty() ? o.sigma1 : !o.decades.empty() ? parse_decades(o.decades) : dynamics::seed_levels();
+  const ReadResult read = read_packing(o.packing.path, o.packing.read_options());
+  for (const std::string& note : read.notes) std::cerr << "note: " << o.packing.path << ": " << note << '\n';
+  ProgressLine progress(!o.quiet);
+  std::vector<PackingState> series;
+  nlohmann::json rows = nlohmann::json::array();
+  bool all_converged = true;
+  if (!o.json) std::printf("%-9s %-12s %9s %7s %6s %6s %6s %6s %7s %7s %6s %8s %s\n", "branch", "sigma1 Pa", "eps11",
+                           "phi", "z", "z*", "x0", "K0", "c2", "f2", "slip", "seconds", "equilibrium");
+  dynamics::oedometric_path(
+      read.packing, o.path,
+      [&](double sigma1, const dynamics::Engine& e, const dynamics::EquilibriumReport& r) {
+        char text[200];
+        std::snprintf(text, sizeof text, "sigma1 %.4g Pa: step %lld  phi %.5f  sigma11 %.5g Pa  force imbalance %.2e  %.0f s",
+                      sigma1, static_cast<long long>(e.step_count()), e.solid_fraction(), e.stress()(0, 0),
+                      r.force_imbalance, progress.elapsed());
+        progress.update(text);
+      },
+      [&](const dynamics::PathState& s) {
+        progress.finish();
+        PackingState state = s.state;
+        const network::ContactNetwork net = network::build_contact_network(state.packing);
+        const network::StateSummary summary = network::summarize(state.packing, net);
+        describe(state, summary);
+        series.push_back(state);
+        // The series is rewritten (atomically) after every level: a killed path keeps its states.
+        write_granet_hdf5(o.out, series);
+        all_converged = all_converged && s.converged;
+        const nlohmann::json row = {{"index", series.size() - 1}, {"loading", s.loading}, {"sigma1", s.sigma1},
+                                    {"eps11", state.strain(0, 0)}, {"eps22", state.strain(1, 1)}, {"eps33", state.strain(2, 2)},
+                                    {"phi", summary.solid_fraction}, {"z", summary.coordination},
+                                    {"z_star", summary.backbone_coordination}, {"x0", summary.rattler_fraction},
+                                    {"K0", summary.k0}, {"c2", summary.c2}, {"f2", summary.f2},
+                                    {"near_coulomb_fraction", s.near_coulomb_fraction}, {"steps", s.steps},
+                                    {"seconds", s.seconds}, {"converged", s.converged}};
+        rows.push_back(row);
+        if (!o.json)
+          std::printf("%-9s %-12.5g %9.2e %7.4f %6.3f %6.3f %6.3f %6.3f %7.4f %7.4f %6.3f %8.1f %s\n",
+                      s.loading ? "loading" : "unloading", s.sigma1, state.strain(0, 0), summary.solid_fraction,
+                      summary.coordination, summary.backbone_coordination, summary.rattler_fraction, summary.k0,
+                      summary.c2, summary.f2, s.near_coulomb_fraction, s.seconds, s.converged ? "met" : "NOT met");
+        std::fflush(stdout);
+      });
+  if (o.json) std::cout << nlohmann::json{{"out", o.out}, {"converged", all_converged}, {"states", rows}}.dump(2) << std::endl;
+  if (!all_converged) command_exit_status() = exit_not_converged;
+}
+
+}  // namespace
+
+void register_compress_command(CLI::App& app, const MpiSession& mpi) {
+  auto o = std::make_shared<CompressCommandOptions>();
+  CLI::App* command = app.add_subcommand("compress", "Oedometric loading path: one equilibrated state per sigma1 level");
+  o->packing.declare(*command);
+  command->add_option("--sigma1", o->sigma1, "Comma-separated sigma1 levels of the loading branch [Pa]")->delimiter(',');
+  command->add_option("--decades", o->decades, "a:b:n = levels from 10^a to 10^b Pa, n per decade");
+  command->add_flag("--unload", o->path.unload, "Then unload through the same levels");
+  command->add_option("--out", o->out, "Output granet HDF5 series")->required();
+  command->add_option("--inertia", o->path.inertia, "Inertia number capping the strain rate")->capture_default_str();
+  command->add_option("--stabilization", o->path.stabilization_steps, "Steps at fixed stress before storing a state")
+      ->capture_default_str();
+  command->add_option("--force-tol", o->path.criteria.force, "Equilibrium: max |net force| / <F_N>")->capture_default_str();
+  command->add_option("--global-damping", o->path.parameters.global_damping, "Cundall damping fraction")->capture_default_str();
+  command->add_option("--max-steps", o->path.max_steps_per_level, "Give up a level after this many steps")
+      ->capture_default_str();
+  command->add_flag("--json", o->json, "Print one JSON object with a row per state");
+  command->add_flag("--quiet", o->quiet, "No progress on stderr");
+  command->callback([o, &mpi] { run_compress(*o, mpi); });
+}
+
+}  // namespace granet::apps

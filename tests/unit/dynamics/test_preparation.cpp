@@ -1,0 +1,113 @@
+// The preparation protocols on small samples: each lands in the seed's qualitative class, and
+// the oedometric path keeps its lateral strains exactly zero with every state in equilibrium.
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "granet/dynamics/compression.hpp"
+#include "granet/dynamics/preparation.hpp"
+#include "granet/network/contact_network.hpp"
+#include "granet/network/state_summary.hpp"
+
+namespace granet::dynamics {
+namespace {
+
+struct Made {
+  PreparationResult result;
+  network::StateSummary summary;
+};
+
+/// 150 grains at a fast assembly (inertia number 1e-2): seconds per protocol.
+const Made& made(const std::string& state) {
+  static std::map<std::string, Made> cache;
+  auto found = cache.find(state);
+  if (found != cache.end()) return found->second;
+  PreparationOptions o;
+  o.state = state;
+  o.n = 150;
+  o.seed = 3;
+  o.inertia = 1e-2;
+  Made m;
+  m.result = prepare(o);
+  const network::ContactNetwork net = network::build_contact_network(m.result.state.packing);
+  m.summary = network::summarize(m.result.state.packing, net);
+  return cache.emplace(state, m).first->second;
+}
+
+/// The checks of one family (isotropic "i" or oedometric "o"); ctest runs the two families in
+/// parallel processes.
+void check_family(const std::string& s) {
+  for (const char* base : {"DH", "DL", "LL"}) {
+    const std::string name = base + s;
+    const Made& m = made(name);
+    EXPECT_TRUE(m.result.converged) << name;
+    EXPECT_EQ(m.result.state.run_texts.at("equilibrium"), "met") << name;
+    EXPECT_NEAR(m.summary.stress(0, 0) / 1e4, 1.0, 1e-3) << name;
+    EXPECT_LT(m.summary.force_imbalance, 1e-4) << name;
+    EXPECT_EQ(m.result.state.packing.material.friction, 0.3) << name << ": friction restored";
+  }
+  const auto& dh = made("DH" + s).summary;
+  const auto& dl = made("DL" + s).summary;
+  const auto& ll = made("LL" + s).summary;
+  // Dense above loose.
+  EXPECT_GT(dh.solid_fraction, ll.solid_fraction + 0.02) << s;
+  EXPECT_GT(dl.solid_fraction, ll.solid_fraction + 0.02) << s;
+  EXPECT_GT(dh.solid_fraction, 0.62) << s;
+  // High coordination above low: z* near 6 for DH, well below for DL and LL.
+  EXPECT_GT(dh.backbone_coordination, 5.8) << s;
+  EXPECT_LT(dl.backbone_coordination, dh.backbone_coordination - 0.5) << s;
+  EXPECT_LT(ll.backbone_coordination, dh.backbone_coordination - 0.5) << s;
+}
+
+TEST(PreparationIsotropic, EquilibriumUnderTenKilopascalsInTheSeedsClasses) {
+  check_family("i");
+  // Isotropic assemblies are isotropic in stress.
+  for (const char* name : {"DHi", "DLi", "LLi"}) EXPECT_NEAR(made(name).summary.k0, 1.0, 1e-3) << name;
+}
+
+TEST(PreparationOedometric, EquilibriumUnderTenKilopascalsInTheSeedsClasses) {
+  check_family("o");
+  // Oedometric assemblies with friction carry less lateral stress, and have more contacts
+  // along the compression axis.
+  EXPECT_LT(made("DLo").summary.k0, 0.95);
+  EXPECT_LT(made("LLo").summary.k0, 0.95);
+  EXPECT_GT(made("LLo").summary.c2, 0.0);
+}
+
+TEST(Preparation, SameSeedSameState) {
+  PreparationOptions o;
+  o.state = "LLi";
+  o.n = 100;
+  o.seed = 9;
+  o.inertia = 3e-2;
+  const Packing a = prepare(o).state.packing, b = prepare(o).state.packing;
+  ASSERT_EQ(a.n_grains(), b.n_grains());
+  for (std::size_t k = 0; k < a.n_grains(); ++k)
+    for (int d = 0; d < 3; ++d) ASSERT_EQ(a.position[k][d], b.position[k][d]);
+}
+
+TEST(OedometricPath, LateralStrainsStayZeroAndEveryStateIsInEquilibrium) {
+  const Packing start = made("DHi").result.state.packing;
+  CompressionOptions o;
+  o.levels = {1e4, 3e4, 1e5};
+  o.unload = true;
+  const std::vector<PathState> path = oedometric_path(start, o);
+  ASSERT_EQ(path.size(), 5u);
+  for (const PathState& s : path) {
+    EXPECT_TRUE(s.converged) << s.state.label;
+    EXPECT_EQ(s.state.strain(1, 1), 0.0) << s.state.label;
+    EXPECT_EQ(s.state.strain(2, 2), 0.0) << s.state.label;
+    EXPECT_EQ(s.state.packing.cell.h()(1, 1), start.cell.h()(1, 1));
+    EXPECT_EQ(s.state.packing.cell.h()(2, 2), start.cell.h()(2, 2));
+    const network::ContactNetwork net = network::build_contact_network(s.state.packing);
+    const network::StateSummary summary = network::summarize(s.state.packing, net);
+    EXPECT_NEAR(summary.stress(0, 0) / s.sigma1, 1.0, 1e-3) << s.state.label;
+  }
+  EXPECT_GT(path[2].state.strain(0, 0), path[1].state.strain(0, 0)) << "loading compresses";
+  // The seed's DHi trend: lateral stress locked in after unloading, K0 > 1.
+  const network::ContactNetwork last = network::build_contact_network(path.back().state.packing);
+  EXPECT_GT(network::summarize(path.back().state.packing, last).k0, 1.1);
+}
+
+}  // namespace
+}  // namespace granet::dynamics
