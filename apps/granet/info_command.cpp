@@ -64,7 +64,36 @@ void print_table(const std::string& path, const ReadResult& read, const network:
   }
 }
 
+/// --all-states: one row per state of the series.
+void run_info_all_states(const InfoOptions& options, const MpiSession& mpi) {
+  const std::size_t n = options.packing.count_states();
+  nlohmann::json rows = nlohmann::json::array();
+  if (mpi.is_root() && !options.json)
+    std::printf("index,label,sigma11,sigma22,sigma33,P,phi,z,z_star,x0,K0,c2,f2,force_imbalance\n");
+  for (std::size_t k = 0; k < n; ++k) {
+    PackingOptions one = options.packing;
+    one.state = static_cast<long>(k);
+    const ReadResult read = read_packing(one.path, one.read_options());
+    const network::ContactNetwork net = network::build_contact_network(read.packing);
+    const network::StateSummary s = network::summarize(read.packing, net);
+    if (!mpi.is_root()) continue;
+    const std::string label = read_granet_hdf5_state(one.path, static_cast<long>(k)).label;
+    if (options.json) {
+      nlohmann::json row = to_json(s);
+      row["index"] = k;
+      row["label"] = label;
+      rows.push_back(row);
+    } else {
+      std::printf("%zu,\"%s\",%.10g,%.10g,%.10g,%.10g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.4g\n", k, label.c_str(),
+                  s.stress(0, 0), s.stress(1, 1), s.stress(2, 2), s.pressure, s.solid_fraction, s.coordination,
+                  s.backbone_coordination, s.rattler_fraction, s.k0, s.c2, s.f2, s.force_imbalance);
+    }
+  }
+  if (mpi.is_root() && options.json) std::cout << rows.dump(2) << std::endl;
+}
+
 void run_info(const InfoOptions& options, const MpiSession& mpi) {
+  if (options.packing.all_states) return run_info_all_states(options, mpi);
   // Every rank reads and analyses the (small) state; rank 0 alone prints.
   const ReadResult read = read_packing(options.packing.path, options.packing.read_options());
   const network::ContactNetwork contact_network = network::build_contact_network(read.packing);
@@ -91,6 +120,7 @@ void register_info_command(CLI::App& app, const MpiSession& mpi) {
   auto options = std::make_shared<InfoOptions>();
   CLI::App* command = app.add_subcommand("info", "Describe a packing: density, coordination, stress, fabric, equilibrium");
   options->packing.declare(*command);
+  options->packing.declare_all_states(*command);
   command->add_flag("--json", options->json, "Print one JSON object instead of a table");
   command->callback([options, &mpi] { run_info(*options, mpi); });
 }

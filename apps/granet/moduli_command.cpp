@@ -126,8 +126,7 @@ void print_report(const std::string& path, const Analysis& a) {
   std::printf("  zero modes handled: 3 translations (grounded), %zu two-coordinated grains\n", r.n_two_coordinated);
 }
 
-void run_moduli(ModuliCommandOptions& options, const MpiSession& mpi) {
-  const ReadResult read = read_packing(options.packing.path, options.packing.read_options());
+Analysis analyse(const ReadResult& read, ModuliCommandOptions& options) {
   const network::ContactNetwork net = network::build_contact_network(read.packing);
   Analysis a;
   a.state = network::summarize(read.packing, net);
@@ -139,6 +138,43 @@ void run_moduli(ModuliCommandOptions& options, const MpiSession& mpi) {
   a.derived = solvers::derive(a.ti, a.state.k0, effective_density);
   a.voigt_bulk = a.report.voigt.topLeftCorner<3, 3>().sum() / 9.0;
   a.estimates = solvers::closed_form_estimates(read.packing, net, a.state);
+  return a;
+}
+
+/// --all-states: the moduli of every state of the series, one row each (collective).
+void run_moduli_all_states(ModuliCommandOptions& options, const MpiSession& mpi) {
+  const std::size_t n = options.packing.count_states();
+  nlohmann::json rows = nlohmann::json::array();
+  if (mpi.is_root() && !options.json)
+    std::printf("index,label,sigma11,phi,z_star,K0,C11,C22,C12,C23,C44,C55,B,E1,E2,nu12,nu23,residual\n");
+  for (std::size_t k = 0; k < n; ++k) {
+    PackingOptions one = options.packing;
+    one.state = static_cast<long>(k);
+    const ReadResult read = read_packing(one.path, one.read_options());
+    const Analysis a = analyse(read, options);
+    if (!mpi.is_root()) continue;
+    const std::string label = read_granet_hdf5_state(one.path, static_cast<long>(k)).label;
+    if (options.json) {
+      nlohmann::json row = to_json(a);
+      row["index"] = k;
+      row["label"] = label;
+      rows.push_back(row);
+    } else {
+      const auto& t = a.ti;
+      const auto& d = a.derived;
+      std::printf("%zu,\"%s\",%.10g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.6g,%.6g,%.3g\n", k,
+                  label.c_str(), a.state.stress(0, 0), a.state.solid_fraction, a.state.backbone_coordination,
+                  a.state.k0, t.c11, t.c22, t.c12, t.c23, t.c44, t.c55, d.bulk, d.young1, d.young2, d.poisson12,
+                  d.poisson23, a.report.solve.residual);
+    }
+  }
+  if (mpi.is_root() && options.json) std::cout << rows.dump(2) << std::endl;
+}
+
+void run_moduli(ModuliCommandOptions& options, const MpiSession& mpi) {
+  if (options.packing.all_states) return run_moduli_all_states(options, mpi);
+  const ReadResult read = read_packing(options.packing.path, options.packing.read_options());
+  const Analysis a = analyse(read, options);
   if (!mpi.is_root()) return;
   for (const std::string& note : read.notes) std::cerr << "note: " << options.packing.path << ": " << note << '\n';
   if (options.json) {
@@ -154,6 +190,7 @@ void register_moduli_command(CLI::App& app, const MpiSession& mpi) {
   auto options = std::make_shared<ModuliCommandOptions>();
   CLI::App* command = app.add_subcommand("moduli", "Elastic moduli by the stiffness-matrix method (seed eq. 10)");
   options->packing.declare(*command);
+  options->packing.declare_all_states(*command);
   command->add_option("--law", options->law, "Contact stiffness: hertz (eqs. 2-3) or linear (one K_N for all)")
       ->check(CLI::IsMember({"hertz", "linear"}))
       ->capture_default_str();

@@ -1,5 +1,7 @@
 #include "packing_options.hpp"
 
+#include "granet/core/error.hpp"
+
 namespace granet::apps {
 
 void PackingOptions::declare(CLI::App& command) {
@@ -15,6 +17,17 @@ void PackingOptions::declare(CLI::App& command) {
   command.add_option("--nu", material.poisson_ratio, "Poisson's ratio of the grains (default: file, else 0.3)");
   command.add_option("--mu", material.friction, "Friction coefficient (default: file, else 0.3)");
   command.add_option("--density", material.density, "Grain density [kg/m^3] (default: file, else 2500)");
+}
+
+void PackingOptions::declare_all_states(CLI::App& command) {
+  auto* all = command.add_flag("--all-states", all_states, "Every state of a granet HDF5 series: a CSV table (or --json array)");
+  all->excludes(command.get_option("--state"));
+}
+
+std::size_t PackingOptions::count_states() const {
+  GRANET_REQUIRE(detect_format(path) == PackingFormat::granet_hdf5,
+                 path + ": --all-states needs a granet HDF5 series (this file is " + format_name(detect_format(path)) + ")");
+  return count_granet_hdf5_states(path);
 }
 
 ReadOptions PackingOptions::read_options() const {

@@ -14,9 +14,14 @@ struct PackingOptions {
   long frame = -1;
   long state = -1;
   MaterialOverride material;
+  bool all_states = false;
 
   /// Declares PACKING, --format, --frame, --state, --E, --nu, --mu, --density on `command`.
   void declare(CLI::App& command);
+  /// Declares --all-states (commands that tabulate a granet HDF5 series).
+  void declare_all_states(CLI::App& command);
+  /// With --all-states: the number of states of the file (a granet HDF5 series, else an error).
+  std::size_t count_states() const;
   ReadOptions read_options() const;
 };
 

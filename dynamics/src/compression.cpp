@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <numeric>
+#include <sstream>
 
 #include "granet/core/error.hpp"
 
@@ -62,7 +63,9 @@ std::vector<PathState> oedometric_path(const Packing& start, const CompressionOp
     s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
     s.near_coulomb_fraction = engine.fraction_near_coulomb(0.01);
     s.state = engine.state();
-    s.state.label = std::string(loading ? "loading" : "unloading") + " sigma1 = " + std::to_string(sigma1) + " Pa";
+    std::ostringstream label;
+    label << (loading ? "loading" : "unloading") << " sigma1 = " << sigma1 << " Pa";
+    s.state.label = label.str();
     s.state.run_numbers["sigma1"] = sigma1;
     s.state.run_numbers["loading"] = loading ? 1.0 : 0.0;
     s.state.run_numbers["near_coulomb_fraction"] = s.near_coulomb_fraction;
