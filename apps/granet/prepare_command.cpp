@@ -89,6 +89,8 @@ void register_prepare_command(CLI::App& app, const MpiSession& mpi) {
   command->add_option("--sigma1", p.sigma1, "Stress of the final state [Pa]")->capture_default_str();
   command->add_option("--inertia", p.inertia, "Inertia number capping the assembly's strain rate")->capture_default_str();
   command->add_option("--dilation", p.dilation, "DL: dilation of the frictionless dense state")->capture_default_str();
+  command->add_option("--agitation", p.agitation, "DL: rms grain velocity, in <D> x the strain-rate cap")
+      ->capture_default_str();
   command->add_option("--d1", p.smallest_diameter, "Smallest diameter D1 [m] (diameters in [D1, 1.2 D1])")
       ->capture_default_str();
   command->add_option("--gas-fraction", p.gas_solid_fraction, "Solid fraction of the initial gas")->capture_default_str();

@@ -43,6 +43,7 @@ PreparationResult prepare(const PreparationOptions& o, const StageProgress& prog
   GRANET_REQUIRE(std::isfinite(o.sigma1) && o.sigma1 > 0.0, "prepare: sigma1 must be positive");
   GRANET_REQUIRE(o.inertia > 0.0 && o.inertia <= 1.0, "prepare: the inertia number must lie in (0, 1]");
   GRANET_REQUIRE(o.dilation > 0.0 && o.dilation < 0.1, "prepare: the dilation must lie in (0, 0.1)");
+  GRANET_REQUIRE(o.agitation >= 0.0 && std::isfinite(o.agitation), "prepare: the agitation must be finite and >= 0");
   std::mt19937_64 rng(o.seed);
   GasOptions gas;
   gas.n = o.n;
@@ -118,10 +119,11 @@ PreparationResult prepare(const PreparationOptions& o, const StageProgress& prog
       if (!protocol.oedometric) stretch(1, 1) = stretch(2, 2) = -o.dilation;
       engine.stop_motion();
       engine.apply_strain(stretch);
-      std::normal_distribution<double> normal(0.0, mean_diameter * rate_cap);
+      std::normal_distribution<double> normal(0.0, o.agitation * mean_diameter * rate_cap);
       engine.agitate([&] { return normal(rng); });
       run_stage("recompress", "dilated by " + std::to_string(o.dilation) +
-                                  ", agitated (rms velocity <D> times the rate cap), recompressed " + how + " with friction",
+                                  ", agitated (rms velocity " + std::to_string(o.agitation) +
+                                  " <D> times the rate cap), recompressed " + how + " with friction",
                 final_friction);
     }
   }
@@ -148,7 +150,10 @@ PreparationResult prepare(const PreparationOptions& o, const StageProgress& prog
   state.run_numbers["strain_rate_cap"] = rate_cap;
   state.run_numbers["gas_solid_fraction"] = o.gas_solid_fraction;
   state.run_numbers["smallest_diameter"] = o.smallest_diameter;
-  if (protocol.coordination == 'L' && protocol.density == 'D') state.run_numbers["dilation"] = o.dilation;
+  if (protocol.coordination == 'L' && protocol.density == 'D') {
+    state.run_numbers["dilation"] = o.dilation;
+    state.run_numbers["agitation"] = o.agitation;
+  }
   std::ostringstream generator;
   generator << rng;
   state.run_texts["rng_state"] = generator.str();

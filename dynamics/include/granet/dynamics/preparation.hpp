@@ -24,7 +24,10 @@ struct PreparationOptions {
   double inertia = 1e-3;
   /// DL: homogeneous dilation (linear strain) of the frictionless dense state before it is
   /// agitated and recompressed with friction.
-  double dilation = 2e-3;
+  double dilation = 1e-2;
+  /// DL: rms of the random velocity given to every grain, per component, in units of <D>
+  /// times the strain-rate cap (so that grains cross their cages while recompressed).
+  double agitation = 3.0;
   /// Cundall damping of the stages with friction (their slow creep to equilibrium needs it);
   /// frictionless stages run without, which lets them reach random close packing.
   double frictional_damping = 0.3;
