@@ -67,3 +67,17 @@ TEST(PrepareCli, BadRequestsAreClearErrors) {
 
 }  // namespace
 }  // namespace granet
+
+namespace granet {
+namespace {
+
+TEST(HelpCli, ListsEveryCommandAndOnlyGranetsOptions) {
+  const CommandResult r = testing::run(testing::granet_command("--help"));
+  EXPECT_EQ(r.exit_code, 0);
+  for (const char* command : {"info", "moduli", "relax", "probe", "prepare", "compress"})
+    EXPECT_NE(r.out.find(command), std::string::npos) << command;
+  EXPECT_EQ(r.out.find("kokkos"), std::string::npos) << "Kokkos must not answer granet's --help";
+}
+
+}  // namespace
+}  // namespace granet
