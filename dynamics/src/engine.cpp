@@ -275,7 +275,7 @@ void Engine::update_cell_rate() {
       continue;
     }
     const double l2 = widths[a] * widths[a];
-    const double drive = omega_volume * (stress_(a, a) - control_.stress[a]) / (cell_mass_ * l2);
+    const double drive = omega_volume * (stress()(a, a) - control_.stress[a]) / (cell_mass_ * l2);
     const double omega = std::sqrt(std::max(0.0, omega_volume * cell_modulus_[a] / (cell_mass_ * l2)));
     double rate = (velocity_gradient_(a, a) + dt_ * drive) / (1.0 + 2.0 * parameters_.cell_damping * omega * dt_);
     rate = std::clamp(rate, -parameters_.max_strain_rate, parameters_.max_strain_rate);
@@ -354,14 +354,21 @@ void Engine::compute_forces() {
     const Eigen::Vector3d moment = normal.cross(contact_force);
     torque_[i] -= arm_i * moment;
     torque_[j] -= arm_j * moment;
-    stress.noalias() += contact_force * r.transpose();
-    if (need_modulus) modulus += kn * normal.cwiseProduct(r).cwiseAbs2();
+    if (need_modulus) {  // the piston needs the stress and the cell stiffness at every step
+      stress.noalias() += contact_force * r.transpose();
+      modulus += kn * normal.cwiseProduct(r).cwiseAbs2();
+    }
   }
   sliding_ = sliding;
   const double omega_volume = volume();
-  // Kinetic part of eq. (5), compressive like the contact part.
-  for (std::size_t k = 0; k < n; ++k) stress.noalias() += mass_[k] * velocity_[k] * velocity_[k].transpose();
-  stress_ = stress / omega_volume;
+  if (need_modulus) {
+    // Kinetic part of eq. (5), compressive like the contact part.
+    for (std::size_t k = 0; k < n; ++k) stress.noalias() += mass_[k] * velocity_[k] * velocity_[k].transpose();
+    stress_ = stress / omega_volume;
+    stress_valid_ = true;
+  } else {
+    stress_valid_ = false;  // computed on demand by stress()
+  }
   cell_modulus_ = modulus / omega_volume;
   if (parameters_.global_damping > 0.0) {
     const double lambda = parameters_.global_damping;
@@ -496,6 +503,23 @@ void Engine::stop_motion() {
 // ---- Observables -----------------------------------------------------------------------------
 
 double Engine::volume() const { return h_.determinant(); }
+
+const Eigen::Matrix3d& Engine::stress() const {
+  if (stress_valid_) return stress_;
+  // A strain-controlled cell does not need the stress at every step; here it is from the
+  // elastic contact forces of the last step (the damping part, nil at rest, is left out) and
+  // the kinetic part.
+  Eigen::Matrix3d sum = Eigen::Matrix3d::Zero();
+  for (std::size_t p = 0; p < pairs_.size(); ++p) {
+    if (pair_stiffness_[p] <= 0.0) continue;
+    const Eigen::Vector3d r = position_[pairs_[p].j] - position_[pairs_[p].i] + h_ * pairs_[p].image.cast<double>();
+    sum.noalias() += (pair_normal_force_[p] * r.normalized() + pair_force_[p]) * r.transpose();
+  }
+  for (std::size_t k = 0; k < position_.size(); ++k) sum.noalias() += mass_[k] * velocity_[k] * velocity_[k].transpose();
+  stress_ = sum / volume();
+  stress_valid_ = true;
+  return stress_;
+}
 
 double Engine::solid_fraction() const {
   double solid = 0.0;

@@ -242,7 +242,7 @@ EquilibriumReport Engine::equilibrium(const EquilibriumCriteria& criteria) const
     if (!control_.stress_controlled(a)) continue;
     const double target = control_.stress[a];
     const double scale = target != 0.0 ? std::abs(target) : 1.0;
-    report.stress_error = std::max(report.stress_error, std::abs(stress_(a, a) - target) / scale);
+    report.stress_error = std::max(report.stress_error, std::abs(stress()(a, a) - target) / scale);
   }
   report.force_met = report.force_imbalance < criteria.force;
   report.torque_met = report.torque_imbalance < criteria.torque;

@@ -62,7 +62,7 @@ public:
   PackingState state() const;
 
   /// Internal stress of eq. (5) with its kinetic part, compression positive [Pa].
-  const Eigen::Matrix3d& stress() const { return stress_; }
+  const Eigen::Matrix3d& stress() const;
   /// Cell matrix (columns are the cell vectors) and its velocity gradient.
   const Eigen::Matrix3d& cell_matrix() const { return h_; }
   const Eigen::Matrix3d& cell_rate() const { return velocity_gradient_; }
@@ -114,7 +114,8 @@ private:
   Eigen::Matrix3d strain_ = Eigen::Matrix3d::Zero();
   double cell_mass_ = 0.0;
   Eigen::Vector3d cell_modulus_ = Eigen::Vector3d::Zero();  ///< sum K_N (n_a r_a)^2 / Omega
-  Eigen::Matrix3d stress_ = Eigen::Matrix3d::Zero();
+  mutable Eigen::Matrix3d stress_ = Eigen::Matrix3d::Zero();
+  mutable bool stress_valid_ = false;
   // Neighbour list with the tangential history of each pair.
   std::vector<Pair> pairs_;
   std::vector<Eigen::Vector3d> pair_force_;  ///< tangential force (by i on j)
