@@ -10,3 +10,6 @@ granet_add_module(NAME dynamics
     src/preparation.cpp
     src/compression.cpp
   PUBLIC_DEPS granet::core)
+# sqrt without errno: the force loop's square roots become single instructions (their arguments
+# are never negative), results unchanged.
+target_compile_options(granet_dynamics PRIVATE -fno-math-errno)
