@@ -77,7 +77,7 @@ void run_info_all_states(const InfoOptions& options, const MpiSession& mpi) {
     const network::ContactNetwork net = network::build_contact_network(read.packing);
     const network::StateSummary s = network::summarize(read.packing, net);
     if (!mpi.is_root()) continue;
-    const std::string label = read_granet_hdf5_state(one.path, static_cast<long>(k)).label;
+    const std::string& label = read.label;
     if (options.json) {
       nlohmann::json row = to_json(s);
       row["index"] = k;

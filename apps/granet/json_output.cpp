@@ -6,15 +6,23 @@ namespace granet::apps {
 
 nlohmann::json to_json(double value) { return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr); }
 
-nlohmann::json to_json(const Eigen::Matrix3d& matrix) {
+namespace {
+
+template <class Matrix>
+nlohmann::json rows_of(const Matrix& matrix) {
   nlohmann::json rows = nlohmann::json::array();
-  for (int a = 0; a < 3; ++a) {
+  for (int a = 0; a < matrix.rows(); ++a) {
     nlohmann::json row = nlohmann::json::array();
-    for (int b = 0; b < 3; ++b) row.push_back(to_json(matrix(a, b)));
+    for (int b = 0; b < matrix.cols(); ++b) row.push_back(to_json(matrix(a, b)));
     rows.push_back(row);
   }
   return rows;
 }
+
+}  // namespace
+
+nlohmann::json to_json(const Eigen::Matrix3d& matrix) { return rows_of(matrix); }
+nlohmann::json to_json(const Eigen::Matrix<double, 6, 6>& matrix) { return rows_of(matrix); }
 
 nlohmann::json to_json(const network::StateSummary& s) {
   return {

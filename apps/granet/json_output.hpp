@@ -10,6 +10,8 @@ namespace granet::apps {
 
 nlohmann::json to_json(double value);
 nlohmann::json to_json(const Eigen::Matrix3d& matrix);
+/// A 6x6 Voigt matrix, row by row.
+nlohmann::json to_json(const Eigen::Matrix<double, 6, 6>& matrix);
 /// The object printed by `granet info --json`, also embedded as "state" by other commands.
 nlohmann::json to_json(const network::StateSummary& summary);
 

@@ -24,16 +24,6 @@ struct ModuliCommandOptions {
   bool json = false;
 };
 
-nlohmann::json matrix_json(const Eigen::Matrix<double, 6, 6>& m) {
-  nlohmann::json rows = nlohmann::json::array();
-  for (int a = 0; a < 6; ++a) {
-    nlohmann::json row = nlohmann::json::array();
-    for (int b = 0; b < 6; ++b) row.push_back(to_json(m(a, b)));
-    rows.push_back(row);
-  }
-  return rows;
-}
-
 struct Analysis {
   network::StateSummary state;
   solvers::ModuliReport report;
@@ -50,8 +40,8 @@ nlohmann::json to_json(const Analysis& a) {
   const auto& r = a.report;
   const double reduce = r.mean_contact_diameter / r.mean_normal_stiffness;  // eq. (39)
   nlohmann::json out = {
-      {"C", matrix_json(r.stiffness)},
-      {"C_voigt", matrix_json(r.voigt)},
+      {"C", apps::to_json(r.stiffness)},
+      {"C_voigt", apps::to_json(r.voigt)},
       {"moduli", {{"C11", t.c11}, {"C22", t.c22}, {"C12", t.c12}, {"C23", t.c23}, {"C44", t.c44}, {"C55", t.c55}}},
       {"ti_deviation", t.deviation},
       {"B", d.bulk},
@@ -153,7 +143,7 @@ void run_moduli_all_states(ModuliCommandOptions& options, const MpiSession& mpi)
     const ReadResult read = read_packing(one.path, one.read_options());
     const Analysis a = analyse(read, options);
     if (!mpi.is_root()) continue;
-    const std::string label = read_granet_hdf5_state(one.path, static_cast<long>(k)).label;
+    const std::string& label = read.label;
     if (options.json) {
       nlohmann::json row = to_json(a);
       row["index"] = k;

@@ -23,16 +23,6 @@ struct ProbeCommandOptions {
   bool json = false;
 };
 
-nlohmann::json matrix6(const Eigen::Matrix<double, 6, 6>& m) {
-  nlohmann::json rows = nlohmann::json::array();
-  for (int i = 0; i < 6; ++i) {
-    nlohmann::json row = nlohmann::json::array();
-    for (int j = 0; j < 6; ++j) row.push_back(m(i, j));
-    rows.push_back(row);
-  }
-  return rows;
-}
-
 void run_probe(const ProbeCommandOptions& o, const MpiSession& mpi) {
   if (!mpi.is_root()) return;  // the DEM is serial
   const ReadResult read = read_packing(o.packing.path, o.packing.read_options());
@@ -47,7 +37,7 @@ void run_probe(const ProbeCommandOptions& o, const MpiSession& mpi) {
   const dynamics::ProbeResult r = dynamics::probe_moduli(read.packing, options);
   const double symmetry = (r.stiffness - r.stiffness.transpose()).cwiseAbs().maxCoeff() / r.stiffness.cwiseAbs().maxCoeff();
   if (o.json) {
-    const nlohmann::json out = {{"C", matrix6(r.stiffness)},
+    const nlohmann::json out = {{"C", to_json(r.stiffness)},
                                 {"amplitude", o.amplitude},
                                 {"sliding", o.slip},
                                 {"sliding_contacts", r.sliding_contacts},

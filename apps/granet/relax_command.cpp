@@ -57,18 +57,6 @@ void get_criteria(const PackingState& s, dynamics::RelaxationOptions& r) {
   r.consecutive_checks = static_cast<int>(take("relax_consecutive_checks"));
 }
 
-void put_report(PackingState& s, const dynamics::EquilibriumReport& e) {
-  s.run_numbers["equilibrium_force_imbalance"] = e.force_imbalance;
-  s.run_numbers["equilibrium_torque_imbalance"] = e.torque_imbalance;
-  s.run_numbers["equilibrium_stress_error"] = e.stress_error;
-  s.run_numbers["equilibrium_kinetic_ratio"] = e.kinetic_ratio;
-  s.run_numbers["equilibrium_force_met"] = e.force_met;
-  s.run_numbers["equilibrium_torque_met"] = e.torque_met;
-  s.run_numbers["equilibrium_stress_met"] = e.stress_met;
-  s.run_numbers["equilibrium_kinetic_met"] = e.kinetic_met;
-  s.run_texts["equilibrium"] = e.met() ? "met" : "not met";
-}
-
 std::string progress_text(const dynamics::Engine& e, const dynamics::EquilibriumReport& r, double seconds,
                           double tolerance, double first_imbalance, double first_seconds) {
   char text[320];
@@ -149,7 +137,7 @@ void run_relax(RelaxCommandOptions& o, const MpiSession& mpi) {
   PackingState state = engine->state();
   state.label = "relaxed";
   put_criteria(state, relaxation);
-  put_report(state, result.report);
+  dynamics::record_equilibrium(state, result.report, result.converged);
   state.run_texts["source"] = source;
   write_granet_hdf5(o.out, std::vector<PackingState>{state});
 

@@ -54,7 +54,12 @@ ReadResult read_packing(const std::string& path, const ReadOptions& options) {
   ReadResult result;
   result.format = options.format == PackingFormat::automatic ? detect_format(path) : options.format;
   switch (result.format) {
-    case PackingFormat::granet_hdf5: result.packing = read_granet_hdf5_state(path, options.state).packing; break;
+    case PackingFormat::granet_hdf5: {
+      PackingState state = read_granet_hdf5_state(path, options.state);
+      result.packing = std::move(state.packing);
+      result.label = std::move(state.label);
+      break;
+    }
     case PackingFormat::lammps_dump: result.packing = read_lammps_dump(path, options.frame); break;
     case PackingFormat::plain_text: result.packing = read_plain_text(path); break;
     case PackingFormat::automatic: break;

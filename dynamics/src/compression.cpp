@@ -71,11 +71,7 @@ std::vector<PathState> oedometric_path(const Packing& start, const CompressionOp
     s.state.run_numbers["near_coulomb_fraction"] = s.near_coulomb_fraction;
     s.state.run_numbers["level_steps"] = static_cast<double>(s.steps);
     s.state.run_numbers["stabilization_steps"] = static_cast<double>(o.stabilization_steps);
-    s.state.run_numbers["equilibrium_force_imbalance"] = r.report.force_imbalance;
-    s.state.run_numbers["equilibrium_torque_imbalance"] = r.report.torque_imbalance;
-    s.state.run_numbers["equilibrium_stress_error"] = r.report.stress_error;
-    s.state.run_numbers["equilibrium_kinetic_ratio"] = r.report.kinetic_ratio;
-    s.state.run_texts["equilibrium"] = r.converged ? "met" : "not met";
+    record_equilibrium(s.state, r.report, r.converged);
     states.push_back(s);
     if (sink) sink(states.back());
   }

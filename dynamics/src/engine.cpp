@@ -19,8 +19,8 @@ constexpr double kPi = 3.14159265358979323846;
 
 double sphere_mass(double diameter, double density) { return density * kPi * diameter * diameter * diameter / 6.0; }
 
-/// The "spring" part of the Frobenius norm of F - I, a bound on how much the affine part of
-/// the motion since the last rebuild can have shortened a unit branch vector.
+/// The Frobenius norm of F - I: a bound on how much the affine part of the motion since the
+/// last rebuild can have shortened a unit branch vector.
 double affine_change(const Eigen::Matrix3d& deformation) {
   return (deformation - Eigen::Matrix3d::Identity()).norm();
 }
@@ -74,8 +74,7 @@ Engine::Engine(const Packing& packing, const EngineParameters& parameters, const
     const std::size_t i = pairs_[p].i, j = pairs_[p].j;
     const Eigen::Vector3d r = position_[j] - position_[i] + h_ * pairs_[p].image.cast<double>();
     const double overlap = radius_[i] + radius_[j] - r.norm();
-    const double d = 4.0 * radius_[i] * radius_[j] / (radius_[i] + radius_[j]);
-    pair_stiffness_[p] = overlap > 0.0 ? law_.tangential_stiffness(law_.normal_stiffness(d, overlap)) : 0.0;
+    pair_stiffness_[p] = overlap > 0.0 ? law_.tangential_stiffness(law_.normal_stiffness(pair_diameter_[p], overlap)) : 0.0;
   }
   update_time_step();
   dt_ = pending_dt_;
@@ -253,9 +252,7 @@ void Engine::update_time_step() {
     const Eigen::Vector3d r = position_[j] - position_[i] + h_ * pairs_[p].image.cast<double>();
     const double overlap = radius_[i] + radius_[j] - r.norm();
     if (overlap <= 0.0) continue;
-    const double d = 4.0 * radius_[i] * radius_[j] / (radius_[i] + radius_[j]);
-    const double reduced_mass = 1.0 / (inverse_mass_[i] + inverse_mass_[j]);
-    smallest2 = std::min(smallest2, reduced_mass / law_.normal_stiffness(d, overlap));
+    smallest2 = std::min(smallest2, pair_reduced_mass_[p] / law_.normal_stiffness(pair_diameter_[p], overlap));
   }
   pending_dt_ = parameters_.time_step_fraction * std::sqrt(smallest2);
 }

@@ -199,8 +199,9 @@ EquilibriumReport Engine::equilibrium(const EquilibriumCriteria& criteria) const
     if (pair_stiffness_[q] <= 0.0) continue;
     const std::size_t i = pairs_[q].i, j = pairs_[q].j;
     edges.emplace_back(i, j);
-    const Eigen::Vector3d normal =
-        (position_[j] - position_[i] + h_ * pairs_[q].image.cast<double>()).normalized();
+    const Eigen::Vector3d r = position_[j] - position_[i] + h_ * pairs_[q].image.cast<double>();
+    const double distance = r.norm();
+    const Eigen::Vector3d normal = r / distance;
     see_normal(i, normal);
     see_normal(j, normal);
     const Eigen::Vector3d contact_force = pair_normal_force_[q] * normal + pair_force_[q];
@@ -211,10 +212,7 @@ EquilibriumReport Engine::equilibrium(const EquilibriumCriteria& criteria) const
     net_torque[j] -= radius_[j] * moment;
     const double fn = pair_normal_force_[q];
     sum_fn += fn;
-    // Hertz energy 2/5 F_N h, with h from F_N = (E~ sqrt(d) / 3) h^(3/2).
-    const double d = 4.0 * radius_[i] * radius_[j] / (radius_[i] + radius_[j]);
-    const double overlap = std::pow(3.0 * fn / (law_.effective_modulus * std::sqrt(d)), 2.0 / 3.0);
-    sum_energy += 0.4 * fn * overlap;
+    sum_energy += 0.4 * fn * (radius_[i] + radius_[j] - distance);  // Hertz energy 2/5 F_N h
   }
   report.contacts = edges.size();
   const std::vector<bool> rattler = find_rattlers(n, edges);

@@ -158,11 +158,7 @@ PreparationResult prepare(const PreparationOptions& o, const StageProgress& prog
   generator << rng;
   state.run_texts["rng_state"] = generator.str();
   const EquilibriumReport& last = result.stages.back().report;
-  state.run_texts["equilibrium"] = result.converged && last.met() ? "met" : "not met";
-  state.run_numbers["equilibrium_force_imbalance"] = last.force_imbalance;
-  state.run_numbers["equilibrium_torque_imbalance"] = last.torque_imbalance;
-  state.run_numbers["equilibrium_stress_error"] = last.stress_error;
-  state.run_numbers["equilibrium_kinetic_ratio"] = last.kinetic_ratio;
+  record_equilibrium(state, last, result.converged && last.met());
   return result;
 }
 

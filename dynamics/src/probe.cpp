@@ -7,16 +7,6 @@
 namespace granet::dynamics {
 namespace {
 
-/// Contact part of eq. (5) of a relaxed state (the kinetic part is nil at equilibrium).
-Eigen::Matrix3d contact_stress(const Packing& p) {
-  Eigen::Matrix3d s = Eigen::Matrix3d::Zero();
-  for (const StoredContact& c : p.contacts) {
-    const Eigen::Vector3d r = p.position[c.j] + p.cell.h() * c.image.cast<double>() - p.position[c.i];
-    s += (c.normal_force * r.normalized() + c.tangential_force) * r.transpose();
-  }
-  return s / p.cell.volume();
-}
-
 /// Strain tensor of unit Voigt direction `k` (11, 22, 33, 23, 31, 12; engineering shear).
 Eigen::Matrix3d voigt_strain(int k, double amplitude) {
   static const int rows[6] = {0, 1, 2, 1, 2, 0}, cols[6] = {0, 1, 2, 2, 0, 1};
@@ -62,7 +52,7 @@ ProbeResult probe_moduli(const Packing& packing, const ProbeOptions& options) {
       result.converged = result.converged && relaxed.converged;
       result.steps += relaxed.steps;
       result.sliding_contacts = std::max(result.sliding_contacts, engine.n_sliding());
-      response[side] = voigt_stress(contact_stress(engine.packing()));
+      response[side] = voigt_stress(engine.stress());  // eq. (5); its kinetic part is nil at rest
     }
     result.stiffness.col(k) = (response[0] - response[1]) / (2.0 * options.amplitude);
   }

@@ -5,6 +5,18 @@
 
 namespace granet::dynamics {
 
+void record_equilibrium(PackingState& s, const EquilibriumReport& e, bool converged) {
+  s.run_numbers["equilibrium_force_imbalance"] = e.force_imbalance;
+  s.run_numbers["equilibrium_torque_imbalance"] = e.torque_imbalance;
+  s.run_numbers["equilibrium_stress_error"] = e.stress_error;
+  s.run_numbers["equilibrium_kinetic_ratio"] = e.kinetic_ratio;
+  s.run_numbers["equilibrium_force_met"] = e.force_met;
+  s.run_numbers["equilibrium_torque_met"] = e.torque_met;
+  s.run_numbers["equilibrium_stress_met"] = e.stress_met;
+  s.run_numbers["equilibrium_kinetic_met"] = e.kinetic_met;
+  s.run_texts["equilibrium"] = converged ? "met" : "not met";
+}
+
 RelaxationResult relax(Engine& engine, const RelaxationOptions& options, const ProgressCallback& progress,
                        RelaxationProgress* progress_state) {
   const auto start = std::chrono::steady_clock::now();

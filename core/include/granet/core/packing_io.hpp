@@ -36,6 +36,7 @@ struct ReadResult {
   Packing packing;
   PackingFormat format = PackingFormat::automatic;
   std::vector<std::string> notes;  ///< things the reader changed, e.g. grains wrapped
+  std::string label;               ///< the state's label (granet HDF5); empty for other formats
 };
 
 /// Looks at the first bytes: the HDF5 signature, a LAMMPS "ITEM:" header, else plain text.

@@ -33,6 +33,10 @@ struct RelaxationResult {
 /// Called at every check with the engine and its current report.
 using ProgressCallback = std::function<void(const Engine&, const EquilibriumReport&)>;
 
+/// Writes into `state.run_*` the values `report` reached and which criteria they met, and
+/// `equilibrium` = "met" if `converged`, else "not met" (docs/hdf5_schema.md).
+void record_equilibrium(PackingState& state, const EquilibriumReport& report, bool converged);
+
 /// Steps until the equilibrium criteria hold on `consecutive_checks` successive checks, or the
 /// engine reaches `max_steps`. Deterministic: checks only read the state, at fixed step counts.
 RelaxationResult relax(Engine& engine, const RelaxationOptions& options, const ProgressCallback& progress = {},
