@@ -1,5 +1,5 @@
 # granet::network — the contact network of a packing (contacts, rattlers, fabric, stress) and
-# its stiffness matrices. Only elastic_system.cpp and matrix_export.cpp include Tpetra; the
+# its stiffness matrices. Only elastic_system.cpp, matrix_export.cpp and vibration_system.cpp include Tpetra; the
 # public headers use Tpetra's forward declarations (tpetra_types.hpp).
 include(granetTrilinos)
 granet_add_module(NAME network
@@ -11,5 +11,8 @@ granet_add_module(NAME network
     src/elastic_dofs.cpp
     src/elastic_system.cpp
     src/matrix_export.cpp
+    src/vibration_network.cpp
+    src/structural_kernel.cpp
+    src/vibration_system.cpp
   PUBLIC_DEPS granet::core granet::trilinos_headers
   PRIVATE_DEPS granet::trilinos MPI::MPI_CXX)

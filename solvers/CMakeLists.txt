@@ -4,6 +4,7 @@
 include(granetTrilinos)
 find_path(CHOLMOD_INCLUDE_DIR suitesparse/cholmod.h REQUIRED)
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+find_package(LAPACK REQUIRED)
 granet_add_module(NAME solvers
   SOURCES
     src/trilinos_session.cpp
@@ -17,6 +18,11 @@ granet_add_module(NAME solvers
     src/moduli.cpp
     src/elastic_analysis.cpp
     src/estimates.cpp
+    src/dense_eigensolver.cpp
+    src/anasazi_eigensolver.cpp
+    src/vibration_modes.cpp
+    src/kpm_density.cpp
+    src/floppy_modes.cpp
   PUBLIC_DEPS granet::network MPI::MPI_CXX
-  PRIVATE_DEPS granet::trilinos ${CHOLMOD_LIBRARY})
+  PRIVATE_DEPS granet::trilinos ${CHOLMOD_LIBRARY} ${LAPACK_LIBRARIES})
 target_include_directories(granet_solvers PRIVATE ${CHOLMOD_INCLUDE_DIR})

@@ -49,6 +49,10 @@ granet_add_gtest(NAME solver_tests NP 1 2 MAIN granet_gtest_trilinos_main
           unit/solvers/test_elastic_analysis.cpp
   LIBS granet::solvers granet::trilinos)
 
+granet_add_gtest(NAME modes_tests NP 1 2 MAIN granet_gtest_trilinos_main
+  SOURCES unit/solvers/test_modes.cpp
+  LIBS granet::solvers granet::trilinos)
+
 # The DEM against the stiffness-matrix method. One rank: the probe is serial, and the moduli
 # are computed on MPI_COMM_SELF.
 granet_add_gtest(NAME integration_tests NP 1 MAIN granet_gtest_trilinos_main

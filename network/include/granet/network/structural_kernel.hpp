@@ -1,0 +1,53 @@
+#pragma once
+// The floppy modes a contact network has for structural reasons, and their vectors: the zero
+// modes of K~ = G^T Kloc G (at fixed strain) that are explained grain by grain. Trilinos-free.
+//   rattlers      grains without a spring: 6 zero modes each (frictionless: 3), outside K~;
+//   local modes   a grain that can move while its neighbours stay put: with one frictional
+//                 contact, 3 rotations about the contact point; with two, the rotation about
+//                 the chord through both contact points (with the matching translation);
+//                 found as the null space of the grain's own rows of G, whatever its contacts;
+//   translations  the three global translations (fewer only if some direction is already
+//                 a local mode of every grain, as across a frictionless chain).
+// Vectors are in the coordinates y = S v of the symmetric problem (vibration_network.hpp),
+// orthonormal: local modes live on one grain each, translations are orthogonalised against them.
+// Zero modes of K~ not in this span are mechanisms (collective floppy modes, found numerically).
+#include <cstddef>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "granet/core/packing.hpp"
+#include "granet/network/contact_network.hpp"
+#include "granet/network/elastic_dofs.hpp"
+#include "granet/network/vibration_network.hpp"
+
+namespace granet::network {
+
+struct LocalKernel {
+  std::size_t node = 0;     ///< in the numbering of ElasticDofs
+  std::size_t contacts = 0;  ///< spring contacts of the grain
+  Eigen::MatrixXd basis;     ///< dofs_per_grain x dimension, orthonormal columns
+};
+
+struct StructuralKernel {
+  int dofs_per_grain = 6;
+  std::size_t rattlers = 0;          ///< grains outside K~
+  std::size_t one_contact = 0;       ///< grains of K~ with exactly one spring contact
+  std::size_t two_contact = 0;       ///< ... with exactly two
+  std::size_t translations = 0;      ///< independent global translations (3 as a rule)
+  std::vector<LocalKernel> local;    ///< grains of K~ with a local zero mode
+  /// Orthonormalised translations: one dofs_per_grain x translations block per node.
+  std::vector<Eigen::MatrixXd> translation_blocks;
+
+  std::size_t rattler_modes() const { return rattlers * static_cast<std::size_t>(dofs_per_grain); }
+  std::size_t local_modes() const;
+  /// Zero modes of K~ explained structurally.
+  std::size_t in_matrix() const { return translations + local_modes(); }
+};
+
+/// `springs` from spring_network(), `dofs` from number_elastic_dofs(packing, springs), `scale`
+/// from coordinate_scale().
+StructuralKernel structural_kernel(const Packing& packing, const ContactNetwork& springs, const ElasticDofs& dofs,
+                                   const VibrationOptions& options, const std::vector<double>& scale);
+
+}  // namespace granet::network

@@ -1,0 +1,82 @@
+#include "granet/network/structural_kernel.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/SVD>
+
+#include "granet/network/rigidity_block.hpp"
+
+namespace granet::network {
+namespace {
+
+/// Relative size below which a singular value of a grain's rows counts as zero. The rows are
+/// O(1) for translations and O(R) / sqrt(I) ~ O(1) after scaling, so rounding leaves ~1e-15.
+constexpr double kNullTolerance = 1e-9;
+
+}  // namespace
+
+std::size_t StructuralKernel::local_modes() const {
+  std::size_t n = 0;
+  for (const LocalKernel& k : local) n += static_cast<std::size_t>(k.basis.cols());
+  return n;
+}
+
+StructuralKernel structural_kernel(const Packing& packing, const ContactNetwork& springs, const ElasticDofs& dofs,
+                                   const VibrationOptions& options, const std::vector<double>& scale) {
+  StructuralKernel kernel;
+  const int per_grain = dofs_per_grain(options.frictionless);
+  const int rows_per_contact = options.frictionless ? 1 : 3;
+  kernel.dofs_per_grain = per_grain;
+  kernel.rattlers = springs.n_rattlers;
+  const std::size_t n_nodes = dofs.n_nodes();
+
+  // Each grain's rows of G, in scaled coordinates (columns divided by S).
+  std::vector<std::vector<std::size_t>> contacts_of(n_nodes);
+  for (std::size_t b = 0; b < springs.backbone.size(); ++b) {
+    const Contact& c = springs.contacts[springs.backbone[b]];
+    contacts_of[static_cast<std::size_t>(dofs.node_of_grain[c.i])].push_back(b);
+    contacts_of[static_cast<std::size_t>(dofs.node_of_grain[c.j])].push_back(b);
+  }
+  kernel.translation_blocks.assign(n_nodes, Eigen::MatrixXd());
+  Eigen::Matrix3d gram = Eigen::Matrix3d::Zero();
+  for (std::size_t node = 0; node < n_nodes; ++node) {
+    const std::size_t grain = dofs.grain_of_node[node];
+    const auto& mine = contacts_of[node];
+    if (mine.size() == 1) ++kernel.one_contact;
+    if (mine.size() == 2) ++kernel.two_contact;
+    Eigen::MatrixXd rows(rows_per_contact * mine.size(), per_grain);
+    for (std::size_t k = 0; k < mine.size(); ++k) {
+      const Contact& c = springs.contacts[springs.backbone[mine[k]]];
+      const RigidityBlock g = rigidity_block(c, 0.5 * packing.diameter[c.i], 0.5 * packing.diameter[c.j]);
+      const int first_column = c.i == grain ? 0 : 6;
+      rows.middleRows(rows_per_contact * k, rows_per_contact) =
+          g.grains.block(0, first_column, rows_per_contact, per_grain);
+    }
+    for (int col = 0; col < per_grain; ++col) rows.col(col) /= scale[node * per_grain + col];
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd(rows, Eigen::ComputeFullV);
+    const Eigen::VectorXd& s = svd.singularValues();
+    const double largest = s.size() > 0 ? s[0] : 0.0;
+    Eigen::Index rank = 0;
+    while (rank < s.size() && s[rank] > kNullTolerance * largest) ++rank;
+    Eigen::MatrixXd basis = svd.matrixV().rightCols(per_grain - rank);
+    // Translations of this grain, less their part in its local modes.
+    Eigen::MatrixXd t = Eigen::MatrixXd::Zero(per_grain, 3);
+    for (int d = 0; d < 3; ++d) t(d, d) = scale[node * per_grain + d];
+    t -= basis * (basis.transpose() * t);
+    gram += t.transpose() * t;
+    kernel.translation_blocks[node] = t;
+    if (basis.cols() > 0) kernel.local.push_back({node, mine.size(), std::move(basis)});
+  }
+  // Orthonormal translations: t u_k / sqrt(mu_k) for the Gram matrix's eigenpairs (mu_k, u_k).
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(gram);
+  std::vector<int> kept;
+  for (int k = 0; k < 3; ++k)
+    if (eigen.eigenvalues()[k] > 1e-12 * gram.trace()) kept.push_back(k);
+  kernel.translations = kept.size();
+  Eigen::MatrixXd combine(3, kept.size());
+  for (std::size_t k = 0; k < kept.size(); ++k)
+    combine.col(k) = eigen.eigenvectors().col(kept[k]) / std::sqrt(eigen.eigenvalues()[kept[k]]);
+  for (auto& block : kernel.translation_blocks) block = block * combine;
+  return kernel;
+}
+
+}  // namespace granet::network

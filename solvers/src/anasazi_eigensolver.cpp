@@ -1,0 +1,143 @@
+// Anasazi on a shift-and-invert operator (A - sigma I)^-1, applied by granet's direct solver
+// (factored once on rank 0, each application refined until its residual is 1e-12).
+#include <AnasaziBasicEigenproblem.hpp>
+#include <AnasaziBlockDavidsonSolMgr.hpp>
+#include <AnasaziBlockKrylovSchurSolMgr.hpp>
+#include <AnasaziLOBPCGSolMgr.hpp>
+#include <AnasaziTpetraAdapter.hpp>
+#include <Teuchos_ParameterList.hpp>
+#include <Tpetra_CrsMatrix.hpp>
+#include <Tpetra_MultiVector.hpp>
+#include <Tpetra_Operator.hpp>
+
+#include <cmath>
+
+#include "eigen_internals.hpp"
+#include "granet/core/error.hpp"
+#include "granet/solvers/linear_solver.hpp"
+
+namespace granet::solvers::detail {
+namespace {
+
+using MV = tpetra::MultiVector;
+using OP = Tpetra::Operator<double>;
+
+/// Y = alpha (A - sigma I)^-1 X + beta Y.
+class ShiftInvertOperator final : public OP {
+public:
+  ShiftInvertOperator(const Teuchos::RCP<const tpetra::CrsMatrix>& shifted, bool definite) : shifted_(shifted) {
+    Teuchos::ParameterList p;
+    p.set("Solver", "direct");
+    p.set("Residual Tolerance", 1e-9);
+    Teuchos::ParameterList& direct = p.sublist("Direct");
+    direct.set("Factorization", definite ? "cholmod" : "klu2");
+    direct.set("Regularization", 0.0);
+    direct.set("Refinement Tolerance", 1e-13);
+    direct.set("Maximum Refinement Steps", 20);
+    solver_ = make_linear_solver(shifted, p);
+  }
+  Teuchos::RCP<const Tpetra::Map<>> getDomainMap() const override { return shifted_->getRowMap(); }
+  Teuchos::RCP<const Tpetra::Map<>> getRangeMap() const override { return shifted_->getRowMap(); }
+  void apply(const MV& x, MV& y, Teuchos::ETransp, double alpha, double beta) const override {
+    MV solution(x.getMap(), x.getNumVectors());
+    const SolveReport report = solver_->solve(x, solution);
+    if (!(report.residual <= 1e-9))
+      throw NumericalError("shift-and-invert: a solve ended with relative residual " + std::to_string(report.residual));
+    y.update(alpha, solution, beta);
+  }
+
+private:
+  Teuchos::RCP<const tpetra::CrsMatrix> shifted_;
+  std::unique_ptr<LinearSolver> solver_;
+};
+
+Teuchos::RCP<tpetra::CrsMatrix> shifted_copy(const tpetra::CrsMatrix& a, double shift) {
+  auto b = Teuchos::rcp(new tpetra::CrsMatrix(a, Teuchos::Copy));
+  b->resumeFill();
+  const auto rows = a.getRowMap();
+  for (std::size_t r = 0; r < rows->getNodeNumElements(); ++r) {
+    const auto global = rows->getGlobalElement(static_cast<int>(r));
+    const auto summed = b->sumIntoGlobalValues(global, Teuchos::tuple<tpetra::GlobalOrdinal>(global),
+                                               Teuchos::tuple<double>(-shift));
+    GRANET_REQUIRE(summed == 1, "shift-and-invert: row " + std::to_string(global) + " has no diagonal entry");
+  }
+  b->fillComplete(a.getDomainMap(), a.getRangeMap());
+  return b;
+}
+
+template <class Manager>
+Anasazi::ReturnType run(const Teuchos::RCP<Anasazi::BasicEigenproblem<double, MV, OP>>& problem,
+                        Teuchos::ParameterList& parameters) {
+  Manager manager(problem, parameters);
+  return manager.solve();
+}
+
+}  // namespace
+
+double hashed_uniform(long long row, int column, unsigned seed) {
+  // splitmix64 of (row, column, seed)
+  unsigned long long z = static_cast<unsigned long long>(row) * 0x9E3779B97F4A7C15ull +
+                         static_cast<unsigned long long>(column) * 0xBF58476D1CE4E5B9ull + seed * 0x94D049BB133111EBull;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  z ^= z >> 31;
+  return static_cast<double>(z >> 11) * 0x1.0p-53 - 0.5;
+}
+
+Teuchos::RCP<MV> shift_invert_vectors(const Teuchos::RCP<const tpetra::CrsMatrix>& a, const Teuchos::RCP<const MV>& aux,
+                                      const ShiftInvertRequest& request) {
+  const auto op = Teuchos::rcp(new ShiftInvertOperator(shifted_copy(*a, request.shift), request.definite));
+  const int block = std::max(1, request.block_size);
+  auto initial = Teuchos::rcp(new MV(a->getRowMap(), block));
+  {
+    const auto rows = a->getRowMap();
+    auto view = initial->getLocalViewHost(Tpetra::Access::OverwriteAll);
+    for (std::size_t r = 0; r < rows->getNodeNumElements(); ++r)
+      for (int j = 0; j < block; ++j) view(r, j) = hashed_uniform(rows->getGlobalElement(static_cast<int>(r)), j, 7u);
+  }
+  auto problem = Teuchos::rcp(new Anasazi::BasicEigenproblem<double, MV, OP>(op, initial));
+  problem->setHermitian(true);
+  problem->setNEV(request.nev);
+  if (aux != Teuchos::null && aux->getNumVectors() > 0) problem->setAuxVecs(aux);
+  GRANET_REQUIRE(problem->setProblem(), "Anasazi: the eigenproblem could not be set up");
+
+  Teuchos::ParameterList p;
+  p.set("Verbosity", static_cast<int>(Anasazi::Errors));
+  p.set("Convergence Tolerance", request.tolerance);
+  p.set("Block Size", block);
+  p.set("Maximum Restarts", request.max_restarts);
+  // Enough room for the wanted vectors and a few blocks more.
+  const int blocks = std::max(3, (2 * request.nev + 10) / block + 2);
+  Anasazi::ReturnType status = Anasazi::Unconverged;
+  switch (request.method) {
+    case EigenMethod::lobpcg:
+      p.set("Which", "LR");
+      p.set("Use Locking", true);
+      p.set("Max Locked", request.nev);
+      p.set("Full Ortho", true);
+      p.set("Maximum Iterations", 50 * request.max_restarts);
+      status = run<Anasazi::LOBPCGSolMgr<double, MV, OP>>(problem, p);
+      break;
+    case EigenMethod::block_davidson:
+      p.set("Which", "LR");
+      p.set("Num Blocks", blocks);
+      p.set("Use Locking", true);
+      p.set("Max Locked", request.nev);
+      status = run<Anasazi::BlockDavidsonSolMgr<double, MV, OP>>(problem, p);
+      break;
+    case EigenMethod::krylov_schur:
+      p.set("Which", "LM");
+      p.set("Num Blocks", blocks);
+      status = run<Anasazi::BlockKrylovSchurSolMgr<double, MV, OP>>(problem, p);
+      break;
+    default:
+      throw InputError("Anasazi: not an Anasazi method: " + eigen_method_name(request.method));
+  }
+  const Anasazi::Eigensolution<double, MV>& solution = problem->getSolution();
+  if (status != Anasazi::Converged || solution.numVecs < request.nev)
+    throw NumericalError("Anasazi " + eigen_method_name(request.method) + ": " + std::to_string(solution.numVecs) + " of " +
+                         std::to_string(request.nev) + " eigenpairs converged (raise --max-restarts or lower --tolerance)");
+  return solution.Evecs;
+}
+
+}  // namespace granet::solvers::detail

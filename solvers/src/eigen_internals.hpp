@@ -1,0 +1,47 @@
+#pragma once
+// Private to solvers/: the eigensolver back ends behind compute_modes().
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "granet/network/tpetra_types.hpp"
+#include "granet/solvers/vibration_modes.hpp"
+
+namespace granet::solvers::detail {
+
+/// Every eigenpair of the symmetric A, gathered onto rank 0 and solved by LAPACK dsyevd.
+/// `values` (ascending) on every rank; `vectors` (columns) on rank 0 only.
+struct DenseEigen {
+  Eigen::VectorXd values;
+  Eigen::MatrixXd vectors;
+  Eigen::MatrixXd matrix;  ///< rank 0: A itself, dense (for residuals)
+};
+DenseEigen dense_eigen(const tpetra::CrsMatrix& a);
+
+struct ShiftInvertRequest {
+  EigenMethod method = EigenMethod::krylov_schur;
+  int nev = 20;
+  double shift = 0.0;            ///< the operator is (A - shift I)^-1
+  bool definite = true;          ///< A - shift I positive definite: CHOLMOD; otherwise KLU2
+  int block_size = 1;
+  double tolerance = 1e-12;
+  int max_restarts = 500;
+};
+
+/// The `nev` eigenvectors of (A - shift I)^-1 of largest magnitude, orthogonal to `aux`
+/// (orthonormal columns, may be null), as the columns of a MultiVector on A's row map.
+Teuchos::RCP<tpetra::MultiVector> shift_invert_vectors(const Teuchos::RCP<const tpetra::CrsMatrix>& a,
+                                                      const Teuchos::RCP<const tpetra::MultiVector>& aux,
+                                                      const ShiftInvertRequest& request);
+
+/// The structural kernel (translations, then local modes) as orthonormal columns on A's row
+/// map; null when it is empty.
+Teuchos::RCP<tpetra::MultiVector> structural_vectors(const network::VibrationSystem& system,
+                                                    const network::StructuralKernel& kernel);
+
+/// A deterministic pseudo-random value in [-0.5, 0.5) of a global row and a column, the same
+/// whatever the number of ranks.
+double hashed_uniform(long long row, int column, unsigned seed);
+
+}  // namespace granet::solvers::detail
