@@ -23,6 +23,7 @@ granet_add_module(NAME solvers
     src/vibration_modes.cpp
     src/kpm_density.cpp
     src/floppy_modes.cpp
+    src/network_modes.cpp
   PUBLIC_DEPS granet::network MPI::MPI_CXX
   PRIVATE_DEPS granet::trilinos ${CHOLMOD_LIBRARY} ${LAPACK_LIBRARIES})
 target_include_directories(granet_solvers PRIVATE ${CHOLMOD_INCLUDE_DIR})

@@ -7,8 +7,10 @@
 #include "granet/solvers/trilinos_session.hpp"
 #include "compress_command.hpp"
 #include "exit_status.hpp"
+#include "floppy_command.hpp"
 #include "info_command.hpp"
 #include "moduli_command.hpp"
+#include "modes_command.hpp"
 #include "mpi_session.hpp"
 #include "prepare_command.hpp"
 #include "probe_command.hpp"
@@ -22,6 +24,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   granet::apps::register_info_command(app, mpi);
   granet::apps::register_moduli_command(app, mpi);
+  granet::apps::register_modes_command(app, mpi);
+  granet::apps::register_floppy_command(app, mpi);
   granet::apps::register_relax_command(app, mpi);
   granet::apps::register_probe_command(app, mpi);
   granet::apps::register_prepare_command(app, mpi);

@@ -106,8 +106,14 @@ Teuchos::RCP<MV> shift_invert_vectors(const Teuchos::RCP<const tpetra::CrsMatrix
   p.set("Convergence Tolerance", request.tolerance);
   p.set("Block Size", block);
   p.set("Maximum Restarts", request.max_restarts);
-  // Enough room for the wanted vectors and a few blocks more.
-  const int blocks = std::max(3, (2 * request.nev + 10) / block + 2);
+  // Enough room for the wanted vectors and a few blocks more, within the space the auxiliary
+  // vectors leave (Anasazi refuses a basis that cannot be orthogonal).
+  const long long dimension = static_cast<long long>(a->getRowMap()->getGlobalNumElements()) -
+                              (aux == Teuchos::null ? 0 : static_cast<long long>(aux->getNumVectors()));
+  const int blocks = static_cast<int>(std::min<long long>(std::max(3, (2 * request.nev + 10) / block + 2), (dimension - 1) / block));
+  GRANET_REQUIRE(blocks >= 2 && static_cast<long long>(blocks) * block > request.nev + block,
+                 "Anasazi: " + std::to_string(request.nev) + " modes do not fit in the " + std::to_string(dimension) +
+                     " unknowns outside the structural kernel; use --method dense for so small a network");
   Anasazi::ReturnType status = Anasazi::Unconverged;
   switch (request.method) {
     case EigenMethod::lobpcg:

@@ -226,7 +226,8 @@ void anasazi_modes(const network::VibrationSystem& system, const network::Struct
     request.nev = options.nev + 5;
   }
   for (int attempt = 0;; ++attempt) {
-    request.nev = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(request.nev), room - 1));
+    // Leave the Krylov basis room beyond the wanted vectors (a third of the space at most).
+    request.nev = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(request.nev), std::max<std::size_t>(1, room / 3)));
     request.block_size = options.block_size > 0 ? options.block_size : std::min(request.nev, method == EigenMethod::lobpcg ? 10 : 4);
     const auto vectors = detail::shift_invert_vectors(system.matrix, q, request);
     ++out.solves;
@@ -282,7 +283,7 @@ void anasazi_modes(const network::VibrationSystem& system, const network::Struct
       modes.push_back(mode);
       mode_columns.push_back(j);
     }
-    const bool last = attempt >= 6 || static_cast<std::size_t>(request.nev) >= room - 1;
+    const bool last = attempt >= 6 || static_cast<std::size_t>(request.nev) >= std::max<std::size_t>(1, room / 3);
     bool done;
     if (options.window) {
       done = farthest > reach || last;

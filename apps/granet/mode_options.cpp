@@ -1,0 +1,44 @@
+#include "mode_options.hpp"
+
+namespace granet::apps {
+
+void ModeCommandOptions::declare(CLI::App& command) {
+  command.add_option("--springs", springs,
+                     "Contacts that act as springs: backbone (force-carrying, as for the moduli) or all (every overlap)")
+      ->check(CLI::IsMember({"backbone", "all"}))
+      ->capture_default_str();
+  command.add_flag("--frictionless", frictionless, "Normal springs only (K_T = 0); 3 unknowns (translations) per grain");
+  command.add_option("--law", law, "Contact stiffness: hertz or linear")
+      ->check(CLI::IsMember({"hertz", "linear"}))
+      ->capture_default_str();
+  command.add_option("--method", method, "Eigensolver: auto, dense, lobpcg, block-davidson or krylov-schur")
+      ->check(CLI::IsMember({"auto", "dense", "lobpcg", "block-davidson", "krylov-schur"}))
+      ->capture_default_str();
+  command.add_option("--dense-limit", dense_limit, "auto: dense at or below this many unknowns")->capture_default_str();
+  command.add_option("--tolerance", tolerance, "Anasazi convergence tolerance")->check(CLI::PositiveNumber)->capture_default_str();
+  command.add_option("--zero-threshold", zero_threshold, "A mode with lambda <= this x ||A|| is a zero mode")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  command.add_option("--max-restarts", max_restarts, "Anasazi restarts before giving up")->check(CLI::PositiveNumber)->capture_default_str();
+}
+
+network::VibrationOptions ModeCommandOptions::vibration(bool mass_weighted) const {
+  network::VibrationOptions v;
+  v.springs = network::parse_spring_set(springs);
+  v.frictionless = frictionless;
+  v.mass_weighted = mass_weighted;
+  v.stiffness.law = network::parse_stiffness_law(law);
+  return v;
+}
+
+solvers::ModesOptions ModeCommandOptions::modes() const {
+  solvers::ModesOptions m;
+  m.method = solvers::parse_eigen_method(method);
+  m.dense_limit = dense_limit;
+  m.tolerance = tolerance;
+  m.zero_threshold = zero_threshold;
+  m.max_restarts = max_restarts;
+  return m;
+}
+
+}  // namespace granet::apps

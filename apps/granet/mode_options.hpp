@@ -1,0 +1,29 @@
+#pragma once
+// Options shared by `granet modes` and `granet floppy`: which network, which problem, which solver.
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "granet/network/vibration_network.hpp"
+#include "granet/solvers/vibration_modes.hpp"
+
+namespace granet::apps {
+
+struct ModeCommandOptions {
+  std::string springs = "backbone";
+  bool frictionless = false;
+  std::string law = "hertz";
+  std::string method = "auto";
+  std::size_t dense_limit = 4000;
+  double tolerance = 1e-9;
+  double zero_threshold = 1e-10;
+  int max_restarts = 500;
+
+  /// Declares --springs, --frictionless, --law, --method, --dense-limit, --tolerance,
+  /// --zero-threshold, --max-restarts.
+  void declare(CLI::App& command);
+  network::VibrationOptions vibration(bool mass_weighted) const;
+  solvers::ModesOptions modes() const;
+};
+
+}  // namespace granet::apps
