@@ -1,7 +1,7 @@
 // One variant of the eigenmode benchmark per process (so that peak memory is the variant's
 // own): the lowest non-zero modes of A = M^-1/2 K~ M^-1/2 of a packing, printed as one JSON line
 // with the time, peak memory and the eigenvalues found.
-//   modes_bench VARIANT FILE NEV
+//   modes_bench VARIANT FILE NEV [BLOCK_SIZE]   (block size of the granet variants; default granet's)
 // Variants: granet-krylov-schur, granet-block-davidson, granet-lobpcg (granet's compute_modes:
 // Anasazi on (A + s I)^-1, CHOLMOD, the structural kernel as auxiliary vectors), granet-dense
 // (granet's dense path: LAPACK dsyevd with vectors), dense-values (LAPACK dsyevd, eigenvalues
@@ -178,8 +178,8 @@ std::vector<double> arpack_modes(const network::VibrationSystem& system, const n
 int main(int argc, char** argv) {
   Tpetra::ScopeGuard scope(&argc, &argv);
   const std::vector<std::string> args(argv + 1, argv + argc);
-  if (args.size() != 3) {
-    std::cerr << "usage: modes_bench VARIANT FILE NEV\n";
+  if (args.size() != 3 && args.size() != 4) {
+    std::cerr << "usage: modes_bench VARIANT FILE NEV [BLOCK_SIZE]\n";
     return 2;
   }
   const std::string variant = args[0];
@@ -204,12 +204,17 @@ int main(int argc, char** argv) {
     solvers::ModesOptions options;
     options.method = solvers::parse_eigen_method(variant.substr(7));
     options.nev = nev;
+    if (args.size() == 4) options.block_size = std::stoi(args[3]);
     const solvers::ModeSpectrum s = solvers::compute_modes(system, kernel, options);
     for (const auto& m : s.modes)
       if (static_cast<int>(values.size()) < nev) values.push_back(m.eigenvalue);
     zeros = s.numerical_zero_modes;
     out["max_residual"] = s.max_residual;
     out["eigensolver_runs"] = s.solves;
+    out["operator_applications"] = s.operator_applications;
+    out["refinement_steps"] = s.refinement_steps;
+    out["factorization_seconds"] = s.factorization_seconds;
+    out["operator_seconds"] = s.operator_seconds;
   } else if (variant == "dense-values") {
     Eigen::MatrixXd a = dense_matrix(system);
     const int n = static_cast<int>(a.rows());

@@ -10,6 +10,7 @@
 #include <Tpetra_MultiVector.hpp>
 #include <Tpetra_Operator.hpp>
 
+#include <chrono>
 #include <cmath>
 
 #include "eigen_internals.hpp"
@@ -25,30 +26,44 @@ using OP = Tpetra::Operator<double>;
 /// Y = alpha (A - sigma I)^-1 X + beta Y.
 class ShiftInvertOperator final : public OP {
 public:
-  ShiftInvertOperator(const Teuchos::RCP<const tpetra::CrsMatrix>& shifted, bool definite) : shifted_(shifted) {
+  ShiftInvertOperator(const Teuchos::RCP<const tpetra::CrsMatrix>& shifted, bool definite, OperatorStatistics& statistics)
+      : shifted_(shifted), statistics_(statistics) {
+    const auto start = std::chrono::steady_clock::now();
     Teuchos::ParameterList p;
     p.set("Solver", "direct");
-    p.set("Residual Tolerance", 1e-9);
     Teuchos::ParameterList& direct = p.sublist("Direct");
     direct.set("Factorization", definite ? "cholmod" : "klu2");
     direct.set("Regularization", 0.0);
-    direct.set("Refinement Tolerance", 1e-13);
-    direct.set("Maximum Refinement Steps", 20);
+    // One solve with the factors, no refinement: the operator is then a fixed linear map, the
+    // exact inverse of a matrix within rounding of A - sigma I, whose eigenvectors are those of
+    // A to ~ cond * eps. The Rayleigh quotients on A itself, computed afterwards, are accurate
+    // to the square of that, and every returned pair's residual on A is checked.
+    direct.set("Refinement Tolerance", 0.0);
+    direct.set("Maximum Refinement Steps", 1);
     solver_ = make_linear_solver(shifted, p);
+    statistics_.factorization_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
   Teuchos::RCP<const Tpetra::Map<>> getDomainMap() const override { return shifted_->getRowMap(); }
   Teuchos::RCP<const Tpetra::Map<>> getRangeMap() const override { return shifted_->getRowMap(); }
   void apply(const MV& x, MV& y, Teuchos::ETransp, double alpha, double beta) const override {
+    const auto start = std::chrono::steady_clock::now();
     MV solution(x.getMap(), x.getNumVectors());
     const SolveReport report = solver_->solve(x, solution);
-    if (!(report.residual <= 1e-9))
-      throw NumericalError("shift-and-invert: a solve ended with relative residual " + std::to_string(report.residual));
+    statistics_.applications += static_cast<long long>(x.getNumVectors());
+    statistics_.refinement_steps += report.iterations;
+    statistics_.apply_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    // A factorization that is not an inverse within rounding (a singular shifted matrix) shows
+    // here, long before the eigensolver would notice.
+    if (!(report.residual <= 1e-4))
+      throw NumericalError("shift-and-invert: a solve ended with relative residual " + std::to_string(report.residual) +
+                           " (the shift is too close to an eigenvalue)");
     y.update(alpha, solution, beta);
   }
 
 private:
   Teuchos::RCP<const tpetra::CrsMatrix> shifted_;
   std::unique_ptr<LinearSolver> solver_;
+  OperatorStatistics& statistics_;
 };
 
 Teuchos::RCP<tpetra::CrsMatrix> shifted_copy(const tpetra::CrsMatrix& a, double shift) {
@@ -84,13 +99,26 @@ double hashed_uniform(long long row, int column, unsigned seed) {
   return static_cast<double>(z >> 11) * 0x1.0p-53 - 0.5;
 }
 
-Teuchos::RCP<MV> shift_invert_vectors(const Teuchos::RCP<const tpetra::CrsMatrix>& a, const Teuchos::RCP<const MV>& aux,
+class ShiftInvert {
+public:
+  Teuchos::RCP<ShiftInvertOperator> op;
+};
+
+std::shared_ptr<ShiftInvert> make_shift_invert(const Teuchos::RCP<const tpetra::CrsMatrix>& a, double shift, bool definite,
+                                               OperatorStatistics& statistics) {
+  auto out = std::make_shared<ShiftInvert>();
+  out->op = Teuchos::rcp(new ShiftInvertOperator(shifted_copy(*a, shift), definite, statistics));
+  return out;
+}
+
+Teuchos::RCP<MV> shift_invert_vectors(const std::shared_ptr<ShiftInvert>& shift_invert, const Teuchos::RCP<const MV>& aux,
                                       const ShiftInvertRequest& request) {
-  const auto op = Teuchos::rcp(new ShiftInvertOperator(shifted_copy(*a, request.shift), request.definite));
+  const Teuchos::RCP<OP> op = shift_invert->op;
+  const auto a_map = op->getDomainMap();
   const int block = std::max(1, request.block_size);
-  auto initial = Teuchos::rcp(new MV(a->getRowMap(), block));
+  auto initial = Teuchos::rcp(new MV(a_map, block));
   {
-    const auto rows = a->getRowMap();
+    const auto rows = a_map;
     auto view = initial->getLocalViewHost(Tpetra::Access::OverwriteAll);
     for (std::size_t r = 0; r < rows->getNodeNumElements(); ++r)
       for (int j = 0; j < block; ++j) view(r, j) = hashed_uniform(rows->getGlobalElement(static_cast<int>(r)), j, 7u);
@@ -108,7 +136,7 @@ Teuchos::RCP<MV> shift_invert_vectors(const Teuchos::RCP<const tpetra::CrsMatrix
   p.set("Maximum Restarts", request.max_restarts);
   // Enough room for the wanted vectors and a few blocks more, within the space the auxiliary
   // vectors leave (Anasazi refuses a basis that cannot be orthogonal).
-  const long long dimension = static_cast<long long>(a->getRowMap()->getGlobalNumElements()) -
+  const long long dimension = static_cast<long long>(a_map->getGlobalNumElements()) -
                               (aux == Teuchos::null ? 0 : static_cast<long long>(aux->getNumVectors()));
   const int blocks = static_cast<int>(std::min<long long>(std::max(3, (2 * request.nev + 10) / block + 2), (dimension - 1) / block));
   GRANET_REQUIRE(blocks >= 2 && static_cast<long long>(blocks) * block > request.nev + block,

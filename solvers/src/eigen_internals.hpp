@@ -1,5 +1,6 @@
 #pragma once
 // Private to solvers/: the eigensolver back ends behind compute_modes().
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -29,9 +30,23 @@ struct ShiftInvertRequest {
   int max_restarts = 500;
 };
 
-/// The `nev` eigenvectors of (A - shift I)^-1 of largest magnitude, orthogonal to `aux`
-/// (orthonormal columns, may be null), as the columns of a MultiVector on A's row map.
-Teuchos::RCP<tpetra::MultiVector> shift_invert_vectors(const Teuchos::RCP<const tpetra::CrsMatrix>& a,
+/// What the shift-and-invert operator cost.
+struct OperatorStatistics {
+  long long applications = 0;  ///< vectors (columns) the inverse was applied to
+  long long refinement_steps = 0;
+  double factorization_seconds = 0.0;
+  double apply_seconds = 0.0;
+};
+
+/// (A - shift I)^-1, factored once (CHOLMOD when definite, KLU2 otherwise) and applied by one
+/// solve with the factors. Opaque here; Anasazi sees a Tpetra::Operator.
+class ShiftInvert;
+std::shared_ptr<ShiftInvert> make_shift_invert(const Teuchos::RCP<const tpetra::CrsMatrix>& a, double shift, bool definite,
+                                               OperatorStatistics& statistics);
+
+/// The `nev` eigenvectors of `op` of largest magnitude, orthogonal to `aux` (orthonormal
+/// columns, may be null), as the columns of a MultiVector on A's row map.
+Teuchos::RCP<tpetra::MultiVector> shift_invert_vectors(const std::shared_ptr<ShiftInvert>& op,
                                                       const Teuchos::RCP<const tpetra::MultiVector>& aux,
                                                       const ShiftInvertRequest& request);
 

@@ -202,121 +202,184 @@ void dense_modes(const network::VibrationSystem& system, const network::Structur
   broadcast_matrix(*comm, out.mechanisms);
 }
 
+/// One eigenpair found by Anasazi: where it is, and what it is on A.
+struct FoundPair {
+  std::size_t batch = 0;
+  int column = 0;
+  double lambda = 0.0, residual = 0.0;
+  ModeSums sums;
+};
+
+/// Rayleigh quotients, residuals on A and per-mode sums of the columns of `vectors`.
+std::vector<FoundPair> evaluate(const network::VibrationSystem& system, const MV& vectors, std::size_t batch) {
+  const auto comm = system.map->getComm();
+  const int m = static_cast<int>(vectors.getNumVectors());
+  MV product(system.map, m);
+  system.matrix->apply(vectors, product);
+  std::vector<double> yay(m), yy(m), residual_norm(m);
+  product.dot(vectors, Teuchos::ArrayView<double>(yay));
+  vectors.dot(vectors, Teuchos::ArrayView<double>(yy));
+  std::vector<FoundPair> pairs(m);
+  for (int j = 0; j < m; ++j) pairs[j] = {batch, j, yay[j] / yy[j], 0.0, {}};
+  {
+    auto r = product.getLocalViewHost(Tpetra::Access::ReadWrite);
+    auto y = vectors.getLocalViewHost(Tpetra::Access::ReadOnly);
+    for (std::size_t i = 0; i < r.extent(0); ++i)
+      for (int j = 0; j < m; ++j) r(i, j) -= pairs[j].lambda * y(i, j);
+  }
+  product.norm2(Teuchos::ArrayView<double>(residual_norm));
+  std::vector<double> sums(3 * m, 0.0), total(3 * m, 0.0);
+  {
+    auto y = vectors.getLocalViewHost(Tpetra::Access::ReadOnly);
+    std::vector<double> column(y.extent(0));
+    for (int j = 0; j < m; ++j) {
+      for (std::size_t i = 0; i < y.extent(0); ++i) column[i] = y(i, j);
+      const ModeSums s = mode_sums(column.data(), column.size(), system.dofs_per_grain);
+      sums[3 * j] = s.norm2;
+      sums[3 * j + 1] = s.grain_sq;
+      sums[3 * j + 2] = s.rotational;
+    }
+  }
+  Teuchos::reduceAll<int, double>(*comm, Teuchos::REDUCE_SUM, 3 * m, sums.data(), total.data());
+  for (int j = 0; j < m; ++j) {
+    pairs[j].residual = residual_norm[j] / (system.norm_bound * std::sqrt(yy[j]));
+    pairs[j].sums = {total[3 * j], total[3 * j + 1], total[3 * j + 2]};
+  }
+  return pairs;
+}
+
+/// The columns of several MultiVectors side by side (null entries skipped).
+Teuchos::RCP<MV> side_by_side(const Teuchos::RCP<const tpetra::Map>& map, const std::vector<Teuchos::RCP<const MV>>& parts) {
+  std::size_t columns = 0;
+  for (const auto& p : parts)
+    if (p != Teuchos::null) columns += p->getNumVectors();
+  if (columns == 0) return Teuchos::null;
+  auto out = Teuchos::rcp(new MV(map, columns));
+  std::size_t at = 0;
+  for (const auto& p : parts) {
+    if (p == Teuchos::null) continue;
+    const std::size_t n = p->getNumVectors();
+    out->subViewNonConst(Teuchos::Range1D(at, at + n - 1))->assign(*p);
+    at += n;
+  }
+  return out;
+}
+
+/// Anasazi on the shifted inverse. When a run falls short (too few non-zero modes, or a window
+/// not yet covered), the next run looks for the rest only: every pair found so far joins the
+/// structural kernel as an auxiliary vector, so no work is repeated.
 void anasazi_modes(const network::VibrationSystem& system, const network::StructuralKernel& kernel, EigenMethod method,
                    const ModesOptions& options, ModeSpectrum& out) {
   const auto comm = system.map->getComm();
-  const auto q = detail::structural_vectors(system, kernel);
+  const Teuchos::RCP<const MV> q = detail::structural_vectors(system, kernel);
   const double zero = options.zero_threshold * system.norm_bound;
-  const std::size_t n = system.n_unknowns(), room = n - std::min(n, kernel.in_matrix());
-  GRANET_REQUIRE(room > 1, "modes: no room for an iterative eigensolver (" + std::to_string(room) +
+  const std::size_t n = system.n_unknowns();
+  std::size_t room = n - std::min(n, kernel.in_matrix());
+  GRANET_REQUIRE(room > 3, "modes: no room for an iterative eigensolver (" + std::to_string(room) +
                                " unknowns outside the structural kernel); use --method dense");
   detail::ShiftInvertRequest request;
   request.method = method;
   request.tolerance = options.tolerance;
   request.max_restarts = options.max_restarts;
   double reach = 0.0;  // window: every eigenvalue within this distance of the shift is wanted
+  int wanted = options.nev + 5;
   if (options.window) {
     const double low = options.window->first * options.window->first, high = options.window->second * options.window->second;
     request.shift = 0.5 * (low + high);
     request.definite = false;
     reach = 0.5 * (high - low);
-    request.nev = 20;
+    wanted = 20;
   } else {
     request.shift = -1e-8 * system.norm_bound;
-    request.nev = options.nev + 5;
   }
+  detail::OperatorStatistics statistics;
+  const auto shift_invert = detail::make_shift_invert(system.matrix, request.shift, request.definite, statistics);
+  std::vector<Teuchos::RCP<const MV>> batches;
+  std::vector<FoundPair> found;
   for (int attempt = 0;; ++attempt) {
     // Leave the Krylov basis room beyond the wanted vectors (a third of the space at most).
-    request.nev = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(request.nev), std::max<std::size_t>(1, room / 3)));
+    request.nev = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(wanted), std::max<std::size_t>(1, room / 3)));
     request.block_size = options.block_size > 0 ? options.block_size : std::min(request.nev, method == EigenMethod::lobpcg ? 10 : 4);
-    const auto vectors = detail::shift_invert_vectors(system.matrix, q, request);
+    std::vector<Teuchos::RCP<const MV>> aux_parts{q};
+    aux_parts.insert(aux_parts.end(), batches.begin(), batches.end());
+    const Teuchos::RCP<const MV> vectors =
+        detail::shift_invert_vectors(shift_invert, side_by_side(system.map, aux_parts), request);
     ++out.solves;
-    const int m = static_cast<int>(vectors->getNumVectors());
-    MV product(system.map, m);
-    system.matrix->apply(*vectors, product);
-    std::vector<double> yay(m), yy(m);
-    product.dot(*vectors, Teuchos::ArrayView<double>(yay));
-    vectors->dot(*vectors, Teuchos::ArrayView<double>(yy));
-    std::vector<double> lambda(m);
-    for (int j = 0; j < m; ++j) lambda[j] = yay[j] / yy[j];
-    MV residual(product, Teuchos::Copy);
-    {
-      auto r = residual.getLocalViewHost(Tpetra::Access::ReadWrite);
-      auto y = vectors->getLocalViewHost(Tpetra::Access::ReadOnly);
-      for (std::size_t i = 0; i < r.extent(0); ++i)
-        for (int j = 0; j < m; ++j) r(i, j) -= lambda[j] * y(i, j);
+    batches.push_back(vectors);
+    const auto pairs = evaluate(system, *vectors, batches.size() - 1);
+    found.insert(found.end(), pairs.begin(), pairs.end());
+    room -= std::min(room, pairs.size());
+
+    std::size_t wanted_found = 0;
+    double farthest = 0.0, last_farthest = 0.0;
+    for (const FoundPair& p : found) {
+      farthest = std::max(farthest, std::abs(p.lambda - request.shift));
+      wanted_found += p.lambda > zero && in_window(options, std::sqrt(std::max(0.0, p.lambda)));
     }
-    std::vector<double> residual_norm(m);
-    residual.norm2(Teuchos::ArrayView<double>(residual_norm));
-    // Per-mode sums over this rank's grains, then over all ranks.
-    std::vector<double> sums(3 * m, 0.0), total(3 * m, 0.0);
-    {
-      auto y = vectors->getLocalViewHost(Tpetra::Access::ReadOnly);
-      std::vector<double> column(y.extent(0));
-      for (int j = 0; j < m; ++j) {
-        for (std::size_t i = 0; i < y.extent(0); ++i) column[i] = y(i, j);
-        const ModeSums s = mode_sums(column.data(), column.size(), system.dofs_per_grain);
-        sums[3 * j] = s.norm2;
-        sums[3 * j + 1] = s.grain_sq;
-        sums[3 * j + 2] = s.rotational;
-      }
-    }
-    Teuchos::reduceAll<int, double>(*comm, Teuchos::REDUCE_SUM, 3 * m, sums.data(), total.data());
-    std::vector<int> order(m);
-    std::iota(order.begin(), order.end(), 0);
-    std::sort(order.begin(), order.end(), [&](int a, int b) { return lambda[a] < lambda[b]; });
-    std::vector<Mode> modes;
-    std::vector<int> mode_columns, zero_columns;
-    double farthest = 0.0, max_residual = 0.0;
-    for (int j : order) {
-      max_residual = std::max(max_residual, residual_norm[j] / (system.norm_bound * std::sqrt(yy[j])));
-      farthest = std::max(farthest, std::abs(lambda[j] - request.shift));
-      if (lambda[j] <= zero) {
-        zero_columns.push_back(j);
-        continue;
-      }
-      Mode mode;
-      mode.eigenvalue = lambda[j];
-      mode.residual = residual_norm[j] / (system.norm_bound * std::sqrt(yy[j]));
-      finish_mode(mode, {total[3 * j], total[3 * j + 1], total[3 * j + 2]}, system.n_grains);
-      if (!in_window(options, mode.frequency)) continue;
-      modes.push_back(mode);
-      mode_columns.push_back(j);
-    }
-    const bool last = attempt >= 6 || static_cast<std::size_t>(request.nev) >= std::max<std::size_t>(1, room / 3);
+    for (const FoundPair& p : pairs) last_farthest = std::max(last_farthest, std::abs(p.lambda - request.shift));
+    const bool last = attempt >= 8 || room <= 3;
     bool done;
     if (options.window) {
-      done = farthest > reach || last;
-      // A window from 0 that was searched to its edge holds every zero mode.
+      done = last_farthest > reach || last;
+      // A window from 0 searched past its edge holds every zero mode.
       out.kernel_complete = farthest > reach && options.window->first == 0.0;
+      wanted = 2 * request.nev;
     } else {
-      done = static_cast<int>(modes.size()) >= options.nev || last;
-      out.kernel_complete = !modes.empty();
-      if (done && static_cast<int>(modes.size()) > options.nev) {
-        modes.resize(static_cast<std::size_t>(options.nev));
-        mode_columns.resize(static_cast<std::size_t>(options.nev));
-      }
+      done = static_cast<int>(wanted_found) >= options.nev || last;
+      out.kernel_complete = wanted_found > 0;
+      wanted = options.nev - static_cast<int>(wanted_found) + 5;
     }
-    if (!done) {
-      request.nev = options.window ? 2 * request.nev
-                                   : request.nev + static_cast<int>(zero_columns.size()) + (options.nev - static_cast<int>(modes.size())) + 5;
+    if (done) break;
+  }
+  out.operator_applications = statistics.applications;
+  out.refinement_steps = statistics.refinement_steps;
+  out.factorization_seconds = statistics.factorization_seconds;
+  out.operator_seconds = statistics.apply_seconds;
+  std::sort(found.begin(), found.end(), [](const FoundPair& a, const FoundPair& b) { return a.lambda < b.lambda; });
+  std::vector<std::vector<int>> zero_columns(batches.size()), mode_columns(batches.size());
+  std::vector<std::pair<std::size_t, int>> mode_order;
+  for (const FoundPair& p : found) {
+    out.max_residual = std::max(out.max_residual, p.residual);
+    if (p.lambda <= zero) {
+      zero_columns[p.batch].push_back(p.column);
       continue;
     }
-    out.modes = std::move(modes);
-    out.max_residual = max_residual;
-    out.numerical_zero_modes = kernel.in_matrix() + zero_columns.size();
-    out.mechanisms = gather_columns(*vectors, zero_columns);
-    if (comm->getRank() == 0 && out.mechanisms.cols() > 0) {
-      // Orthonormal columns (Anasazi's are, to its tolerance; make it exact).
-      Eigen::HouseholderQR<Eigen::MatrixXd> qr(out.mechanisms);
-      out.mechanisms = qr.householderQ() * Eigen::MatrixXd::Identity(out.mechanisms.rows(), out.mechanisms.cols());
+    Mode mode;
+    mode.eigenvalue = p.lambda;
+    mode.residual = p.residual;
+    finish_mode(mode, p.sums, system.n_grains);
+    if (!in_window(options, mode.frequency)) continue;
+    if (!options.window && static_cast<int>(out.modes.size()) >= options.nev) continue;
+    out.modes.push_back(mode);
+    mode_order.emplace_back(p.batch, p.column);
+  }
+  std::size_t n_zero = 0;
+  for (const auto& z : zero_columns) n_zero += z.size();
+  out.numerical_zero_modes = kernel.in_matrix() + n_zero;
+  // Mechanisms: the zero pairs (orthogonal to the structural kernel by construction).
+  std::vector<Eigen::MatrixXd> zero_parts;
+  for (std::size_t b = 0; b < batches.size(); ++b)
+    if (!zero_columns[b].empty()) zero_parts.push_back(gather_columns(*batches[b], zero_columns[b]));
+  if (comm->getRank() == 0 && n_zero > 0) {
+    Eigen::MatrixXd z(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n_zero));
+    Eigen::Index at = 0;
+    for (const auto& part : zero_parts) {
+      z.middleCols(at, part.cols()) = part;
+      at += part.cols();
     }
-    broadcast_matrix(*comm, out.mechanisms);
-    if (options.keep_vectors) {
-      Eigen::MatrixXd y = gather_columns(*vectors, mode_columns);
-      if (comm->getRank() == 0) out.vectors = displacements(system, y);
+    // Orthonormal columns (Anasazi's are, to its tolerance; make it exact).
+    Eigen::HouseholderQR<Eigen::MatrixXd> qr(z);
+    out.mechanisms = qr.householderQ() * Eigen::MatrixXd::Identity(z.rows(), z.cols());
+  }
+  broadcast_matrix(*comm, out.mechanisms);
+  if (options.keep_vectors) {
+    std::vector<Eigen::MatrixXd> columns;
+    for (const auto& [batch, column] : mode_order) columns.push_back(gather_columns(*batches[batch], {column}));
+    if (comm->getRank() == 0) {
+      Eigen::MatrixXd y(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(columns.size()));
+      for (std::size_t k = 0; k < columns.size(); ++k) y.col(static_cast<Eigen::Index>(k)) = columns[k].col(0);
+      out.vectors = displacements(system, y);
     }
-    return;
   }
 }
 

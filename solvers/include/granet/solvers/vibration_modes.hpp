@@ -69,6 +69,9 @@ struct ModeSpectrum {
   double max_residual = 0.0;
   double seconds = 0.0;
   int solves = 0;                        ///< eigensolver runs (the lowest-mode search may enlarge nev)
+  long long operator_applications = 0;   ///< Anasazi: vectors the shifted inverse was applied to
+  long long refinement_steps = 0;        ///< ... and the direct solver's refinement steps for them
+  double factorization_seconds = 0.0, operator_seconds = 0.0;
   /// Rank 0, with keep_vectors: eigenvectors v = S^-1 y of the modes (n_unknowns x modes),
   /// normalised to v^T M v = 1 (plain: |v| = 1), rows in the order of system.dofs.
   Eigen::MatrixXd vectors;
