@@ -317,7 +317,7 @@ void anasazi_modes(const network::VibrationSystem& system, const network::Struct
       wanted_found += p.lambda > zero && in_window(options, std::sqrt(std::max(0.0, p.lambda)));
     }
     for (const FoundPair& p : pairs) last_farthest = std::max(last_farthest, std::abs(p.lambda - request.shift));
-    const bool last = attempt >= 8 || room <= 3;
+    const bool last = attempt >= 10 || room <= 3;
     bool done;
     if (options.window) {
       done = last_farthest > reach || last;
@@ -327,7 +327,9 @@ void anasazi_modes(const network::VibrationSystem& system, const network::Struct
     } else {
       done = static_cast<int>(wanted_found) >= options.nev || last;
       out.kernel_complete = wanted_found > 0;
-      wanted = options.nev - static_cast<int>(wanted_found) + 5;
+      // Mechanisms took places: look for the rest, and for twice as many while they keep coming.
+      const bool only_zeros = std::all_of(pairs.begin(), pairs.end(), [&](const FoundPair& p) { return p.lambda <= zero; });
+      wanted = std::max(options.nev - static_cast<int>(wanted_found) + 5, only_zeros ? 2 * request.nev : 0);
     }
     if (done) break;
   }

@@ -260,6 +260,36 @@ TEST(Floppy, HyperstaticityOfTheFccCrystalAndItsIndependenceOfRattlerContacts) {
   EXPECT_EQ(every.floppy.mechanisms + every.spectrum.structural_zero_modes, every.spectrum.numerical_zero_modes);
 }
 
+TEST(Floppy, KrylovSchurCountsTheMechanismsTheDensePathCounts) {
+  // Normal springs only on a loose disordered network, and the gear mechanisms of an even
+  // simple cubic crystal (12 of them, one degenerate eigenvalue): the iterative search meets
+  // them before any non-zero mode and must grow past them.
+  network::VibrationOptions frictionless;
+  frictionless.frictionless = true;
+  const std::pair<Packing, network::VibrationOptions> cases[] = {
+      {testing::perturbed_fcc(3, 1e-3, 5e-4, 0.1, 0.08, 11), frictionless},
+      {testing::simple_cubic(4, 1e-3, 1e-3), network::VibrationOptions{}}};
+  for (const auto& [p, vibration] : cases) {
+    ModesOptions dense, iterative;
+    dense.method = EigenMethod::dense;
+    iterative.method = EigenMethod::krylov_schur;
+    iterative.nev = 1;
+    const Analysis reference = analyse(p, vibration, dense), a = analyse(p, vibration, iterative);
+    ASSERT_GE(reference.floppy.mechanisms, 3u);
+    EXPECT_EQ(a.floppy.mechanisms, reference.floppy.mechanisms);
+    EXPECT_EQ(a.spectrum.numerical_zero_modes, reference.spectrum.numerical_zero_modes);
+    EXPECT_EQ(a.floppy.hyperstaticity, reference.floppy.hyperstaticity);
+    EXPECT_TRUE(a.spectrum.kernel_complete);
+    ASSERT_EQ(a.spectrum.modes.size(), 1u);
+    // The loose network's lowest mode is nearly a mechanism (lambda ~ 1e-9 ||A||): both methods
+    // know it to rounding of ||A|| only, a few eps ||A||, not to 1e-8 of itself.
+    const double lambda = reference.spectrum.modes[0].eigenvalue;
+    EXPECT_NEAR(a.spectrum.modes[0].eigenvalue, lambda, 1e-8 * lambda + 1e-15 * reference.system.norm_bound)
+        << "lambda / ||A|| " << lambda / reference.system.norm_bound;
+    EXPECT_EQ(a.floppy.mechanism_clusters.size(), reference.floppy.mechanism_clusters.size());
+  }
+}
+
 class AnasaziAgainstDense : public ::testing::TestWithParam<EigenMethod> {};
 
 TEST_P(AnasaziAgainstDense, LowestModesAgreeToEightDigits) {
