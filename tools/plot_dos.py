@@ -11,7 +11,7 @@ import os
 import sys
 
 COLOURS = ["#1b6ca8", "#c0392b", "#27ae60", "#8e44ad", "#d35400", "#2c3e50"]
-PANEL_W, PANEL_H, MARGIN = 330, 250, 58
+PANEL_W, PANEL_H, MARGIN = 340, 250, 72
 
 
 def binned_mean(run, key):
@@ -39,7 +39,7 @@ def panel(x0, title, series, ylabel):
         out.append(f'<text x="{sx(x)}" y="{PANEL_H - 26}" text-anchor="middle" font-size="10">{x:.3g}</text>')
         out.append(f'<text x="{x0 + MARGIN - 4}" y="{sy(y) + 3}" text-anchor="end" font-size="10">{y:.3g}</text>')
     out.append(f'<text x="{x0 + PANEL_W / 2}" y="{PANEL_H - 10}" text-anchor="middle" font-size="10">ω [rad/s]</text>')
-    out.append(f'<text x="{x0 + 12}" y="{PANEL_H / 2}" font-size="10" transform="rotate(-90 {x0 + 12} {PANEL_H / 2})" '
+    out.append(f'<text x="{x0 + 14}" y="{PANEL_H / 2}" font-size="10" transform="rotate(-90 {x0 + 14} {PANEL_H / 2})" '
                f'text-anchor="middle">{ylabel}</text>')
     for index, (label, points) in enumerate(series):
         colour = COLOURS[index % len(COLOURS)]

@@ -28,6 +28,8 @@ struct ModesCommandOptions {
   std::string window;
   bool stiffness = false;
   int dos_bins = 0;
+  std::string dos_method = "auto";
+  double dos_max = 0.0;
   int kpm_moments = 300, kpm_vectors = 16;
   std::string csv_path, modes_path;
   bool json = false;
@@ -54,10 +56,14 @@ struct DensityOfStates {
 DensityOfStates density_of_states(const solvers::NetworkModes& a, const ModesCommandOptions& options) {
   DensityOfStates dos;
   const bool full = !a.spectrum.spectrum.empty() && options.window.empty();
-  const double top = full && !a.spectrum.modes.empty() ? a.spectrum.modes.back().frequency * (1.0 + 1e-9)
-                                                       : std::sqrt(a.system.norm_bound);
+  GRANET_REQUIRE(full || options.dos_method != "exact",
+                 "--dos-method exact: needs the whole spectrum (--method dense, no --window)");
+  const bool exact = full && options.dos_method != "kpm";
+  double top = options.dos_max;
+  if (!(top > 0.0))
+    top = exact && !a.spectrum.modes.empty() ? a.spectrum.modes.back().frequency * (1.0 + 1e-9) : std::sqrt(a.system.norm_bound);
   for (int k = 0; k <= options.dos_bins; ++k) dos.edges.push_back(top * k / options.dos_bins);
-  if (full) {
+  if (exact) {
     dos.method = "exact";
     dos.counts = solvers::frequency_histogram(a.spectrum.modes, dos.edges);
   } else {
@@ -229,6 +235,12 @@ void register_modes_command(CLI::App& app, const MpiSession& mpi) {
   auto* stiffness = command->add_flag("--stiffness", options->stiffness, "The plain stiffness spectrum K~ v = lambda v");
   mass->excludes(stiffness);
   command->add_option("--dos", options->dos_bins, "Density of states as a histogram of this many bins")->check(CLI::PositiveNumber);
+  command->add_option("--dos-method", options->dos_method,
+                      "exact (the whole spectrum, dense path), kpm (kernel polynomial estimate) or auto")
+      ->check(CLI::IsMember({"auto", "exact", "kpm"}))
+      ->capture_default_str();
+  command->add_option("--dos-max", options->dos_max, "Upper edge of the histogram [rad/s] (default: the largest frequency, or sqrt(||A||))")
+      ->check(CLI::PositiveNumber);
   command->add_option("--kpm-moments", options->kpm_moments, "Chebyshev moments of the KPM estimate")->capture_default_str();
   command->add_option("--kpm-vectors", options->kpm_vectors, "Random vectors of the KPM estimate")->capture_default_str();
   command->add_option("--csv", options->csv_path, "Write omega, participation, rotational share per mode to this CSV file");
