@@ -6,7 +6,7 @@
 // Anasazi on (A + s I)^-1, CHOLMOD, the structural kernel as auxiliary vectors), granet-dense
 // (granet's dense path: LAPACK dsyevd with vectors), dense-values (LAPACK dsyevd, eigenvalues
 // only: the cheapest dense reference), arpack-shift-invert (ARPACK dsaupd mode 3 on the same
-// shift, factored by CHOLMOD, the same kernel projected out of its operator).
+// shift, factored by CHOLMOD, the same kernel projected out of its operator by the same projector).
 #include <Teuchos_DefaultMpiComm.hpp>
 #include <Tpetra_Core.hpp>
 #include <Tpetra_CrsMatrix.hpp>
@@ -115,20 +115,14 @@ std::vector<double> arpack_modes(const network::VibrationSystem& system, const n
   p[n] = static_cast<SuiteSparse_long>(at);
   cholmod_factor* factor = cholmod_l_analyze(a, &common);
   cholmod_l_factorize(a, factor, &common);
-  // Q as dense columns.
-  Eigen::MatrixXd q = Eigen::MatrixXd::Zero(n, static_cast<Eigen::Index>(kernel.in_matrix()));
-  const int per = system.dofs_per_grain;
-  for (std::size_t node = 0; node < system.dofs.n_nodes(); ++node)
-    q.block(static_cast<Eigen::Index>(node * per), 0, per, static_cast<Eigen::Index>(kernel.translations)) =
-        kernel.translation_blocks[node];
-  Eigen::Index column = static_cast<Eigen::Index>(kernel.translations);
-  for (const auto& l : kernel.local) {
-    q.block(static_cast<Eigen::Index>(l.node * per), column, per, l.basis.cols()) = l.basis;
-    column += l.basis.cols();
-  }
+  // The same projector granet's operator uses (its structure: local modes grain by grain).
+  const network::StructuralProjector projector(kernel);
+  const std::size_t nodes = system.dofs.n_nodes();
   auto project = [&](double* v) {
-    Eigen::Map<Eigen::VectorXd> m(v, n);
-    if (q.cols() > 0) m -= q * (q.transpose() * m);
+    std::vector<double> dots(kernel.translations);
+    projector.remove_local_modes(0, nodes, v);
+    projector.translation_dots(0, nodes, v, dots.data());
+    projector.remove_translations(0, nodes, dots.data(), v);
   };
   cholmod_dense* rhs = cholmod_l_allocate_dense(n, 1, n, CHOLMOD_REAL, &common);
   const a_int ncv = std::min<a_int>(static_cast<a_int>(n), 2 * nev + 20), lworkl = ncv * (ncv + 8);
@@ -230,11 +224,19 @@ int main(int argc, char** argv) {
     values = lowest_nonzero(w, zero, nev, zeros);
 #ifdef GRANET_HAVE_ARPACK
   } else if (variant == "arpack-shift-invert") {
-    int iterations = 0;
-    const std::vector<double> found = arpack_modes(system, kernel, nev + 5, 1e-9, iterations);
-    values = lowest_nonzero(found, zero, nev, zeros);
+    // As granet does: ask for nev + 5; if mechanisms took places, ask again for more (ARPACK
+    // cannot keep what it found, so the second run starts afresh).
+    int iterations = 0, runs = 0, total_iterations = 0;
+    for (int request = nev + 5;; ++runs) {
+      const std::vector<double> found = arpack_modes(system, kernel, request, 1e-9, iterations);
+      total_iterations += iterations;
+      values = lowest_nonzero(found, zero, nev, zeros);
+      if (static_cast<int>(values.size()) >= nev || runs >= 5) break;
+      request += nev - static_cast<int>(values.size()) + 5;
+    }
     zeros += kernel.in_matrix();
-    out["operator_applications"] = iterations;
+    out["operator_applications"] = total_iterations;
+    out["eigensolver_runs"] = runs + 1;
 #endif
   } else {
     std::cerr << "modes_bench: unknown variant " << variant << '\n';

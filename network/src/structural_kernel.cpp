@@ -80,3 +80,39 @@ StructuralKernel structural_kernel(const Packing& packing, const ContactNetwork&
 }
 
 }  // namespace granet::network
+
+namespace granet::network {
+
+StructuralProjector::StructuralProjector(const StructuralKernel& kernel)
+    : kernel_(kernel), local_of_node_(kernel.translation_blocks.size(), -1) {
+  for (std::size_t k = 0; k < kernel.local.size(); ++k) local_of_node_[kernel.local[k].node] = static_cast<long long>(k);
+}
+
+void StructuralProjector::remove_local_modes(std::size_t first_node, std::size_t end_node, double* v) const {
+  const int per = kernel_.dofs_per_grain;
+  for (std::size_t node = first_node; node < end_node; ++node) {
+    if (local_of_node_[node] < 0) continue;
+    const Eigen::MatrixXd& basis = kernel_.local[static_cast<std::size_t>(local_of_node_[node])].basis;
+    Eigen::Map<Eigen::VectorXd> block(v + (node - first_node) * per, per);
+    block -= basis * (basis.transpose() * block);
+  }
+}
+
+void StructuralProjector::translation_dots(std::size_t first_node, std::size_t end_node, const double* v, double* dots) const {
+  const int per = kernel_.dofs_per_grain;
+  const auto t = static_cast<Eigen::Index>(kernel_.translations);
+  Eigen::Map<Eigen::VectorXd> sum(dots, t);
+  sum.setZero();
+  for (std::size_t node = first_node; node < end_node; ++node)
+    sum += kernel_.translation_blocks[node].transpose() * Eigen::Map<const Eigen::VectorXd>(v + (node - first_node) * per, per);
+}
+
+void StructuralProjector::remove_translations(std::size_t first_node, std::size_t end_node, const double* coefficients,
+                                              double* v) const {
+  const int per = kernel_.dofs_per_grain;
+  const Eigen::Map<const Eigen::VectorXd> c(coefficients, static_cast<Eigen::Index>(kernel_.translations));
+  for (std::size_t node = first_node; node < end_node; ++node)
+    Eigen::Map<Eigen::VectorXd>(v + (node - first_node) * per, per) -= kernel_.translation_blocks[node] * c;
+}
+
+}  // namespace granet::network

@@ -23,11 +23,15 @@ namespace {
 using MV = tpetra::MultiVector;
 using OP = Tpetra::Operator<double>;
 
-/// Y = alpha (A - sigma I)^-1 X + beta Y.
+/// Y = alpha P (A - sigma I)^-1 P X + beta Y, P the projector off a known invariant subspace (the
+/// structural kernel): applied once per application instead of the eigensolver's repeated
+/// orthogonalisation of every basis vector against that subspace.
 class ShiftInvertOperator final : public OP {
 public:
-  ShiftInvertOperator(const Teuchos::RCP<const tpetra::CrsMatrix>& shifted, bool definite, OperatorStatistics& statistics)
-      : shifted_(shifted), statistics_(statistics) {
+  ShiftInvertOperator(const Teuchos::RCP<const tpetra::CrsMatrix>& shifted, bool definite, Projection projection,
+                      long long deflated_dimension, OperatorStatistics& statistics)
+      : shifted_(shifted), projection_(std::move(projection)), deflated_dimension_(deflated_dimension),
+        statistics_(statistics) {
     const auto start = std::chrono::steady_clock::now();
     Teuchos::ParameterList p;
     p.set("Solver", "direct");
@@ -47,8 +51,10 @@ public:
   Teuchos::RCP<const Tpetra::Map<>> getRangeMap() const override { return shifted_->getRowMap(); }
   void apply(const MV& x, MV& y, Teuchos::ETransp, double alpha, double beta) const override {
     const auto start = std::chrono::steady_clock::now();
-    MV solution(x.getMap(), x.getNumVectors());
-    const SolveReport report = solver_->solve(x, solution);
+    MV projected(x, Teuchos::Copy), solution(x.getMap(), x.getNumVectors());
+    project(projected);
+    const SolveReport report = solver_->solve(projected, solution);
+    project(solution);
     statistics_.applications += static_cast<long long>(x.getNumVectors());
     statistics_.refinement_steps += report.iterations;
     statistics_.apply_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -60,8 +66,15 @@ public:
     y.update(alpha, solution, beta);
   }
 
+  long long deflated_dimension() const { return deflated_dimension_; }
+  void project(MV& v) const {
+    if (projection_) projection_(v);
+  }
+
 private:
   Teuchos::RCP<const tpetra::CrsMatrix> shifted_;
+  Projection projection_;
+  long long deflated_dimension_ = 0;
   std::unique_ptr<LinearSolver> solver_;
   OperatorStatistics& statistics_;
 };
@@ -105,9 +118,11 @@ public:
 };
 
 std::shared_ptr<ShiftInvert> make_shift_invert(const Teuchos::RCP<const tpetra::CrsMatrix>& a, double shift, bool definite,
+                                               Projection projection, long long deflated_dimension,
                                                OperatorStatistics& statistics) {
   auto out = std::make_shared<ShiftInvert>();
-  out->op = Teuchos::rcp(new ShiftInvertOperator(shifted_copy(*a, shift), definite, statistics));
+  out->op = Teuchos::rcp(
+      new ShiftInvertOperator(shifted_copy(*a, shift), definite, std::move(projection), deflated_dimension, statistics));
   return out;
 }
 
@@ -123,6 +138,7 @@ Teuchos::RCP<MV> shift_invert_vectors(const std::shared_ptr<ShiftInvert>& shift_
     for (std::size_t r = 0; r < rows->getNodeNumElements(); ++r)
       for (int j = 0; j < block; ++j) view(r, j) = hashed_uniform(rows->getGlobalElement(static_cast<int>(r)), j, 7u);
   }
+  shift_invert->op->project(*initial);
   auto problem = Teuchos::rcp(new Anasazi::BasicEigenproblem<double, MV, OP>(op, initial));
   problem->setHermitian(true);
   problem->setNEV(request.nev);
@@ -136,7 +152,7 @@ Teuchos::RCP<MV> shift_invert_vectors(const std::shared_ptr<ShiftInvert>& shift_
   p.set("Maximum Restarts", request.max_restarts);
   // Enough room for the wanted vectors and a few blocks more, within the space the auxiliary
   // vectors leave (Anasazi refuses a basis that cannot be orthogonal).
-  const long long dimension = static_cast<long long>(a_map->getGlobalNumElements()) -
+  const long long dimension = static_cast<long long>(a_map->getGlobalNumElements()) - shift_invert->op->deflated_dimension() -
                               (aux == Teuchos::null ? 0 : static_cast<long long>(aux->getNumVectors()));
   const int blocks = static_cast<int>(std::min<long long>(std::max(3, (2 * request.nev + 10) / block + 2), (dimension - 1) / block));
   GRANET_REQUIRE(blocks >= 2 && static_cast<long long>(blocks) * block > request.nev + block,

@@ -1,5 +1,6 @@
 #pragma once
 // Private to solvers/: the eigensolver back ends behind compute_modes().
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -38,22 +39,25 @@ struct OperatorStatistics {
   double apply_seconds = 0.0;
 };
 
-/// (A - shift I)^-1, factored once (CHOLMOD when definite, KLU2 otherwise) and applied by one
-/// solve with the factors. Opaque here; Anasazi sees a Tpetra::Operator.
+/// In place, v <- P v for the projector P off an invariant subspace of A of `deflated_dimension`.
+using Projection = std::function<void(tpetra::MultiVector&)>;
+
+/// The projector off the structural kernel, applied with its structure (StructuralProjector).
+Projection structural_projection(const network::VibrationSystem& system, const network::StructuralKernel& kernel);
+
+/// P (A - shift I)^-1 P, factored once (CHOLMOD when definite, KLU2 otherwise) and applied by
+/// one solve with the factors; P from `projection` (may be empty). Opaque here; Anasazi sees a
+/// Tpetra::Operator.
 class ShiftInvert;
 std::shared_ptr<ShiftInvert> make_shift_invert(const Teuchos::RCP<const tpetra::CrsMatrix>& a, double shift, bool definite,
+                                               Projection projection, long long deflated_dimension,
                                                OperatorStatistics& statistics);
 
-/// The `nev` eigenvectors of `op` of largest magnitude, orthogonal to `aux` (orthonormal
-/// columns, may be null), as the columns of a MultiVector on A's row map.
+/// The `nev` eigenvectors of `op` of largest magnitude, orthogonal to its deflated space and to
+/// `aux` (orthonormal columns, may be null), as the columns of a MultiVector on A's row map.
 Teuchos::RCP<tpetra::MultiVector> shift_invert_vectors(const std::shared_ptr<ShiftInvert>& op,
                                                       const Teuchos::RCP<const tpetra::MultiVector>& aux,
                                                       const ShiftInvertRequest& request);
-
-/// The structural kernel (translations, then local modes) as orthonormal columns on A's row
-/// map; null when it is empty.
-Teuchos::RCP<tpetra::MultiVector> structural_vectors(const network::VibrationSystem& system,
-                                                    const network::StructuralKernel& kernel);
 
 /// A deterministic pseudo-random value in [-0.5, 0.5) of a global row and a column, the same
 /// whatever the number of ranks.

@@ -30,15 +30,8 @@ std::vector<double> kpm_histogram(const network::VibrationSystem& system, const 
       for (int j = 0; j < r; ++j)
         view(i, j) = detail::hashed_uniform(first + static_cast<long long>(i), j, options.seed) < 0.0 ? -1.0 : 1.0;
   }
-  // Off the structural kernel (an invariant subspace of A): P v = v - Q (Q^T v).
-  if (kernel.in_matrix() > 0) {
-    const auto q_vectors = detail::structural_vectors(system, kernel);
-    const MV& q = *q_vectors;
-    const auto coefficients_map = Teuchos::rcp(new tpetra::Map(kernel.in_matrix(), 0, q.getMap()->getComm(), Tpetra::LocallyReplicated));
-    MV coefficients(coefficients_map, r);
-    coefficients.multiply(Teuchos::TRANS, Teuchos::NO_TRANS, 1.0, q, v0, 0.0);
-    v0.multiply(Teuchos::NO_TRANS, Teuchos::NO_TRANS, -1.0, q, coefficients, 1.0);
-  }
+  // Off the structural kernel (an invariant subspace of A).
+  if (kernel.in_matrix() > 0) detail::structural_projection(system, kernel)(v0);
   // X v = (2/b A v - v) / (1 + eps).
   auto apply_x = [&](const MV& in, MV& out) {
     system.matrix->apply(in, av);

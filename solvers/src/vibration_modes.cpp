@@ -74,14 +74,26 @@ void fill_structural(const network::VibrationSystem& system, const network::Stru
 }  // namespace
 
 namespace detail {
-Teuchos::RCP<MV> structural_vectors(const network::VibrationSystem& system, const network::StructuralKernel& kernel) {
-  auto q = Teuchos::rcp(new MV(system.map, std::max<std::size_t>(1, kernel.in_matrix())));
-  if (kernel.in_matrix() == 0) return Teuchos::null;
-  auto view = q->getLocalViewHost(Tpetra::Access::OverwriteAll);
-  Kokkos::deep_copy(view, 0.0);
-  fill_structural(system, kernel, system.map->getMinGlobalIndex(), static_cast<long long>(system.map->getNodeNumElements()),
-                  [&](long long r, long long c, double v) { view(r, c) = v; });
-  return q;
+Projection structural_projection(const network::VibrationSystem& system, const network::StructuralKernel& kernel) {
+  const auto projector = std::make_shared<network::StructuralProjector>(kernel);
+  const int per = system.dofs_per_grain;
+  const auto first_node = static_cast<std::size_t>(system.map->getMinGlobalIndex() / per);
+  const std::size_t end_node = first_node + system.map->getNodeNumElements() / static_cast<std::size_t>(per);
+  return [projector, first_node, end_node](MV& v) {
+    const std::size_t columns = v.getNumVectors(), t = projector->translations();
+    std::vector<double> dots(t * columns, 0.0), total(t * columns, 0.0);
+    auto view = v.getLocalViewHost(Tpetra::Access::ReadWrite);
+    const std::size_t stride = view.extent(1) > 1 ? view.stride(1) : view.extent(0);
+    for (std::size_t j = 0; j < columns; ++j) {
+      double* column = view.data() + j * stride;
+      projector->remove_local_modes(first_node, end_node, column);
+      projector->translation_dots(first_node, end_node, column, dots.data() + j * t);
+    }
+    if (t > 0)
+      Teuchos::reduceAll<int, double>(*v.getMap()->getComm(), Teuchos::REDUCE_SUM, static_cast<int>(t * columns), dots.data(),
+                                      total.data());
+    for (std::size_t j = 0; j < columns; ++j) projector->remove_translations(first_node, end_node, total.data() + j * t, view.data() + j * stride);
+  };
 }
 }  // namespace detail
 
@@ -271,7 +283,6 @@ Teuchos::RCP<MV> side_by_side(const Teuchos::RCP<const tpetra::Map>& map, const 
 void anasazi_modes(const network::VibrationSystem& system, const network::StructuralKernel& kernel, EigenMethod method,
                    const ModesOptions& options, ModeSpectrum& out) {
   const auto comm = system.map->getComm();
-  const Teuchos::RCP<const MV> q = detail::structural_vectors(system, kernel);
   const double zero = options.zero_threshold * system.norm_bound;
   const std::size_t n = system.n_unknowns();
   std::size_t room = n - std::min(n, kernel.in_matrix());
@@ -293,15 +304,22 @@ void anasazi_modes(const network::VibrationSystem& system, const network::Struct
     request.shift = -1e-8 * system.norm_bound;
   }
   detail::OperatorStatistics statistics;
-  const auto shift_invert = detail::make_shift_invert(system.matrix, request.shift, request.definite, statistics);
+  const auto shift_invert =
+      detail::make_shift_invert(system.matrix, request.shift, request.definite, detail::structural_projection(system, kernel),
+                                static_cast<long long>(kernel.in_matrix()), statistics);
   std::vector<Teuchos::RCP<const MV>> batches;
   std::vector<FoundPair> found;
   for (int attempt = 0;; ++attempt) {
     // Leave the Krylov basis room beyond the wanted vectors (a third of the space at most).
     request.nev = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(wanted), std::max<std::size_t>(1, room / 3)));
-    request.block_size = options.block_size > 0 ? options.block_size : std::min(request.nev, method == EigenMethod::lobpcg ? 10 : 4);
-    std::vector<Teuchos::RCP<const MV>> aux_parts{q};
-    aux_parts.insert(aux_parts.end(), batches.begin(), batches.end());
+    // Default blocks: 1 for Krylov-Schur (the cheapest here, bench/run_modes_bench.sh; copies of
+    // a degenerate eigenvalue still come out, as rounding seeds them and later runs look for the
+    // rest), 4 for Block Davidson, 10 for LOBPCG (which needs a block to converge well).
+    const int default_block = method == EigenMethod::lobpcg ? 10 : method == EigenMethod::block_davidson ? 4 : 1;
+    request.block_size = options.block_size > 0 ? options.block_size : std::min(request.nev, default_block);
+    // The structural kernel is projected out by the operator; what earlier runs found is
+    // handed to Anasazi as auxiliary vectors.
+    std::vector<Teuchos::RCP<const MV>> aux_parts(batches.begin(), batches.end());
     const Teuchos::RCP<const MV> vectors =
         detail::shift_invert_vectors(shift_invert, side_by_side(system.map, aux_parts), request);
     ++out.solves;

@@ -51,3 +51,26 @@ StructuralKernel structural_kernel(const Packing& packing, const ContactNetwork&
                                    const VibrationOptions& options, const std::vector<double>& scale);
 
 }  // namespace granet::network
+
+namespace granet::network {
+
+/// v <- (I - Q Q^T) v for the structural kernel Q, using its structure: local modes act on one
+/// grain each, translations need three dot products. O(unknowns) per vector, where a dense Q
+/// would cost O(unknowns x kernel dimension). Works on a block of whole grains, nodes
+/// [first_node, end_node), the rows of one MPI rank: `translation_dots` gives this block's part of
+/// T^T v, which the caller sums over the ranks before `remove_translations`.
+class StructuralProjector {
+public:
+  explicit StructuralProjector(const StructuralKernel& kernel);
+  std::size_t translations() const { return kernel_.translations; }
+  /// v: the block's rows, node-major.
+  void remove_local_modes(std::size_t first_node, std::size_t end_node, double* v) const;
+  void translation_dots(std::size_t first_node, std::size_t end_node, const double* v, double* dots) const;
+  void remove_translations(std::size_t first_node, std::size_t end_node, const double* coefficients, double* v) const;
+
+private:
+  const StructuralKernel& kernel_;
+  std::vector<long long> local_of_node_;  ///< index into kernel.local, or -1
+};
+
+}  // namespace granet::network
