@@ -23,13 +23,15 @@ nev=50
 "$build/bench/moduli_bench" --write "$packing"
 : > "$results"
 
-run() {  # ranks variant repetitions
-  local line status
+run() {  # ranks variant repetitions [time limit, s]
+  local line status limit=${4:-600}
   for ((repetition = 1; repetition <= $3; ++repetition)); do
     status=0
-    mpiexec -np "$1" --oversubscribe "$bench" "$2" "$packing" "$nev" > "$results.run" 2>/dev/null || status=$?
+    timeout "$limit" mpiexec -np "$1" --oversubscribe "$bench" "$2" "$packing" "$nev" > "$results.run" 2>/dev/null || status=$?
     line=$(grep "^{" "$results.run" | tail -n 1 || true)
-    if [ "$status" -ne 0 ] || [ -z "$line" ]; then
+    if [ "$status" -eq 124 ]; then
+      line="{\"variant\":\"$2\",\"ranks\":$1,\"error\":\"not finished in $limit s\"}"
+    elif [ "$status" -ne 0 ] || [ -z "$line" ]; then
       line="{\"variant\":\"$2\",\"ranks\":$1,\"error\":\"process died (exit status $status)\"}"
     fi
     echo "$line" >> "$results"
@@ -37,11 +39,15 @@ run() {  # ranks variant repetitions
 }
 
 # One BLAS thread for the sparse variants (as CHOLMOD runs in granet's tests), two for dense.
-for variant in arpack-shift-invert granet-krylov-schur granet-block-davidson granet-lobpcg; do
+for variant in arpack-shift-invert granet-krylov-schur; do
   OPENBLAS_NUM_THREADS=1 run 1 "$variant" 3
 done
 OPENBLAS_NUM_THREADS=1 run 2 granet-krylov-schur 3
+# The slow ones once each, with a time limit.
+for variant in granet-lobpcg granet-block-davidson; do
+  OPENBLAS_NUM_THREADS=1 run 1 "$variant" 1 900
+done
 if [ "${SKIP_DENSE:-0}" != 1 ]; then
-  OPENBLAS_NUM_THREADS=2 run 1 dense-values 1
+  OPENBLAS_NUM_THREADS=2 run 1 dense-values 1 7200
 fi
 python3 "$root/bench/modes_report.py" "$results"
