@@ -194,53 +194,62 @@ int main(int argc, char** argv) {
   const auto solve_start = Clock::now();
   std::vector<double> values;
   std::size_t zeros = 0;
-  if (variant.rfind("granet-", 0) == 0) {
-    solvers::ModesOptions options;
-    options.method = solvers::parse_eigen_method(variant.substr(7));
-    options.nev = nev;
-    if (args.size() == 4) options.block_size = std::stoi(args[3]);
-    const solvers::ModeSpectrum s = solvers::compute_modes(system, kernel, options);
-    for (const auto& m : s.modes)
-      if (static_cast<int>(values.size()) < nev) values.push_back(m.eigenvalue);
-    zeros = s.numerical_zero_modes;
-    out["max_residual"] = s.max_residual;
-    out["eigensolver_runs"] = s.solves;
-    out["operator_applications"] = s.operator_applications;
-    out["refinement_steps"] = s.refinement_steps;
-    out["factorization_seconds"] = s.factorization_seconds;
-    out["operator_seconds"] = s.operator_seconds;
-  } else if (variant == "dense-values") {
-    Eigen::MatrixXd a = dense_matrix(system);
-    const int n = static_cast<int>(a.rows());
-    std::vector<double> w(n);
-    int info = 0, lwork = -1, liwork = -1, iwork_query = 0;
-    double work_query = 0;
-    dsyevd_("N", "L", &n, a.data(), &n, w.data(), &work_query, &lwork, &iwork_query, &liwork, &info);
-    lwork = static_cast<int>(work_query);
-    liwork = iwork_query;
-    std::vector<double> work(lwork);
-    std::vector<int> iwork(liwork);
-    dsyevd_("N", "L", &n, a.data(), &n, w.data(), work.data(), &lwork, iwork.data(), &liwork, &info);
-    values = lowest_nonzero(w, zero, nev, zeros);
+  try {
+    if (variant.rfind("granet-", 0) == 0) {
+      solvers::ModesOptions options;
+      options.method = solvers::parse_eigen_method(variant.substr(7));
+      options.nev = nev;
+      if (args.size() == 4) options.block_size = std::stoi(args[3]);
+      const solvers::ModeSpectrum s = solvers::compute_modes(system, kernel, options);
+      for (const auto& m : s.modes)
+        if (static_cast<int>(values.size()) < nev) values.push_back(m.eigenvalue);
+      zeros = s.numerical_zero_modes;
+      out["max_residual"] = s.max_residual;
+      out["eigensolver_runs"] = s.solves;
+      out["operator_applications"] = s.operator_applications;
+      out["refinement_steps"] = s.refinement_steps;
+      out["factorization_seconds"] = s.factorization_seconds;
+      out["operator_seconds"] = s.operator_seconds;
+    } else if (variant == "dense-values") {
+      Eigen::MatrixXd a = dense_matrix(system);
+      const int n = static_cast<int>(a.rows());
+      std::vector<double> w(n);
+      int info = 0, lwork = -1, liwork = -1, iwork_query = 0;
+      double work_query = 0;
+      dsyevd_("N", "L", &n, a.data(), &n, w.data(), &work_query, &lwork, &iwork_query, &liwork, &info);
+      lwork = static_cast<int>(work_query);
+      liwork = iwork_query;
+      std::vector<double> work(lwork);
+      std::vector<int> iwork(liwork);
+      dsyevd_("N", "L", &n, a.data(), &n, w.data(), work.data(), &lwork, iwork.data(), &liwork, &info);
+      values = lowest_nonzero(w, zero, nev, zeros);
 #ifdef GRANET_HAVE_ARPACK
-  } else if (variant == "arpack-shift-invert") {
-    // As granet does: ask for nev + 5; if mechanisms took places, ask again for more (ARPACK
-    // cannot keep what it found, so the second run starts afresh).
-    int iterations = 0, runs = 0, total_iterations = 0;
-    for (int request = nev + 5;; ++runs) {
-      const std::vector<double> found = arpack_modes(system, kernel, request, 1e-9, iterations);
-      total_iterations += iterations;
-      values = lowest_nonzero(found, zero, nev, zeros);
-      if (static_cast<int>(values.size()) >= nev || runs >= 5) break;
-      request += nev - static_cast<int>(values.size()) + 5;
-    }
-    zeros += kernel.in_matrix();
-    out["operator_applications"] = total_iterations;
-    out["eigensolver_runs"] = runs + 1;
+    } else if (variant == "arpack-shift-invert") {
+      // As granet does: ask for nev + 5; if mechanisms took places, ask again for more (ARPACK
+      // cannot keep what it found, so the second run starts afresh).
+      int iterations = 0, runs = 0, total_iterations = 0;
+      for (int request = nev + 5;; ++runs) {
+        const std::vector<double> found = arpack_modes(system, kernel, request, 1e-9, iterations);
+        total_iterations += iterations;
+        values = lowest_nonzero(found, zero, nev, zeros);
+        if (static_cast<int>(values.size()) >= nev || runs >= 5) break;
+        request += nev - static_cast<int>(values.size()) + 5;
+      }
+      zeros += kernel.in_matrix();
+      out["operator_applications"] = total_iterations;
+      out["eigensolver_runs"] = runs + 1;
 #endif
-  } else {
-    std::cerr << "modes_bench: unknown variant " << variant << '\n';
-    return 2;
+    } else {
+      std::cerr << "modes_bench: unknown variant " << variant << '\n';
+      return 2;
+    }
+  } catch (const std::exception& e) {
+    // A method that gives up is a result of the benchmark: say how and when.
+    out["error"] = e.what();
+    out["seconds"] = since(solve_start);
+    out["peak_mb"] = peak_memory_mb();
+    if (comm->getRank() == 0) std::cout << out.dump() << std::endl;
+    return 1;
   }
   out["seconds"] = since(solve_start);
   out["peak_mb"] = peak_memory_mb();

@@ -29,7 +29,11 @@ def main(path):
     for (variant, ranks), rs in groups.items():
         ok = [r for r in rs if "error" not in r]
         if not ok:
-            print("| %s | %d | %d | %s | | | | | | |" % (variant, ranks, len(rs), rs[0]["error"]))
+            failed = rs[0]
+            when = " after %.1f s" % failed["seconds"] if "seconds" in failed else ""
+            memory = "%.0f" % failed["peak_mb"] if "peak_mb" in failed else ""
+            print("| %s | %d | %d | failed%s: %s | | %s | | | | |" % (
+                variant, ranks, len(rs), when, failed["error"], memory))
             continue
         seconds = statistics.median(r["seconds"] for r in ok)
         memory = statistics.median(r["peak_mb"] for r in ok)

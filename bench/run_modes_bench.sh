@@ -4,8 +4,10 @@
 # (Debian's libarpack2-dev, installed here if missing) on the same matrix, shift and deflation,
 # and by the dense reference (LAPACK dsyevd, eigenvalues only), each in its own process; prints a
 # markdown table of medians and the agreement of the eigenvalues. Not a test.
-#   bench/run_modes_bench.sh [results.jsonl]        SKIP_DENSE=1 leaves out the dense reference
-#                                                    (about 30 min and 4.6 GB here)
+#   bench/run_modes_bench.sh [results.jsonl [PACKING]]   SKIP_DENSE=1 leaves out the dense
+#   reference (about 30 min and 4.6 GB here). PACKING: any file granet reads (default the
+#   4000-grain disordered network written by moduli_bench; docs/benchmarks.md also runs it on a
+#   4000-grain LLo state from granet prepare).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${GRANET_BUILD_DIR:-$root/build}
@@ -18,9 +20,9 @@ cmake --build "$build" --target modes_bench moduli_bench -j2 > /dev/null
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_NUM_THREADS=1
 bench=$build/bench/modes_bench
 results=${1:-$build/bench/modes-results.jsonl}
-packing=$build/bench/disordered_4000.txt
+packing=${2:-$build/bench/disordered_4000.txt}
 nev=50
-"$build/bench/moduli_bench" --write "$packing"
+[ -n "${2:-}" ] || "$build/bench/moduli_bench" --write "$packing"
 : > "$results"
 
 run() {  # ranks variant repetitions [time limit, s]
@@ -31,7 +33,7 @@ run() {  # ranks variant repetitions [time limit, s]
     line=$(grep "^{" "$results.run" | tail -n 1 || true)
     if [ "$status" -eq 124 ]; then
       line="{\"variant\":\"$2\",\"ranks\":$1,\"error\":\"not finished in $limit s\"}"
-    elif [ "$status" -ne 0 ] || [ -z "$line" ]; then
+    elif [ -z "$line" ] || { [ "$status" -ne 0 ] && [[ "$line" != *'"error"'* ]]; }; then
       line="{\"variant\":\"$2\",\"ranks\":$1,\"error\":\"process died (exit status $status)\"}"
     fi
     echo "$line" >> "$results"
