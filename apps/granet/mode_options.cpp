@@ -20,6 +20,8 @@ void ModeCommandOptions::declare(CLI::App& command) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   command.add_option("--max-restarts", max_restarts, "Anasazi restarts before giving up")->check(CLI::PositiveNumber)->capture_default_str();
+  command.add_option("--block-size", block_size, "Anasazi block size (default: 1 Krylov-Schur, 4 Block Davidson, 10 LOBPCG)")
+      ->check(CLI::PositiveNumber);
 }
 
 network::VibrationOptions ModeCommandOptions::vibration(bool mass_weighted) const {
@@ -38,6 +40,7 @@ solvers::ModesOptions ModeCommandOptions::modes() const {
   m.tolerance = tolerance;
   m.zero_threshold = zero_threshold;
   m.max_restarts = max_restarts;
+  m.block_size = block_size;
   return m;
 }
 

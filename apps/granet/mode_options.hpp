@@ -18,9 +18,10 @@ struct ModeCommandOptions {
   double tolerance = 1e-9;
   double zero_threshold = 1e-10;
   int max_restarts = 500;
+  int block_size = 0;  // 0: the method's default
 
   /// Declares --springs, --frictionless, --law, --method, --dense-limit, --tolerance,
-  /// --zero-threshold, --max-restarts.
+  /// --zero-threshold, --max-restarts, --block-size.
   void declare(CLI::App& command);
   network::VibrationOptions vibration(bool mass_weighted) const;
   solvers::ModesOptions modes() const;

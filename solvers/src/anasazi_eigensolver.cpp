@@ -1,5 +1,5 @@
-// Anasazi on a shift-and-invert operator (A - sigma I)^-1, applied by granet's direct solver
-// (factored once on rank 0, each application refined until its residual is 1e-12).
+// Anasazi on a shift-and-invert operator P (A - sigma I)^-1 P, applied by granet's direct solver
+// (factored once on rank 0, one solve per application), P the projector off the structural kernel.
 #include <AnasaziBasicEigenproblem.hpp>
 #include <AnasaziBlockDavidsonSolMgr.hpp>
 #include <AnasaziBlockKrylovSchurSolMgr.hpp>
@@ -186,7 +186,7 @@ Teuchos::RCP<MV> shift_invert_vectors(const std::shared_ptr<ShiftInvert>& shift_
   const Anasazi::Eigensolution<double, MV>& solution = problem->getSolution();
   if (status != Anasazi::Converged || solution.numVecs < request.nev)
     throw NumericalError("Anasazi " + eigen_method_name(request.method) + ": " + std::to_string(solution.numVecs) + " of " +
-                         std::to_string(request.nev) + " eigenpairs converged (raise --max-restarts or lower --tolerance)");
+                         std::to_string(request.nev) + " eigenpairs converged (try --method krylov-schur, a larger --max-restarts or a looser --tolerance)");
   return solution.Evecs;
 }
 

@@ -37,7 +37,9 @@ TEST(ModesCli, JsonOfASimpleCubicCrystal) {
   EXPECT_EQ(j["method"], "dense");
   ASSERT_EQ(j["omega"].size(), 6u * 27u - 3u);
   for (std::size_t k = 0; k < j["omega"].size(); ++k) {
-    if (k > 0) EXPECT_GE(j["omega"][k].get<double>(), j["omega"][k - 1].get<double>());
+    if (k > 0) {
+      EXPECT_GE(j["omega"][k].get<double>(), j["omega"][k - 1].get<double>());
+    }
     EXPECT_GT(j["participation"][k].get<double>(), 0.0);
     EXPECT_LE(j["participation"][k].get<double>(), 1.0 + 1e-12);
     EXPECT_GE(j["rotational_share"][k].get<double>(), -1e-15);
@@ -61,6 +63,14 @@ TEST(ModesCli, AnasaziOnTwoRanksAgreesWithTheDenseReference) {
   ASSERT_EQ(k["omega"].size(), 6u);
   for (std::size_t m = 0; m < 6; ++m) EXPECT_NEAR(k["omega"][m].get<double>() / d["omega"][m].get<double>(), 1.0, 1e-8);
   EXPECT_EQ(k["zero_modes"], d["zero_modes"]);
+
+  // Block Davidson with a block of 2 (not its default 4) finds the same modes.
+  const CommandResult bd = run(granet_command("modes --json --method block-davidson --block-size 2 --nev 6 " + path));
+  ASSERT_EQ(bd.exit_code, 0) << bd.out;
+  const nlohmann::json b = nlohmann::json::parse(bd.out);
+  ASSERT_EQ(b["omega"].size(), 6u);
+  for (std::size_t m = 0; m < 6; ++m) EXPECT_NEAR(b["omega"][m].get<double>() / d["omega"][m].get<double>(), 1.0, 1e-8);
+  EXPECT_NE(run(granet_command("modes --block-size 0 " + path)).exit_code, 0);
 }
 
 TEST(ModesCli, WritesModesToCsvAndHdf5NormalisedByTheMass) {

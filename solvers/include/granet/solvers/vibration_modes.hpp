@@ -40,7 +40,7 @@ struct ModesOptions {
   /// Anasazi's convergence tolerance (residual relative to the eigenvalue of the inverted
   /// operator); the Rayleigh quotients returned are accurate to about its square.
   double tolerance = 1e-9;
-  int block_size = 0;         ///< 0: chosen from nev
+  int block_size = 0;         ///< 0: the method's default (1 Krylov-Schur, 4 Block Davidson, 10 LOBPCG), at most nev
   int max_restarts = 500;
   /// lambda <= zero_threshold * ||A|| counts as a zero mode.
   double zero_threshold = 1e-10;
