@@ -246,16 +246,14 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     // A method that gives up is a result of the benchmark: say how and when.
     out["error"] = e.what();
-    out["seconds"] = since(solve_start);
-    out["peak_mb"] = peak_memory_mb();
-    if (comm->getRank() == 0) std::cout << out.dump() << std::endl;
-    return 1;
   }
   out["seconds"] = since(solve_start);
   out["peak_mb"] = peak_memory_mb();
   out["peak_mb_before_solve"] = memory_before;
-  out["zero_modes"] = zeros;
-  out["eigenvalues"] = values;
+  if (!out.contains("error")) {
+    out["zero_modes"] = zeros;
+    out["eigenvalues"] = values;
+  }
   if (comm->getRank() == 0) std::cout << out.dump() << std::endl;
-  return 0;
+  return out.contains("error") ? 1 : 0;
 }

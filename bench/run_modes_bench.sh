@@ -5,7 +5,7 @@
 # and by the dense reference (LAPACK dsyevd, eigenvalues only), each in its own process; prints a
 # markdown table of medians and the agreement of the eigenvalues. Not a test.
 #   bench/run_modes_bench.sh [results.jsonl [PACKING]]   SKIP_DENSE=1 leaves out the dense
-#   reference (about 30 min and 4.6 GB here). PACKING: any file granet reads (default the
+#   reference (16 min and 3.8 GB here for the 4000-grain LLo state). PACKING: any file granet reads (default the
 #   4000-grain disordered network written by moduli_bench; docs/benchmarks.md also runs it on a
 #   4000-grain LLo state from granet prepare).
 set -euo pipefail
