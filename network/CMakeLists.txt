@@ -1,6 +1,7 @@
 # granet::network — the contact network of a packing (contacts, rattlers, fabric, stress) and
-# its stiffness matrices. Only elastic_system.cpp, matrix_export.cpp and vibration_system.cpp include Tpetra; the
-# public headers use Tpetra's forward declarations (tpetra_types.hpp).
+# its stiffness matrices. Only the assembly (dof_maps.cpp, block_assembler.cpp,
+# elastic_system.cpp, vibration_system.cpp, matrix_export.cpp) includes Tpetra; the public
+# headers use Tpetra's forward declarations (tpetra_types.hpp).
 include(granetTrilinos)
 granet_add_module(NAME network
   SOURCES
@@ -9,6 +10,10 @@ granet_add_module(NAME network
     src/contact_stiffness.cpp
     src/rigidity_block.cpp
     src/elastic_dofs.cpp
+    src/dof_layout.cpp
+    src/dof_maps.cpp
+    src/contact_blocks.cpp
+    src/block_assembler.cpp
     src/elastic_system.cpp
     src/matrix_export.cpp
     src/vibration_network.cpp

@@ -43,6 +43,13 @@ granet_add_gtest(NAME network_tests NP 1 2
           unit/network/test_state_summary.cpp
   LIBS granet::network)
 
+# The layout of the unknowns and the block assembler: private to network/, tested through
+# its private headers.
+granet_add_gtest(NAME layout_tests NP 1 2 MAIN granet_gtest_trilinos_main
+  SOURCES unit/network/test_dof_layout.cpp
+  LIBS granet::network granet::trilinos)
+target_include_directories(layout_tests PRIVATE ${PROJECT_SOURCE_DIR}/network/src)
+
 granet_add_gtest(NAME solver_tests NP 1 2 MAIN granet_gtest_trilinos_main
   SOURCES unit/solvers/test_elastic_system.cpp
           unit/solvers/test_moduli.cpp

@@ -174,7 +174,7 @@ void write_modes(const std::string& path, const Packing& packing, const solvers:
   file.problem = s.problem;
   file.method = s.method;
   file.springs = a.floppy.springs;
-  file.dofs_per_grain = a.system.dofs_per_grain;
+  file.dofs_per_grain = a.system.dofs_per_grain();
   file.grain_id = packing.id;
   const std::size_t per = static_cast<std::size_t>(file.dofs_per_grain), grains = packing.n_grains();
   file.vectors.assign(s.modes.size() * grains * per, 0.0);

@@ -10,6 +10,7 @@
 
 #include "granet/core/error.hpp"
 #include "granet/core/packing_io.hpp"
+#include "contact_blocks.hpp"
 
 namespace granet::network {
 
@@ -19,35 +20,30 @@ RigidityMatrices build_rigidity_matrices(const tpetra::CommPtr& comm, const Pack
   RigidityMatrices out;
   out.dofs = number_elastic_dofs(packing, network);
   const ElasticDofs& dofs = out.dofs;
-  const std::size_t n_nodes = dofs.n_nodes();
-  const int rank = comm->getRank(), n_ranks = comm->getSize();
   const ContactBlocks contacts = contact_blocks(packing, network, dofs, stiffness);
+  const DofLayout layout(dofs.n_nodes(), 6, comm->getRank(), comm->getSize(), contacts.nodes);
   const auto invalid = Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid();
 
-  std::vector<GO> contact_rows, dof_ids;
-  std::vector<std::size_t> owned;
-  for (std::size_t b = 0; b < contacts.blocks.size(); ++b) {
-    if (owner_of_node(std::min(contacts.node_i[b], contacts.node_j[b]), n_nodes, n_ranks) != rank) continue;
-    owned.push_back(b);
+  // Rows of G: 3 per contact, on the rank that owns the contact; columns: the owned grain DOFs
+  // of the layout, then the six strains on rank 0.
+  std::vector<GO> contact_rows;
+  for (const std::size_t b : layout.owned_contacts())
     for (int k = 0; k < 3; ++k) contact_rows.push_back(static_cast<GO>(3 * b + k));
-  }
-  for (std::size_t node = 0; node < n_nodes; ++node)
-    if (owner_of_node(node, n_nodes, n_ranks) == rank)
-      for (int k = 0; k < 6; ++k) dof_ids.push_back(dofs.dof(node, k));
+  std::vector<GO> dof_ids = layout.owned_dofs();
   const GO strain0 = static_cast<GO>(dofs.n_dofs());
-  if (rank == 0)
+  if (comm->getRank() == 0)
     for (int k = 0; k < 6; ++k) dof_ids.push_back(strain0 + k);
   out.contact_map = Teuchos::rcp(new tpetra::Map(invalid, Teuchos::ArrayView<const GO>(contact_rows), GO(0), comm));
   out.dof_map = Teuchos::rcp(new tpetra::Map(invalid, Teuchos::ArrayView<const GO>(dof_ids), GO(0), comm));
 
   out.rigidity = Teuchos::rcp(new tpetra::CrsMatrix(out.contact_map, 18));
   out.local_stiffness = Teuchos::rcp(new tpetra::CrsMatrix(out.contact_map, 1));
-  for (std::size_t b : owned) {
+  for (const std::size_t b : layout.owned_contacts()) {
     const RigidityBlock& g = contacts.blocks[b];
     std::array<GO, 18> columns;
     for (int k = 0; k < 6; ++k) {
-      columns[k] = dofs.dof(contacts.node_i[b], k);
-      columns[6 + k] = dofs.dof(contacts.node_j[b], k);
+      columns[k] = layout.dof(contacts.nodes[b].i, k);
+      columns[6 + k] = layout.dof(contacts.nodes[b].j, k);
       columns[12 + k] = strain0 + k;
     }
     const double local[3] = {contacts.stiffness[b].normal, contacts.stiffness[b].tangential,

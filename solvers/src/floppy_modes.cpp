@@ -24,7 +24,7 @@ FloppyReport floppy_report(const Packing& packing, const network::VibrationSyste
                            const network::StructuralKernel& kernel, const ModeSpectrum& spectrum) {
   FloppyReport report;
   const auto& dofs = system.dofs;
-  const int per_grain = system.dofs_per_grain;
+  const int per_grain = system.dofs_per_grain();
   report.springs = network::spring_set_name(system.options.springs);
   report.frictionless = system.options.frictionless;
   report.method = spectrum.method;

@@ -54,7 +54,7 @@ void finish_mode(Mode& mode, const ModeSums& s, std::size_t n_grains) {
 template <class Set>
 void fill_structural(const network::VibrationSystem& system, const network::StructuralKernel& kernel, long long first_row,
                      long long rows, Set&& set) {
-  const int per_grain = system.dofs_per_grain;
+  const int per_grain = system.dofs_per_grain();
   const long long first_node = first_row / per_grain, end_node = (first_row + rows) / per_grain;
   for (long long node = first_node; node < end_node; ++node) {
     const Eigen::MatrixXd& t = kernel.translation_blocks[static_cast<std::size_t>(node)];
@@ -76,9 +76,7 @@ void fill_structural(const network::VibrationSystem& system, const network::Stru
 namespace detail {
 Projection structural_projection(const network::VibrationSystem& system, const network::StructuralKernel& kernel) {
   const auto projector = std::make_shared<network::StructuralProjector>(kernel);
-  const int per = system.dofs_per_grain;
-  const auto first_node = static_cast<std::size_t>(system.map->getMinGlobalIndex() / per);
-  const std::size_t end_node = first_node + system.map->getNodeNumElements() / static_cast<std::size_t>(per);
+  const std::size_t first_node = system.layout.owned_nodes().begin, end_node = system.layout.owned_nodes().end;
   return [projector, first_node, end_node](MV& v) {
     const std::size_t columns = v.getNumVectors(), t = projector->translations();
     std::vector<double> dots(t * columns, 0.0), total(t * columns, 0.0);
@@ -179,7 +177,7 @@ void dense_modes(const network::VibrationSystem& system, const network::Structur
       Mode mode;
       mode.eigenvalue = lambda;
       mode.residual = r;
-      finish_mode(mode, mode_sums(dense.vectors.col(k).data(), static_cast<std::size_t>(n), system.dofs_per_grain),
+      finish_mode(mode, mode_sums(dense.vectors.col(k).data(), static_cast<std::size_t>(n), system.dofs_per_grain()),
                   system.n_grains);
       if (!in_window(options, mode.frequency)) continue;
       out.modes.push_back(mode);
@@ -246,7 +244,7 @@ std::vector<FoundPair> evaluate(const network::VibrationSystem& system, const MV
     std::vector<double> column(y.extent(0));
     for (int j = 0; j < m; ++j) {
       for (std::size_t i = 0; i < y.extent(0); ++i) column[i] = y(i, j);
-      const ModeSums s = mode_sums(column.data(), column.size(), system.dofs_per_grain);
+      const ModeSums s = mode_sums(column.data(), column.size(), system.dofs_per_grain());
       sums[3 * j] = s.norm2;
       sums[3 * j + 1] = s.grain_sq;
       sums[3 * j + 2] = s.rotational;

@@ -1,0 +1,186 @@
+#include "block_assembler.hpp"
+
+#include <Tpetra_CrsGraph.hpp>
+#include <Tpetra_CrsMatrix.hpp>
+#include <Tpetra_Export.hpp>
+#include <Tpetra_Map.hpp>
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace granet::network {
+namespace {
+
+using GO = tpetra::GlobalOrdinal;
+
+bool is_listed(const std::vector<long long>& sorted, long long dof) {
+  return std::binary_search(sorted.begin(), sorted.end(), dof);
+}
+
+/// For each row node (in row-map order), the nodes its rows couple to: itself, when any of
+/// `contacts` touches it, and the other node of each such contact; ascending, unique.
+std::vector<std::vector<std::size_t>> column_nodes(const std::vector<std::size_t>& row_nodes,
+                                                   const std::vector<ContactNodes>& contacts,
+                                                   const std::vector<std::size_t>& which, std::size_t n_nodes) {
+  std::vector<long long> row_of(n_nodes, -1);
+  for (std::size_t r = 0; r < row_nodes.size(); ++r) row_of[row_nodes[r]] = static_cast<long long>(r);
+  std::vector<std::vector<std::size_t>> columns(row_nodes.size());
+  for (const std::size_t c : which) {
+    const ContactNodes& nodes = contacts[c];
+    for (const auto& [row, other] : {std::pair{nodes.i, nodes.j}, std::pair{nodes.j, nodes.i}}) {
+      if (row_of[row] < 0) continue;
+      auto& list = columns[static_cast<std::size_t>(row_of[row])];
+      list.push_back(row);
+      list.push_back(other);
+    }
+  }
+  for (auto& list : columns) {
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
+  }
+  return columns;
+}
+
+/// The fill-complete graph on `row_map` (rows: the dofs of `row_nodes`, in order) of the block
+/// pattern `columns`, fixed dofs reduced to their diagonal.
+Teuchos::RCP<tpetra::CrsGraph> block_graph(const Teuchos::RCP<const tpetra::Map>& row_map,
+                                           const Teuchos::RCP<const tpetra::Map>& owned_map, const DofLayout& layout,
+                                           const std::vector<std::size_t>& row_nodes,
+                                           const std::vector<std::vector<std::size_t>>& columns,
+                                           const std::vector<long long>& fixed) {
+  const int p = layout.dofs_per_node();
+  std::vector<std::vector<GO>> row_columns(row_nodes.size());
+  Teuchos::Array<std::size_t> counts(row_nodes.size() * static_cast<std::size_t>(p), 0);
+  for (std::size_t r = 0; r < row_nodes.size(); ++r) {
+    for (const std::size_t node : columns[r])
+      for (int k = 0; k < p; ++k)
+        if (!is_listed(fixed, layout.dof(node, k))) row_columns[r].push_back(layout.dof(node, k));
+    for (int k = 0; k < p; ++k) {
+      const GO row = layout.dof(row_nodes[r], k);
+      // A fixed row holds its diagonal, on its owner only.
+      if (is_listed(fixed, row)) counts[r * p + k] = layout.owns_node(row_nodes[r]) ? 1 : 0;
+      else counts[r * p + k] = row_columns[r].size();
+    }
+  }
+  auto graph = Teuchos::rcp(new tpetra::CrsGraph(row_map, counts()));
+  for (std::size_t r = 0; r < row_nodes.size(); ++r)
+    for (int k = 0; k < p; ++k) {
+      const GO row = layout.dof(row_nodes[r], k);
+      if (is_listed(fixed, row)) {
+        if (layout.owns_node(row_nodes[r])) graph->insertGlobalIndices(row, Teuchos::tuple<GO>(row));
+      } else if (!row_columns[r].empty()) {
+        graph->insertGlobalIndices(row, Teuchos::ArrayView<const GO>(row_columns[r]));
+      }
+    }
+  graph->fillComplete(owned_map, owned_map);
+  return graph;
+}
+
+}  // namespace
+
+BlockAssembler::BlockAssembler(const tpetra::CommPtr& comm, const DofLayout& layout,
+                               const std::vector<ContactNodes>& contacts, std::vector<long long> fixed_dofs)
+    : layout_(layout), maps_(build_dof_maps(comm, layout)), fixed_(std::move(fixed_dofs)) {
+  std::sort(fixed_.begin(), fixed_.end());
+  fixed_.erase(std::unique(fixed_.begin(), fixed_.end()), fixed_.end());
+  build_overlapping_graph(contacts);
+  overlapping_ = Teuchos::rcp(new tpetra::CrsMatrix(overlapping_graph_));
+  if (comm->getSize() == 1) {
+    // One rank: no ghosts, the overlapping matrix is the owned one.
+    owned_graph_ = overlapping_graph_;
+    owned_ = overlapping_;
+  } else {
+    build_owned_graph(contacts);
+    owned_ = Teuchos::rcp(new tpetra::CrsMatrix(owned_graph_));
+  }
+  begin_fill();
+  end_fill(0.0);
+}
+
+BlockAssembler::~BlockAssembler() = default;
+
+bool BlockAssembler::is_fixed(long long dof) const { return is_listed(fixed_, dof); }
+
+void BlockAssembler::build_overlapping_graph(const std::vector<ContactNodes>& contacts) {
+  const NodeRange owned = layout_.owned_nodes();
+  std::vector<std::size_t> rows;
+  for (std::size_t node = owned.begin; node < owned.end; ++node) rows.push_back(node);
+  rows.insert(rows.end(), layout_.ghost_nodes().begin(), layout_.ghost_nodes().end());
+  overlapping_graph_ = block_graph(maps_.overlapping, maps_.owned, layout_, rows,
+                                   column_nodes(rows, contacts, layout_.owned_contacts(), layout_.n_nodes()), fixed_);
+  // Local indices of each owned contact's dofs, so that a fill needs no global lookups.
+  const int p = layout_.dofs_per_node();
+  const auto row_map = overlapping_graph_->getRowMap();
+  const auto column_map = overlapping_graph_->getColMap();
+  contact_rows_.clear();
+  contact_columns_.clear();
+  for (const std::size_t c : layout_.owned_contacts())
+    for (const std::size_t node : {contacts[c].i, contacts[c].j})
+      for (int k = 0; k < p; ++k) {
+        const GO dof = layout_.dof(node, k);
+        const bool fixed = is_fixed(dof);
+        contact_rows_.push_back(fixed ? -1 : row_map->getLocalElement(dof));
+        contact_columns_.push_back(fixed ? -1 : column_map->getLocalElement(dof));
+      }
+}
+
+void BlockAssembler::build_owned_graph(const std::vector<ContactNodes>& contacts) {
+  const NodeRange owned = layout_.owned_nodes();
+  std::vector<std::size_t> rows, touching;
+  for (std::size_t node = owned.begin; node < owned.end; ++node) rows.push_back(node);
+  for (std::size_t c = 0; c < contacts.size(); ++c)
+    if (owned.contains(contacts[c].i) || owned.contains(contacts[c].j)) touching.push_back(c);
+  owned_graph_ = block_graph(maps_.owned, maps_.owned, layout_, rows,
+                             column_nodes(rows, contacts, touching, layout_.n_nodes()), fixed_);
+}
+
+void BlockAssembler::begin_fill() {
+  if (filling_) throw std::logic_error("BlockAssembler: begin_fill() twice without end_fill()");
+  for (const auto& matrix : {overlapping_, owned_}) {
+    matrix->resumeFill();
+    matrix->setAllToScalar(0.0);
+  }
+  filling_ = true;
+}
+
+void BlockAssembler::add(std::size_t contact, const Eigen::Ref<const Eigen::MatrixXd>& block) {
+  const auto& owned = layout_.owned_contacts();
+  const auto at = std::lower_bound(owned.begin(), owned.end(), contact);
+  if (!filling_ || at == owned.end() || *at != contact)
+    throw std::logic_error("BlockAssembler: add() of a contact this rank does not own, or outside a fill");
+  const int width = 2 * layout_.dofs_per_node();
+  if (block.rows() != width || block.cols() != width) throw std::logic_error("BlockAssembler: block of the wrong size");
+  const std::size_t first = static_cast<std::size_t>(at - owned.begin()) * static_cast<std::size_t>(width);
+  const int* rows = contact_rows_.data() + first;
+  const int* columns = contact_columns_.data() + first;
+  std::vector<int> kept_columns;
+  std::vector<double> values;
+  kept_columns.reserve(width);
+  values.reserve(width);
+  for (int r = 0; r < width; ++r) {
+    if (rows[r] < 0) continue;
+    kept_columns.clear();
+    values.clear();
+    for (int k = 0; k < width; ++k)
+      if (columns[k] >= 0) {
+        kept_columns.push_back(columns[k]);
+        values.push_back(block(r, k));
+      }
+    overlapping_->sumIntoLocalValues(rows[r], static_cast<int>(values.size()), values.data(), kept_columns.data(), false);
+  }
+}
+
+void BlockAssembler::end_fill(double fixed_diagonal) {
+  if (!filling_) throw std::logic_error("BlockAssembler: end_fill() without begin_fill()");
+  for (const long long dof : fixed_)
+    if (layout_.owns_node(static_cast<std::size_t>(dof / layout_.dofs_per_node())))
+      overlapping_->sumIntoGlobalValues(dof, Teuchos::tuple<GO>(dof), Teuchos::tuple<double>(fixed_diagonal));
+  overlapping_->fillComplete(maps_.owned, maps_.owned);
+  if (owned_ != overlapping_) {
+    owned_->doExport(*overlapping_, *maps_.to_owned, Tpetra::ADD);
+    owned_->fillComplete(maps_.owned, maps_.owned);
+  }
+  filling_ = false;
+}
+
+}  // namespace granet::network
