@@ -32,19 +32,19 @@ nlohmann::json to_json(const Packing& packing, const solvers::FloppyReport& f) {
   return {
       {"zero_modes", f.zero_modes},
       {"translations", f.translations},
-      {"rattlers", f.rattlers},
+      {"springless", f.springless},
       {"one_contact", f.one_contact},
       {"two_contact", f.two_contact},
       {"mechanisms", f.mechanisms},
       {"hyperstaticity", f.hyperstaticity},
       {"grains",
-       {{"rattlers", ids_of(packing, f.rattler_grains)},
+       {{"springless", ids_of(packing, f.springless_grains)},
         {"one_contact", ids_of(packing, f.one_contact_grains)},
         {"two_contact", ids_of(packing, f.two_contact_grains)},
         {"other_local", ids_of(packing, f.other_local_grains)},
         {"mechanisms", mechanisms}}},
       {"modes_by_kind",
-       {{"rattlers", f.rattler_modes},
+       {{"springless", f.springless_modes},
         {"translations", f.translations},
         {"one_contact", f.one_contact_modes},
         {"two_contact", f.two_contact_modes},
@@ -69,7 +69,8 @@ void print_report(const std::string& path, const Packing& packing, const solvers
   std::printf("  grains %zu, in the network %zu, contacts %zu, z* %.4f (isostatic %.0f)\n", packing.n_grains(),
               f.network_grains, f.contacts, f.coordination, f.isostatic_coordination);
   std::printf("  zero modes %zu%s\n", f.zero_modes, f.kernel_complete ? "" : " (at least: the search did not reach a non-zero mode)");
-  std::printf("    rattlers       %6zu grains  %7zu modes\n", f.rattlers, f.rattler_modes);
+  std::printf("    no spring      %6zu grains  %7zu modes%s\n", f.springless, f.springless_modes,
+              f.springs == "backbone" ? " (rattlers)" : " (isolated)");
   std::printf("    one contact    %6zu grains  %7zu modes\n", f.one_contact, f.one_contact_modes);
   std::printf("    two contacts   %6zu grains  %7zu modes\n", f.two_contact, f.two_contact_modes);
   if (f.other_local_modes > 0) std::printf("    other local    %6zu grains  %7zu modes\n", f.other_local_grains.size(), f.other_local_modes);
@@ -82,7 +83,7 @@ void print_report(const std::string& path, const Packing& packing, const solvers
     std::printf("%s\n", m.grains.size() > 12 ? " ..." : "");
   }
   std::printf("  hyperstaticity h = %zu constraints - %zu unknowns + %zu zero modes of K~ = %lld (%.4f per grain)\n",
-              f.constraints, f.unknowns, f.zero_modes - f.rattler_modes, f.hyperstaticity,
+              f.constraints, f.unknowns, f.zero_modes - f.springless_modes, f.hyperstaticity,
               f.network_grains > 0 ? static_cast<double>(f.hyperstaticity) / f.network_grains : 0.0);
   std::printf("  method %s\n", f.method.c_str());
 }

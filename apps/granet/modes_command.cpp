@@ -61,7 +61,8 @@ DensityOfStates density_of_states(const solvers::NetworkModes& a, const ModesCom
   const bool exact = full && options.dos_method != "kpm";
   double top = options.dos_max;
   if (!(top > 0.0))
-    top = exact && !a.spectrum.modes.empty() ? a.spectrum.modes.back().frequency * (1.0 + 1e-9) : std::sqrt(a.system.norm_bound);
+    top = exact && !a.spectrum.modes.empty() ? a.spectrum.modes.back().angular_frequency * (1.0 + 1e-9)
+                                             : std::sqrt(a.system.norm_bound);
   for (int k = 0; k <= options.dos_bins; ++k) dos.edges.push_back(top * k / options.dos_bins);
   if (exact) {
     dos.method = "exact";
@@ -82,7 +83,7 @@ nlohmann::json to_json(const solvers::NetworkModes& a, const std::optional<Densi
   nlohmann::json omega = nlohmann::json::array(), lambda = nlohmann::json::array(), participation = nlohmann::json::array(),
                  rotational = nlohmann::json::array(), residual = nlohmann::json::array();
   for (const auto& m : s.modes) {
-    omega.push_back(m.frequency);
+    omega.push_back(m.angular_frequency);
     lambda.push_back(m.eigenvalue);
     participation.push_back(m.participation);
     rotational.push_back(m.rotational_share);
@@ -96,7 +97,7 @@ nlohmann::json to_json(const solvers::NetworkModes& a, const std::optional<Densi
       {"residual", residual},
       {"zero_modes", s.total_zero_modes()},
       {"zero_mode_kinds",
-       {{"rattlers", f.rattler_modes},
+       {{"springless", f.springless_modes},
         {"translations", f.translations},
         {"one_contact", f.one_contact_modes},
         {"two_contact", f.two_contact_modes},
@@ -134,9 +135,9 @@ void print_report(const std::string& path, const solvers::NetworkModes& a, const
               f.springs.c_str(), f.frictionless ? ", normal springs only" : "");
   std::printf("  grains %zu (%zu in K~), contacts %zu, unknowns %zu\n", a.system.n_grains, a.system.dofs.n_nodes(),
               f.contacts, a.system.n_unknowns());
-  std::printf("  zero modes %zu%s: rattlers %zu, translations %zu, one-contact %zu, two-contact %zu, other local %zu, "
-              "mechanisms %zu\n",
-              s.total_zero_modes(), s.kernel_complete ? "" : " (at least)", f.rattler_modes, f.translations,
+  std::printf("  zero modes %zu%s: springless grains %zu, translations %zu, one-contact %zu, two-contact %zu, "
+              "other local %zu, mechanisms %zu\n",
+              s.total_zero_modes(), s.kernel_complete ? "" : " (at least)", f.springless_modes, f.translations,
               f.one_contact_modes, f.two_contact_modes, f.other_local_modes, f.mechanisms);
   std::printf("  method %s on %d rank(s): %zu modes, max residual %.2e, %.3f s\n", s.method.c_str(), a.ranks,
               s.modes.size(), s.max_residual, s.seconds + a.assembly_seconds);
@@ -144,7 +145,7 @@ void print_report(const std::string& path, const solvers::NetworkModes& a, const
   std::printf("  %6s %16s %14s %16s\n", "mode", unit, "participation", "rotational share");
   const std::size_t shown = std::min<std::size_t>(s.modes.size(), 20);
   for (std::size_t k = 0; k < shown; ++k)
-    std::printf("  %6zu %16.8e %14.6f %16.6f\n", k + 1, s.modes[k].frequency, s.modes[k].participation,
+    std::printf("  %6zu %16.8e %14.6f %16.6f\n", k + 1, s.modes[k].angular_frequency, s.modes[k].participation,
                 s.modes[k].rotational_share);
   if (shown < s.modes.size()) std::printf("  ... %zu more (--json or --csv for all)\n", s.modes.size() - shown);
   if (dos) {
@@ -161,8 +162,8 @@ void write_csv(const std::string& path, const solvers::ModeSpectrum& s) {
     out << "mode,omega,eigenvalue,participation,rotational_share,residual\n" << std::setprecision(17);
     for (std::size_t k = 0; k < s.modes.size(); ++k) {
       const auto& m = s.modes[k];
-      out << k + 1 << ',' << m.frequency << ',' << m.eigenvalue << ',' << m.participation << ',' << m.rotational_share << ','
-          << m.residual << '\n';
+      out << k + 1 << ',' << m.angular_frequency << ',' << m.eigenvalue << ',' << m.participation << ','
+          << m.rotational_share << ',' << m.residual << '\n';
     }
     GRANET_REQUIRE(out.flush(), temporary + ": write failed");
   });
@@ -180,7 +181,7 @@ void write_modes(const std::string& path, const Packing& packing, const solvers:
   file.vectors.assign(s.modes.size() * grains * per, 0.0);
   for (std::size_t k = 0; k < s.modes.size(); ++k) {
     file.eigenvalue.push_back(s.modes[k].eigenvalue);
-    file.omega.push_back(s.modes[k].frequency);
+    file.omega.push_back(s.modes[k].angular_frequency);
     file.participation.push_back(s.modes[k].participation);
     file.rotational_share.push_back(s.modes[k].rotational_share);
     for (std::size_t node = 0; node < a.system.dofs.n_nodes(); ++node)

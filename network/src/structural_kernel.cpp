@@ -26,7 +26,7 @@ StructuralKernel structural_kernel(const Packing& packing, const ContactNetwork&
   const int per_grain = dofs_per_grain(options.frictionless);
   const int rows_per_contact = options.frictionless ? 1 : 3;
   kernel.dofs_per_grain = per_grain;
-  kernel.rattlers = springs.n_rattlers;
+  kernel.springless = springs.n_rattlers;  // spring_network(): the grains without a spring
   const std::size_t n_nodes = dofs.n_nodes();
 
   // Each grain's rows of G, in scaled coordinates (columns divided by S).

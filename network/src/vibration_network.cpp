@@ -21,6 +21,7 @@ ContactNetwork spring_network(const ContactNetwork& network, SpringSet set) {
   const std::size_t n = network.is_rattler.size();
   springs.backbone.resize(network.contacts.size());
   for (std::size_t c = 0; c < network.contacts.size(); ++c) springs.backbone[c] = c;
+  // Every contact is a spring: only the isolated grains, which touch nothing, are springless.
   std::vector<bool> touched(n, false);
   for (const Contact& c : network.contacts) touched[c.i] = touched[c.j] = true;
   for (std::size_t k = 0; k < n; ++k) springs.is_rattler[k] = !touched[k];

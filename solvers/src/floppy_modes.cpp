@@ -30,12 +30,12 @@ FloppyReport floppy_report(const Packing& packing, const network::VibrationSyste
   report.method = spectrum.method;
   report.kernel_complete = spectrum.kernel_complete;
   report.translations = kernel.translations;
-  report.rattlers = kernel.rattlers;
-  report.rattler_modes = kernel.rattler_modes();
+  report.springless = kernel.springless;
+  report.springless_modes = kernel.springless_modes();
   report.one_contact = kernel.one_contact;
   report.two_contact = kernel.two_contact;
   for (std::size_t g = 0; g < packing.n_grains(); ++g)
-    if (system.springs.is_rattler[g]) report.rattler_grains.push_back(g);
+    if (system.springs.is_rattler[g]) report.springless_grains.push_back(g);
   for (const network::LocalKernel& local : kernel.local) {
     const std::size_t grain = dofs.grain_of_node[local.node], modes = static_cast<std::size_t>(local.basis.cols());
     if (local.contacts == 1) {

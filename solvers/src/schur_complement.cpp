@@ -16,8 +16,8 @@ using granet::tpetra::MultiVector;
 using GO = granet::tpetra::GlobalOrdinal;
 
 /// A^T B for two 6-column MultiVectors on the same map, reduced over all ranks.
-network::Matrix6 transpose_product(const MultiVector& a, const MultiVector& b) {
-  network::Matrix6 local = network::Matrix6::Zero(), global;
+Matrix6 transpose_product(const MultiVector& a, const MultiVector& b) {
+  Matrix6 local = Matrix6::Zero(), global;
   const auto av = a.getLocalViewHost(Tpetra::Access::ReadOnly);
   const auto bv = b.getLocalViewHost(Tpetra::Access::ReadOnly);
   for (std::size_t i = 0; i < av.extent(0); ++i)
@@ -57,7 +57,7 @@ SchurComplement schur_complement(const network::ElasticSystem& system, const Teu
   return schur_complement(system, *solver, p.get<double>("Residual Tolerance"));
 }
 
-network::Matrix6 compliance_by_stress_route(const network::ElasticSystem& system,
+Matrix6 compliance_by_stress_route(const network::ElasticSystem& system,
                                             const Teuchos::ParameterList& parameters) {
   GRANET_REQUIRE(system.grounded, "stress route: the system must be grounded");
   Teuchos::ParameterList p = default_solver_parameters();
@@ -120,7 +120,7 @@ network::Matrix6 compliance_by_stress_route(const network::ElasticSystem& system
   auto solver = make_linear_solver(full, p);
   const SolveReport report = solver->solve(load, response);
   require_residual(report, p.get<double>("Residual Tolerance"), "stress route (K U = F)");
-  network::Matrix6 local = network::Matrix6::Zero(), compliance;
+  Matrix6 local = Matrix6::Zero(), compliance;
   if (rank == 0) {
     const auto view = response.getLocalViewHost(Tpetra::Access::ReadOnly);
     for (int s = 0; s < 6; ++s)

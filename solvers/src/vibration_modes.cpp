@@ -46,7 +46,7 @@ ModeSums mode_sums(const double* y, std::size_t rows, int per_grain) {
 void finish_mode(Mode& mode, const ModeSums& s, std::size_t n_grains) {
   mode.participation = s.grain_sq > 0.0 ? s.norm2 * s.norm2 / (static_cast<double>(n_grains) * s.grain_sq) : 0.0;
   mode.rotational_share = s.norm2 > 0.0 ? s.rotational / s.norm2 : 0.0;
-  mode.frequency = std::sqrt(std::max(0.0, mode.eigenvalue));
+  mode.angular_frequency = std::sqrt(std::max(0.0, mode.eigenvalue));
 }
 
 /// The structural kernel as orthonormal columns: translations, then local modes. Row `r` of
@@ -128,7 +128,7 @@ void broadcast_modes(const tpetra::Comm& comm, std::vector<Mode>& modes) {
   if (comm.getRank() == 0)
     for (int k = 0; k < count; ++k) {
       const Mode& m = modes[k];
-      const double fields[5] = {m.eigenvalue, m.frequency, m.participation, m.rotational_share, m.residual};
+      const double fields[5] = {m.eigenvalue, m.angular_frequency, m.participation, m.rotational_share, m.residual};
       std::copy(fields, fields + 5, packed.begin() + 5 * k);
     }
   if (count > 0) Teuchos::broadcast(comm, 0, 5 * count, packed.data());
@@ -150,8 +150,8 @@ Eigen::MatrixXd displacements(const network::VibrationSystem& system, Eigen::Mat
   return y;
 }
 
-bool in_window(const ModesOptions& options, double frequency) {
-  return !options.window || (frequency >= options.window->first && frequency <= options.window->second);
+bool in_window(const ModesOptions& options, double angular_frequency) {
+  return !options.window || (angular_frequency >= options.window->first && angular_frequency <= options.window->second);
 }
 
 void dense_modes(const network::VibrationSystem& system, const network::StructuralKernel& kernel, const ModesOptions& options,
@@ -179,7 +179,7 @@ void dense_modes(const network::VibrationSystem& system, const network::Structur
       mode.residual = r;
       finish_mode(mode, mode_sums(dense.vectors.col(k).data(), static_cast<std::size_t>(n), system.dofs_per_grain()),
                   system.n_grains);
-      if (!in_window(options, mode.frequency)) continue;
+      if (!in_window(options, mode.angular_frequency)) continue;
       out.modes.push_back(mode);
       kept.push_back(static_cast<int>(k));
     }
@@ -366,7 +366,7 @@ void anasazi_modes(const network::VibrationSystem& system, const network::Struct
     mode.eigenvalue = p.lambda;
     mode.residual = p.residual;
     finish_mode(mode, p.sums, system.n_grains);
-    if (!in_window(options, mode.frequency)) continue;
+    if (!in_window(options, mode.angular_frequency)) continue;
     if (!options.window && static_cast<int>(out.modes.size()) >= options.nev) continue;
     out.modes.push_back(mode);
     mode_order.emplace_back(p.batch, p.column);
@@ -432,7 +432,7 @@ ModeSpectrum compute_modes(const network::VibrationSystem& system, const network
                    "--window: needs 0 <= wmin < wmax");
   ModeSpectrum out;
   out.structural_zero_modes = kernel.in_matrix();
-  out.rattler_zero_modes = kernel.rattler_modes();
+  out.springless_zero_modes = kernel.springless_modes();
   out.norm_bound = system.norm_bound;
   out.problem = system.options.mass_weighted ? "mass" : "stiffness";
   EigenMethod method = options.method;
@@ -454,7 +454,7 @@ ModeSpectrum compute_modes(const network::VibrationSystem& system, const network
 std::vector<double> frequency_histogram(const std::vector<Mode>& modes, const std::vector<double>& edges) {
   std::vector<double> counts(edges.size() > 1 ? edges.size() - 1 : 0, 0.0);
   for (const Mode& m : modes) {
-    const auto it = std::upper_bound(edges.begin(), edges.end(), m.frequency);
+    const auto it = std::upper_bound(edges.begin(), edges.end(), m.angular_frequency);
     if (it == edges.begin() || it == edges.end()) continue;
     counts[static_cast<std::size_t>(it - edges.begin() - 1)] += 1.0;
   }

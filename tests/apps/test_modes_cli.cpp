@@ -133,7 +133,7 @@ TEST(FloppyCli, ChainReportOnOneAndTwoRanks) {
     const CommandResult r = run(two ? mpi2("floppy --json " + path) : granet_command("floppy --json " + path));
     ASSERT_EQ(r.exit_code, 0) << r.out;
     const nlohmann::json j = nlohmann::json::parse(r.out);
-    for (const char* key : {"zero_modes", "translations", "rattlers", "one_contact", "two_contact", "mechanisms",
+    for (const char* key : {"zero_modes", "translations", "springless", "one_contact", "two_contact", "mechanisms",
                             "hyperstaticity", "grains"})
       EXPECT_TRUE(j.contains(key)) << key;
     EXPECT_EQ(j["zero_modes"], 13);
@@ -153,8 +153,8 @@ TEST(FloppyCli, RattlerAndOneContactGrainsByKind) {
   const CommandResult backbone = run(granet_command("floppy --json " + written("sc-rattler.txt", p)));
   ASSERT_EQ(backbone.exit_code, 0) << backbone.out;
   const nlohmann::json b = nlohmann::json::parse(backbone.out);
-  EXPECT_EQ(b["rattlers"], 1);
-  EXPECT_EQ(b["grains"]["rattlers"], nlohmann::json({14}));  // ids start at 1
+  EXPECT_EQ(b["springless"], 1);
+  EXPECT_EQ(b["grains"]["springless"], nlohmann::json({14}));  // ids start at 1
   EXPECT_EQ(b["zero_modes"], 9);
   const CommandResult dimer = run(granet_command("floppy --json --springs all " +
                                                  written("dimer.txt", testing::pair(1e-3, 1e-3, Eigen::Vector3d(0, 1, 1)))));

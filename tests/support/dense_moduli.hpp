@@ -7,12 +7,11 @@
 // loses about cond(K~) * epsilon, and the reference must be more accurate than what it checks.
 #include <Eigen/Dense>
 
+#include "granet/core/matrix6.hpp"
 #include "granet/network/contact_network.hpp"
 #include "granet/network/contact_stiffness.hpp"
 
 namespace granet::testing {
-
-using Matrix6 = Eigen::Matrix<double, 6, 6>;
 
 struct DenseModuli {
   Matrix6 stiffness;  ///< C [Pa]

@@ -67,7 +67,9 @@ TEST(DofLayout, EachContactIsOwnedByTheOwnerOfItsLowerNodeOnly) {
     }
     // The ghosts are exactly the other ranks' nodes that this rank's contacts touch.
     EXPECT_EQ(std::vector<std::size_t>(touched_elsewhere.begin(), touched_elsewhere.end()), layout.ghost_nodes());
-    if (r < n_ranks - 1) EXPECT_FALSE(layout.ghost_nodes().empty());
+    if (r < n_ranks - 1) {
+      EXPECT_FALSE(layout.ghost_nodes().empty());
+    }
   }
   for (std::size_t c = 0; c < contacts.size(); ++c) EXPECT_EQ(owners[c], 1) << "contact " << c;
 }
@@ -130,8 +132,7 @@ Eigen::MatrixXd dense_reference(const DofLayout& layout, const std::vector<Conta
   return a;
 }
 
-void fill(BlockAssembler& assembler, const std::vector<ContactNodes>& contacts, double seed, double factor,
-          double fixed_diagonal) {
+void fill(BlockAssembler& assembler, double seed, double factor, double fixed_diagonal) {
   const int width = 2 * assembler.layout().dofs_per_node();
   assembler.begin_fill();
   for (const std::size_t c : assembler.layout().owned_contacts()) assembler.add(c, factor * block_of(c, width, seed));
@@ -147,7 +148,7 @@ TEST(BlockAssembler, MatchesTheDenseSumOfAllContactBlocksWithFixedDofsOnTheirDia
     // Fixed: node 5's translations, and one dof of the last node (on 2 ranks, rank 1's).
     const std::vector<long long> fixed = {layout.dof(5, 0), layout.dof(5, 1), layout.dof(5, 2), layout.dof(n_nodes - 1, 1)};
     BlockAssembler assembler(comm, layout, contacts, fixed);
-    fill(assembler, contacts, 0.5, 1.0, 7.0);
+    fill(assembler, 0.5, 1.0, 7.0);
     const long n = static_cast<long>(layout.n_dofs());
     const Eigen::MatrixXd reference = dense_reference(layout, contacts, 0.5, fixed, 7.0);
     EXPECT_LT((testing::to_dense(*assembler.matrix(), n, n) - reference).cwiseAbs().maxCoeff(), 1e-13 * reference.norm());
@@ -165,10 +166,10 @@ TEST(BlockAssembler, ARefillGivesWhatAFreshAssemblyGivesAndScaledValuesTheScaled
   const long n = static_cast<long>(layout.n_dofs());
   BlockAssembler reused(comm, layout, contacts, fixed);
   const auto* matrix = reused.matrix().get();
-  fill(reused, contacts, 0.5, 1.0, 7.0);
-  fill(reused, contacts, 2.0, 1.0, 3.0);  // new values into the same graph
+  fill(reused, 0.5, 1.0, 7.0);
+  fill(reused, 2.0, 1.0, 3.0);  // new values into the same graph
   BlockAssembler fresh(comm, layout, contacts, fixed);
-  fill(fresh, contacts, 2.0, 1.0, 3.0);
+  fill(fresh, 2.0, 1.0, 3.0);
   const Eigen::MatrixXd refilled = testing::to_dense(*reused.matrix(), n, n);
   const Eigen::MatrixXd fresh_matrix = testing::to_dense(*fresh.matrix(), n, n);
   ASSERT_GT(fresh_matrix.norm(), 1.0);
@@ -176,7 +177,7 @@ TEST(BlockAssembler, ARefillGivesWhatAFreshAssemblyGivesAndScaledValuesTheScaled
   EXPECT_EQ((refilled - fresh_matrix).cwiseAbs().maxCoeff(), 0.0);
   EXPECT_EQ(reused.matrix().get(), matrix);  // the same object, filled again
   EXPECT_EQ(reused.matrix()->getGlobalNumEntries(), fresh.matrix()->getGlobalNumEntries());
-  fill(reused, contacts, 2.0, 2.5, 2.5 * 3.0);
+  fill(reused, 2.0, 2.5, 2.5 * 3.0);
   EXPECT_LT((testing::to_dense(*reused.matrix(), n, n) - 2.5 * fresh_matrix).cwiseAbs().maxCoeff(), 1e-15 * fresh_matrix.norm());
 }
 

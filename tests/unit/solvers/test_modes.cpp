@@ -184,7 +184,7 @@ TEST(Floppy, DimerHasNineZeroModesAndThreeVibrations) {
   EXPECT_NEAR(stretch->participation, 1.0, 1e-12);
   // On the force-carrying backbone both grains are rattlers: 12 zero modes, nothing in K~.
   const Analysis backbone = analyse(p);
-  EXPECT_EQ(backbone.floppy.rattlers, 2u);
+  EXPECT_EQ(backbone.floppy.springless, 2u);
   EXPECT_EQ(backbone.floppy.zero_modes, 12u);
   EXPECT_TRUE(backbone.spectrum.modes.empty());
 }
@@ -209,9 +209,9 @@ TEST(Floppy, RattlerCarriesSixZeroModes) {
   p.diameter[13] = 0.5e-3;  // the centre grain, now free in its cage
   for (const auto& vibration : {network::VibrationOptions{}, all_springs()}) {
     const Analysis a = analyse(p, vibration);
-    EXPECT_EQ(a.floppy.rattlers, 1u);
-    EXPECT_EQ(a.floppy.rattler_grains, std::vector<std::size_t>{13});
-    EXPECT_EQ(a.floppy.rattler_modes, 6u);
+    EXPECT_EQ(a.floppy.springless, 1u);
+    EXPECT_EQ(a.floppy.springless_grains, std::vector<std::size_t>{13});
+    EXPECT_EQ(a.floppy.springless_modes, 6u);
     EXPECT_EQ(a.spectrum.numerical_zero_modes, 3u);
     EXPECT_EQ(a.floppy.zero_modes, 9u);
     EXPECT_EQ(a.floppy.mechanisms, 0u);
@@ -254,7 +254,7 @@ TEST(Floppy, HyperstaticityOfTheFccCrystalAndItsIndependenceOfRattlerContacts) {
   // same on the backbone and on every contact.
   const Packing loose = testing::perturbed_fcc(3, 1e-3, 2e-3, 0.06, 0.02, 5);
   const Analysis backbone = analyse(loose), every = analyse(loose, all_springs());
-  ASSERT_GT(backbone.floppy.rattlers, every.floppy.rattlers);
+  ASSERT_GT(backbone.floppy.springless, every.floppy.springless);
   EXPECT_EQ(backbone.floppy.hyperstaticity, every.floppy.hyperstaticity);
   EXPECT_EQ(backbone.floppy.mechanisms + backbone.spectrum.structural_zero_modes, backbone.spectrum.numerical_zero_modes);
   EXPECT_EQ(every.floppy.mechanisms + every.spectrum.structural_zero_modes, every.spectrum.numerical_zero_modes);
@@ -327,7 +327,8 @@ TEST(Modes, FrequencyWindowMatchesTheDenseSpectrum) {
   dense.method = EigenMethod::dense;
   const Analysis reference = analyse(p, {}, dense);
   const auto& all = reference.spectrum.modes;
-  const double low = 0.5 * (all[40].frequency + all[41].frequency), high = 0.5 * (all[70].frequency + all[71].frequency);
+  const double low = 0.5 * (all[40].angular_frequency + all[41].angular_frequency);
+  const double high = 0.5 * (all[70].angular_frequency + all[71].angular_frequency);
   ModesOptions window;
   window.method = EigenMethod::krylov_schur;
   window.window = std::make_pair(low, high);
@@ -343,7 +344,7 @@ TEST(Modes, KernelPolynomialDensityOfStatesFollowsTheDenseHistogram) {
   ModesOptions dense;
   dense.method = EigenMethod::dense;
   const Analysis a = analyse(p, {}, dense);
-  const double top = a.spectrum.modes.back().frequency * 1.0001;
+  const double top = a.spectrum.modes.back().angular_frequency * 1.0001;
   std::vector<double> edges;
   for (int k = 0; k <= 8; ++k) edges.push_back(top * k / 8.0);
   const std::vector<double> exact = frequency_histogram(a.spectrum.modes, edges);

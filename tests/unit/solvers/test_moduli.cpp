@@ -20,8 +20,6 @@
 namespace granet::solvers {
 namespace {
 
-using network::Matrix6;
-
 struct Computed {
   Matrix6 c, voigt;
   double symmetry_error;

@@ -7,13 +7,13 @@
 // Strains are Voigt 6-vectors (11, 22, 33, 23, 31, 12) with engineering shear; compression > 0.
 #include <Eigen/Core>
 
+#include "granet/core/matrix6.hpp"
 #include "granet/network/contact_network.hpp"
 
 namespace granet::network {
 
 using Matrix3x12 = Eigen::Matrix<double, 3, 12>;
 using Matrix3x6 = Eigen::Matrix<double, 3, 6>;
-using Matrix6 = Eigen::Matrix<double, 6, 6>;
 
 /// Rows n, t1, t2: an orthonormal right-handed frame; t1 is built from the coordinate axis least
 /// aligned with n, so the frame is a deterministic function of n.

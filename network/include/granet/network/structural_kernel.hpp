@@ -1,7 +1,8 @@
 #pragma once
 // The floppy modes a contact network has for structural reasons, and their vectors: the zero
 // modes of K~ = G^T Kloc G (at fixed strain) that are explained grain by grain. Trilinos-free.
-//   rattlers      grains without a spring: 6 zero modes each (frictionless: 3), outside K~;
+//   springless    grains without a spring (vibration_network.hpp): 6 zero modes each
+//                 (frictionless: 3), outside K~;
 //   local modes   a grain that can move while its neighbours stay put: with one frictional
 //                 contact, 3 rotations about the contact point; with two, the rotation about
 //                 the chord through both contact points (with the matching translation);
@@ -31,7 +32,7 @@ struct LocalKernel {
 
 struct StructuralKernel {
   int dofs_per_grain = 6;
-  std::size_t rattlers = 0;          ///< grains outside K~
+  std::size_t springless = 0;        ///< grains without a spring, outside K~
   std::size_t one_contact = 0;       ///< grains of K~ with exactly one spring contact
   std::size_t two_contact = 0;       ///< ... with exactly two
   std::size_t translations = 0;      ///< independent global translations (3 as a rule)
@@ -39,7 +40,7 @@ struct StructuralKernel {
   /// Orthonormalised translations: one dofs_per_grain x translations block per node.
   std::vector<Eigen::MatrixXd> translation_blocks;
 
-  std::size_t rattler_modes() const { return rattlers * static_cast<std::size_t>(dofs_per_grain); }
+  std::size_t springless_modes() const { return springless * static_cast<std::size_t>(dofs_per_grain); }
   std::size_t local_modes() const;
   /// Zero modes of K~ explained structurally.
   std::size_t in_matrix() const { return translations + local_modes(); }

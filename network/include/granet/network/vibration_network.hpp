@@ -3,8 +3,9 @@
 // inertia. Trilinos-free. Which contacts act as springs:
 //   backbone  the force-carrying network, the same K~ as the moduli (default);
 //   all       every overlapping pair, so that grains with one contact keep their spring.
-// Grains without a spring (rattlers) are left out of the matrix: their rows would be zero, and
-// their 6 (frictionless: 3) zero modes are counted exactly instead.
+// Grains without a spring ("springless": with `backbone` the rattlers of core/rattlers.hpp, with
+// `all` the isolated grains, which touch nothing) are left out of the matrix: their rows would
+// be zero, and their 6 (frictionless: 3) zero modes are counted exactly instead.
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -32,8 +33,9 @@ struct VibrationOptions {
   StiffnessOptions stiffness;
 };
 
-/// A copy of `network` whose `backbone` lists the spring contacts and whose `is_rattler` flags
-/// the grains without any (n_rattlers counts them).
+/// A copy of `network` whose `backbone` lists the spring contacts. Its `is_rattler` and
+/// `n_rattlers` then flag and count the springless grains: the rattlers for `backbone`, the
+/// isolated grains for `all` (not rattlers: the rattler rule is not applied).
 ContactNetwork spring_network(const ContactNetwork& network, SpringSet set);
 
 /// Unknowns per grain: 6 (u, theta), or 3 (u) when frictionless.

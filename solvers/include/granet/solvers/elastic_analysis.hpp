@@ -4,9 +4,9 @@
 // compliance, wave velocities and reduced moduli. Trilinos-free. Formulas: docs/moduli.md.
 #include <Eigen/Core>
 
-namespace granet::solvers {
+#include "granet/core/matrix6.hpp"
 
-using Matrix6 = Eigen::Matrix<double, 6, 6>;
+namespace granet::solvers {
 
 /// The five independent moduli (plus C23) of transverse isotropy about axis 1, each the mean of
 /// its equivalent measurements (seed Sec. IV.A): C22 ~ C33, C12 ~ C13, C55 ~ C66, and

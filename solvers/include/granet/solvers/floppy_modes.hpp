@@ -17,13 +17,15 @@ struct Mechanism {
 struct FloppyReport {
   std::string springs;           ///< "backbone" or "all"
   bool frictionless = false;
-  std::size_t zero_modes = 0;    ///< every zero mode, rattlers included
+  std::size_t zero_modes = 0;    ///< every zero mode, the springless grains' included
   std::size_t translations = 0;
-  std::size_t rattlers = 0, one_contact = 0, two_contact = 0;  ///< grains
-  std::size_t rattler_modes = 0, one_contact_modes = 0, two_contact_modes = 0, other_local_modes = 0;
+  /// Grains: without a spring (rattlers for backbone springs, isolated grains for all springs),
+  /// with one spring contact, with two.
+  std::size_t springless = 0, one_contact = 0, two_contact = 0;
+  std::size_t springless_modes = 0, one_contact_modes = 0, two_contact_modes = 0, other_local_modes = 0;
   std::size_t mechanisms = 0;    ///< zero modes beyond the structural ones
   std::vector<Mechanism> mechanism_clusters;
-  std::vector<std::size_t> rattler_grains, one_contact_grains, two_contact_grains, other_local_grains;
+  std::vector<std::size_t> springless_grains, one_contact_grains, two_contact_grains, other_local_grains;
   std::size_t network_grains = 0;   ///< N': grains of A
   std::size_t contacts = 0;         ///< N_c: spring contacts
   std::size_t constraints = 0;      ///< rows of G
@@ -35,8 +37,9 @@ struct FloppyReport {
   std::string method;
 };
 
-/// `spectrum` from compute_modes() (its zero-mode count and mechanism vectors). Collective only
-/// in what it reads; the mechanism clusters are found on rank 0 and broadcast.
+/// `spectrum` from compute_modes() (its zero-mode count and mechanism vectors). Not collective:
+/// compute_modes() has already broadcast the mechanism vectors, so every rank finds the same
+/// clusters from its own copy, with no communication.
 FloppyReport floppy_report(const Packing& packing, const network::VibrationSystem& system,
                            const network::StructuralKernel& kernel, const ModeSpectrum& spectrum);
 

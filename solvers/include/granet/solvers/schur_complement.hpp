@@ -10,9 +10,9 @@
 namespace granet::solvers {
 
 struct SchurComplement {
-  network::Matrix6 stiffness = network::Matrix6::Zero();  ///< C [Pa], Voigt, engineering shear
-  network::Matrix6 voigt = network::Matrix6::Zero();      ///< C^V = k / Omega
-  double symmetry_error = 0.0;                            ///< ||C - C^T||_F / ||C||_F
+  Matrix6 stiffness = Matrix6::Zero();  ///< C [Pa], Voigt, engineering shear
+  Matrix6 voigt = Matrix6::Zero();      ///< C^V = k / Omega
+  double symmetry_error = 0.0;          ///< ||C - C^T||_F / ||C||_F
   SolveReport report;
 };
 
@@ -27,7 +27,7 @@ SchurComplement schur_complement(const network::ElasticSystem& system, const Teu
 /// The full K (grains and the six strains) with the imposed loads (0, Omega e_a): returns the
 /// six strain responses as the columns of the compliance S = C^{-1} [1/Pa]. Needs a grounded
 /// system. Throws NumericalError if a residual exceeds the tolerance of `parameters`.
-network::Matrix6 compliance_by_stress_route(const network::ElasticSystem& system,
+Matrix6 compliance_by_stress_route(const network::ElasticSystem& system,
                                             const Teuchos::ParameterList& parameters);
 
 }  // namespace granet::solvers

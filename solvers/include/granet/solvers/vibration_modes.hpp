@@ -1,7 +1,8 @@
 #pragma once
 // Eigenmodes of the contact network: A y = lambda y with A = S^-1 K~ S^-1 (network/
 // vibration_system.hpp), so lambda = omega^2 of K~ v = omega^2 M v when mass-weighted. Zero
-// modes (the structural kernel, mechanisms, rattlers) are counted apart from the spectrum.
+// modes (the structural kernel, mechanisms, springless grains) are counted apart from the
+// spectrum.
 // Methods (docs/modes.md):
 //   dense         the whole spectrum by LAPACK dsyevd on rank 0; the reference;
 //   lobpcg, block-davidson, krylov-schur
@@ -50,7 +51,7 @@ struct ModesOptions {
 
 struct Mode {
   double eigenvalue = 0.0;        ///< lambda = omega^2 [rad^2/s^2] (plain stiffness: K~ units)
-  double frequency = 0.0;         ///< sqrt(lambda): omega [rad/s]
+  double angular_frequency = 0.0; ///< omega = sqrt(lambda) [rad/s] (plain stiffness: sqrt of K~ units)
   double participation = 0.0;     ///< (sum_g a_g)^2 / (N sum_g a_g^2), a_g = |y_g|^2, N all grains
   double rotational_share = 0.0;  ///< share of |y|^2 in rotations: of the kinetic energy
   double residual = 0.0;          ///< ||A y - lambda y|| / (||A|| |y|)
@@ -61,7 +62,7 @@ struct ModeSpectrum {
   std::vector<double> spectrum;          ///< dense path: every eigenvalue of A, ascending
   std::size_t structural_zero_modes = 0; ///< in A: translations and local modes
   std::size_t numerical_zero_modes = 0;  ///< in A: eigenvalues below the threshold, structural included
-  std::size_t rattler_zero_modes = 0;    ///< outside A
+  std::size_t springless_zero_modes = 0; ///< of the grains without a spring, outside A
   bool kernel_complete = false;  ///< the count of zero modes is exhaustive (dense, or a non-zero mode was reached)
   std::string method;
   std::string problem;                   ///< "mass" or "stiffness"
@@ -77,7 +78,7 @@ struct ModeSpectrum {
   Eigen::MatrixXd vectors;
   /// Rank 0: an orthonormal basis (y coordinates) of the zero modes not in the structural kernel.
   Eigen::MatrixXd mechanisms;
-  std::size_t total_zero_modes() const { return numerical_zero_modes + rattler_zero_modes; }
+  std::size_t total_zero_modes() const { return numerical_zero_modes + springless_zero_modes; }
 };
 
 /// Collective.
