@@ -18,8 +18,13 @@ granet_add_module(NAME solvers
     src/moduli.cpp
     src/elastic_analysis.cpp
     src/estimates.cpp
+    src/root_gather.cpp
     src/dense_eigensolver.cpp
     src/anasazi_eigensolver.cpp
+    src/mode_metrics.cpp
+    src/structural_projection.cpp
+    src/dense_modes.cpp
+    src/krylov_mode_search.cpp
     src/vibration_modes.cpp
     src/kpm_density.cpp
     src/floppy_modes.cpp

@@ -2,11 +2,11 @@
 // dsyevd (the optimised BLAS does its heavy lifting).
 #include <Teuchos_CommHelpers.hpp>
 #include <Tpetra_CrsMatrix.hpp>
-#include <Tpetra_Import.hpp>
 #include <Tpetra_Map.hpp>
 
 #include "eigen_internals.hpp"
 #include "granet/core/error.hpp"
+#include "root_gather.hpp"
 
 extern "C" void dsyevd_(const char* jobz, const char* uplo, const int* n, double* a, const int* lda, double* w,
                         double* work, const int* lwork, int* iwork, const int* liwork, int* info);
@@ -14,19 +14,10 @@ extern "C" void dsyevd_(const char* jobz, const char* uplo, const int* n, double
 namespace granet::solvers::detail {
 
 DenseEigen dense_eigen(const tpetra::CrsMatrix& a) {
-  using GO = tpetra::GlobalOrdinal;
   const auto comm = a.getComm();
   const auto n = static_cast<long long>(a.getRowMap()->getGlobalNumElements());
   DenseEigen out;
-  Teuchos::RCP<const tpetra::CrsMatrix> whole = Teuchos::rcpFromRef(a);
-  if (comm->getSize() > 1) {
-    const auto root_map = Teuchos::rcp(new tpetra::Map(n, comm->getRank() == 0 ? n : 0, GO(0), comm));
-    Tpetra::Import<> importer(a.getRowMap(), root_map);
-    auto root = Teuchos::rcp(new tpetra::CrsMatrix(root_map, 0));
-    root->doImport(a, importer, Tpetra::INSERT);
-    root->fillComplete(root_map, root_map);
-    whole = root;
-  }
+  const Teuchos::RCP<const tpetra::CrsMatrix> whole = RootGather(a.getRowMap()).matrix(a);
   int info = 0;
   out.values.resize(n);
   if (comm->getRank() == 0) {

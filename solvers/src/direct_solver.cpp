@@ -6,7 +6,6 @@
 #include <Teuchos_CommHelpers.hpp>
 #include <Teuchos_ParameterList.hpp>
 #include <Tpetra_CrsMatrix.hpp>
-#include <Tpetra_Import.hpp>
 #include <Tpetra_Map.hpp>
 #include <Tpetra_MultiVector.hpp>
 
@@ -14,6 +13,7 @@
 
 #include "granet/core/error.hpp"
 #include "granet/solvers/linear_solver.hpp"
+#include "root_gather.hpp"
 #include "serial_factorization.hpp"
 #include "solver_internals.hpp"
 
@@ -21,9 +21,7 @@ namespace granet::solvers {
 namespace {
 
 using granet::tpetra::CrsMatrix;
-using granet::tpetra::Map;
 using granet::tpetra::MultiVector;
-using GO = granet::tpetra::GlobalOrdinal;
 using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point start) {
@@ -34,15 +32,8 @@ double seconds_since(Clock::time_point start) {
 /// D = diag(K~), except that a zero diagonal entry (a rotation that deforms no contact, as the
 /// spin of a two-coordinated grain about its chord) takes the mean diagonal of its DOF component.
 /// On one rank the matrix is read in place; otherwise it is first gathered onto rank 0.
-detail::CsrMatrix upper_triangle_on_root(const CrsMatrix& a, const Tpetra::Import<>* importer,
-                                         const Teuchos::RCP<const Map>& root_map, double alpha) {
-  Teuchos::RCP<const CrsMatrix> local = Teuchos::rcpFromRef(a);
-  if (importer) {
-    auto root = Teuchos::rcp(new CrsMatrix(root_map, 0));
-    root->doImport(a, *importer, Tpetra::INSERT);
-    root->fillComplete(root_map, root_map);
-    local = root;
-  }
+detail::CsrMatrix upper_triangle_on_root(const CrsMatrix& a, const detail::RootGather& gather, double alpha) {
+  const Teuchos::RCP<const CrsMatrix> local = gather.matrix(a);
   detail::CsrMatrix csr;
   if (a.getComm()->getRank() != 0) return csr;
   const auto matrix = local->getLocalMatrixHost();
@@ -91,21 +82,14 @@ detail::CsrMatrix upper_triangle_on_root(const CrsMatrix& a, const Tpetra::Impor
 class DirectSolver final : public LinearSolver {
 public:
   DirectSolver(const Teuchos::RCP<const CrsMatrix>& matrix, const Teuchos::ParameterList& parameters)
-      : matrix_(matrix) {
+      : matrix_(matrix), gather_(matrix->getRowMap()) {
     const auto start = Clock::now();
     kind_ = parameters.get<std::string>("Factorization");
     alpha_ = parameters.get<double>("Regularization");
     tolerance_ = parameters.get<double>("Refinement Tolerance");
     max_steps_ = parameters.get<int>("Maximum Refinement Steps");
     const auto comm = matrix->getComm();
-    const auto n = matrix->getRowMap()->getGlobalNumElements();
-    if (comm->getSize() > 1) {
-      root_map_ = Teuchos::rcp(new Map(n, comm->getRank() == 0 ? n : 0, GO(0), comm));
-      importer_ = Teuchos::rcp(new Tpetra::Import<>(matrix->getRowMap(), root_map_));
-    } else {
-      root_map_ = matrix->getRowMap();  // one rank: K~ is already whole, nothing to move
-    }
-    const detail::CsrMatrix csr = upper_triangle_on_root(*matrix, importer_.get(), root_map_, alpha_);
+    const detail::CsrMatrix csr = upper_triangle_on_root(*matrix, gather_, alpha_);
     // Factor on rank 0; a failure there must stop every rank, not leave them waiting.
     std::string failure;
     if (comm->getRank() == 0) {
@@ -125,17 +109,15 @@ public:
     const auto start = Clock::now();
     const int n_rhs = static_cast<int>(b.getNumVectors());
     MultiVector residual(b, Teuchos::Copy), correction(b.getMap(), n_rhs);
-    MultiVector root_residual(root_map_, n_rhs), root_correction(root_map_, n_rhs);
-    const bool gather = importer_ != Teuchos::null;
+    MultiVector root_residual(gather_.root_map(), n_rhs), root_correction(gather_.root_map(), n_rhs);
     x.putScalar(0.0);
     SolveReport report;
     report.name = "direct:" + kind_;
     report.setup_seconds = setup_seconds_;
     for (int step = 1; step <= max_steps_; ++step) {
-      if (gather) root_residual.doImport(residual, *importer_, Tpetra::INSERT);
-      else root_residual.assign(residual);
+      gather_.to_root(residual, root_residual);
       if (matrix_->getComm()->getRank() == 0) {
-        const std::size_t n = root_map_->getNodeNumElements();
+        const std::size_t n = gather_.root_map()->getNodeNumElements();
         std::vector<double> rhs(n * n_rhs), solution(n * n_rhs);
         {
           auto view = root_residual.getLocalViewHost(Tpetra::Access::ReadOnly);
@@ -147,8 +129,7 @@ public:
         for (int j = 0; j < n_rhs; ++j)
           for (std::size_t i = 0; i < n; ++i) view(i, j) = solution[j * n + i];
       }
-      if (gather) correction.doExport(root_correction, *importer_, Tpetra::INSERT);
-      else correction.assign(root_correction);
+      gather_.from_root(root_correction, correction);
       x.update(1.0, correction, 1.0);
       matrix_->apply(x, residual);
       residual.update(1.0, b, -1.0);  // residual = b - K x
@@ -162,8 +143,7 @@ public:
 
 private:
   Teuchos::RCP<const CrsMatrix> matrix_;
-  Teuchos::RCP<const Map> root_map_;
-  Teuchos::RCP<Tpetra::Import<>> importer_;
+  detail::RootGather gather_;
   std::unique_ptr<detail::SerialFactorization> factorization_;
   std::string kind_;
   double alpha_ = 0.0, tolerance_ = 0.0, setup_seconds_ = 0.0;

@@ -21,6 +21,11 @@ struct DenseEigen {
 };
 DenseEigen dense_eigen(const tpetra::CrsMatrix& a);
 
+/// The dense path of compute_modes() (dense_modes.cpp): every mode of A, the zero modes
+/// apart, the mechanisms. Collective; `out` the same on every rank.
+void dense_modes(const network::VibrationSystem& system, const network::StructuralKernel& kernel, const ModesOptions& options,
+                 ModeSpectrum& out);
+
 struct ShiftInvertRequest {
   EigenMethod method = EigenMethod::krylov_schur;
   int nev = 20;

@@ -5,6 +5,7 @@
 #include <Tpetra_CrsGraph_fwd.hpp>
 #include <Tpetra_CrsMatrix_fwd.hpp>
 #include <Tpetra_Export_fwd.hpp>
+#include <Tpetra_Import_fwd.hpp>
 #include <Tpetra_Map_fwd.hpp>
 #include <Tpetra_MultiVector_fwd.hpp>
 
@@ -21,6 +22,7 @@ using GlobalOrdinal = long long;
 using CrsGraph = Tpetra::CrsGraph<>;
 using CrsMatrix = Tpetra::CrsMatrix<double>;
 using Export = Tpetra::Export<>;
+using Import = Tpetra::Import<>;
 using MultiVector = Tpetra::MultiVector<double>;
 using Comm = Teuchos::Comm<int>;
 using CommPtr = Teuchos::RCP<const Comm>;
