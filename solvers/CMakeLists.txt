@@ -1,5 +1,5 @@
 # granet::solvers — moduli by the Schur complement, linear solvers (CHOLMOD, Amesos2, Belos with
-# Ifpack2 or MueLu), estimates. Trilinos appears only in the .cpp files and in
+# Ifpack2 or MueLu), estimates, eigenmodes and the mode file. Trilinos appears only in the .cpp files and in
 # linear_solver.hpp / schur_complement.hpp (forward declarations and ParameterList).
 include(granetTrilinos)
 find_path(CHOLMOD_INCLUDE_DIR suitesparse/cholmod.h REQUIRED)
@@ -29,6 +29,7 @@ granet_add_module(NAME solvers
     src/kpm_density.cpp
     src/floppy_modes.cpp
     src/network_modes.cpp
+    src/mode_file.cpp
   PUBLIC_DEPS granet::network MPI::MPI_CXX
-  PRIVATE_DEPS granet::trilinos ${CHOLMOD_LIBRARY} ${LAPACK_LIBRARIES})
+  PRIVATE_DEPS granet::trilinos ${CHOLMOD_LIBRARY} ${LAPACK_LIBRARIES} $<BUILD_INTERFACE:granet_core_hdf5>)
 target_include_directories(granet_solvers PRIVATE ${CHOLMOD_INCLUDE_DIR})

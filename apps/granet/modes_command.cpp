@@ -9,9 +9,9 @@
 #include <optional>
 
 #include "granet/core/error.hpp"
-#include "granet/core/mode_file.hpp"
 #include "granet/core/packing_io.hpp"
 #include "granet/network/contact_network.hpp"
+#include "granet/solvers/mode_file.hpp"
 #include "granet/solvers/network_modes.hpp"
 #include "json_output.hpp"
 #include "mode_options.hpp"
@@ -170,7 +170,7 @@ void write_csv(const std::string& path, const solvers::ModeSpectrum& s) {
 }
 
 void write_modes(const std::string& path, const Packing& packing, const solvers::NetworkModes& a) {
-  ModeFile file;
+  solvers::ModeFile file;
   const auto& s = a.spectrum;
   file.problem = s.problem;
   file.method = s.method;
@@ -189,7 +189,7 @@ void write_modes(const std::string& path, const Packing& packing, const solvers:
         file.vectors[(k * grains + a.system.dofs.grain_of_node[node]) * per + c] =
             s.vectors(static_cast<Eigen::Index>(node * per + c), static_cast<Eigen::Index>(k));
   }
-  write_mode_file(path, file);
+  solvers::write_mode_file(path, file);
 }
 
 void run_modes(ModesCommandOptions& options, const MpiSession& mpi) {

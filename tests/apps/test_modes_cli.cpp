@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.hpp"
-#include "granet/core/mode_file.hpp"
+#include "granet/solvers/mode_file.hpp"
 #include "granet/core/packing_io.hpp"
 #include "lattice_factory.hpp"
 
@@ -87,7 +87,7 @@ TEST(ModesCli, WritesModesToCsvAndHdf5NormalisedByTheMass) {
   EXPECT_EQ(line, "mode,omega,eigenvalue,participation,rotational_share,residual");
   while (std::getline(in, line)) ++rows;
   EXPECT_EQ(rows, 4);
-  const ModeFile modes = read_mode_file(h5);
+  const solvers::ModeFile modes = solvers::read_mode_file(h5);
   ASSERT_EQ(modes.n_modes(), 4u);
   ASSERT_EQ(modes.grain_id.size(), p.n_grains());
   EXPECT_EQ(modes.problem, "mass");
