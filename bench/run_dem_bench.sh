@@ -4,6 +4,9 @@
 # in equilibrium (static contacts), same material, time step and skin, one core, the same number
 # of steps, three runs each, in one go. Prints a markdown table of medians. Not a test.
 #   bench/run_dem_bench.sh [steps]
+# GRANET_DEM_BASELINE=/path/to/dem_bench adds a third code to every repetition: a dem_bench built
+# from another commit (with LD_LIBRARY_PATH pointing at its libraries), so that a change to the
+# engine is measured before and after in the same run.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${GRANET_BUILD_DIR:-$root/build}
@@ -17,10 +20,17 @@ export OMP_NUM_THREADS=1
 
 peak_kb() { awk '/Maximum resident set size/ {print $6}' "$1"; }
 
-granet_rates=() granet_memory=() lammps_rates=() lammps_memory=()
+baseline=${GRANET_DEM_BASELINE:-}
+rate_of() { echo "$1" | sed -E 's/.*"particle_steps_per_second":([0-9.e+-]+).*/\1/'; }
+granet_rates=() granet_memory=() lammps_rates=() lammps_memory=() baseline_rates=() baseline_memory=()
 for repetition in 1 2 3; do
+  if [ -n "$baseline" ]; then
+    line=$(/usr/bin/time -v -o "$work/baseline.time" "$baseline" run "$work/dense4000.h5" "$steps")
+    baseline_rates+=("$(rate_of "$line")")
+    baseline_memory+=("$(peak_kb "$work/baseline.time")")
+  fi
   line=$(/usr/bin/time -v -o "$work/granet.time" "$build/bench/dem_bench" run "$work/dense4000.h5" "$steps")
-  granet_rates+=("$(echo "$line" | sed -E 's/.*"particle_steps_per_second":([0-9.e+-]+).*/\1/')")
+  granet_rates+=("$(rate_of "$line")")
   granet_memory+=("$(peak_kb "$work/granet.time")")
   dt=$(echo "$line" | sed -E 's/.*"time_step":([0-9.e+-]+).*/\1/')
   skin=$(echo "$line" | sed -E 's/.*"skin":([0-9.e+-]+).*/\1/')
@@ -59,3 +69,10 @@ awk -v g="$g" -v l="$l" -v gm="$gm" -v lm="$lm" -v gr="${granet_rates[*]}" -v lr
   printf "| granet | %.3g | %s | %.0f | %.2f |\n", g, gr, gm / 1024, g / l
   printf "| LAMMPS (pair granular, newton on) | %.3g | %s | %.0f | 1.00 |\n", l, lr, lm / 1024
 }'
+if [ -n "$baseline" ]; then
+  b=$(median "${baseline_rates[@]}") bm=$(median "${baseline_memory[@]}")
+  awk -v b="$b" -v g="$g" -v l="$l" -v bm="$bm" -v br="${baseline_rates[*]}" -v path="$baseline" 'BEGIN {
+    printf "| baseline (%s) | %.3g | %s | %.0f | %.2f |\n", path, b, br, bm / 1024, b / l
+    printf "\ngranet / baseline: %.3f\n", g / b
+  }'
+fi

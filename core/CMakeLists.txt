@@ -8,6 +8,8 @@ granet_add_module(NAME core
     src/material.cpp
     src/packing.cpp
     src/rattlers.cpp
+    src/cell_list.cpp
+    src/equilibrium_measures.cpp
     src/text_lines.cpp
     src/plain_text_format.cpp
     src/lammps_dump_format.cpp

@@ -3,6 +3,11 @@
 granet_add_module(NAME dynamics
   SOURCES
     src/engine.cpp
+    src/neighbour_list.cpp
+    src/force_loop.cpp
+    src/cell_controller.cpp
+    src/verlet_step.cpp
+    src/equilibrium.cpp
     src/engine_state.cpp
     src/relaxation.cpp
     src/probe.cpp

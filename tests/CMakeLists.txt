@@ -12,6 +12,8 @@ set(GRANET_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
 granet_add_gtest(NAME core_tests NP 1 2
   SOURCES unit/core/test_cell.cpp
+          unit/core/test_cell_list.cpp
+          unit/core/test_equilibrium_measures.cpp
           unit/core/test_hertz_mindlin.cpp
           unit/core/test_plain_text.cpp
           unit/core/test_lammps_dump.cpp
@@ -57,6 +59,8 @@ granet_add_gtest(NAME modes_tests NP 1 2 MAIN granet_gtest_trilinos_main
 # are computed on MPI_COMM_SELF.
 granet_add_gtest(NAME integration_tests NP 1 MAIN granet_gtest_trilinos_main
   SOURCES integration/test_probe_vs_moduli.cpp
+          integration/test_contact_kernel.cpp
+          integration/test_equilibrium_agreement.cpp
   LIBS granet::dynamics granet::solvers)
 
 add_subdirectory(apps)

@@ -1,5 +1,5 @@
 #pragma once
-// Exit statuses of the granet command (docs/cli.md): 0 success, 2 bad input, 3 internal error,
+// Exit statuses of the granet command (README, "Exit status"): 0 success, 2 bad input, 3 internal error,
 // 4 a numerical result that failed its check, 5 a run that stopped before equilibrium.
 namespace granet::apps {
 

@@ -59,6 +59,7 @@ void print_table(const std::string& path, const ReadResult& read, const network:
   line("force imbalance max|F|/<F_N>", number(s.force_imbalance));
   line("torque imbalance max|T|/(<F_N><D>)", number(s.torque_imbalance));
   line("kinetic energy per grain [J]", number(s.kinetic_energy_per_grain));
+  line("kinetic ratio (per grain / per contact)", number(s.kinetic_ratio));
   if (s.n_stale_stored_contacts > 0) {
     line("stored contacts no longer touching", std::to_string(s.n_stale_stored_contacts) + " (ignored)");
   }

@@ -49,6 +49,7 @@ nlohmann::json to_json(const network::StateSummary& s) {
       {"mean_normal_force", to_json(s.mean_normal_force)},
       {"mean_overlap", to_json(s.mean_overlap)},
       {"kinetic_energy_per_grain", to_json(s.kinetic_energy_per_grain)},
+      {"kinetic_ratio", to_json(s.kinetic_ratio)},
   };
 }
 

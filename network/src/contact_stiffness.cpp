@@ -15,23 +15,25 @@ StiffnessLaw parse_stiffness_law(const std::string& name) {
 
 std::string stiffness_law_name(StiffnessLaw law) { return law == StiffnessLaw::hertz ? "hertz" : "linear"; }
 
+ContactStiffness hertz_stiffness(const HertzMindlinLaw& law, const Contact& contact) {
+  const ContactResponse response = law.respond(contact.contact_diameter, contact.overlap);
+  return {response.normal_stiffness, response.tangential_stiffness};
+}
+
 std::vector<ContactStiffness> backbone_stiffnesses(const Packing& packing, const ContactNetwork& network,
                                                    const StiffnessOptions& options) {
   const HertzMindlinLaw law(packing.material);
   std::vector<ContactStiffness> stiffness(network.backbone.size());
   double sum = 0.0;
   for (std::size_t b = 0; b < network.backbone.size(); ++b) {
-    const Contact& c = network.contacts[network.backbone[b]];
-    stiffness[b].normal = law.normal_stiffness(c.contact_diameter, c.overlap);
+    stiffness[b] = hertz_stiffness(law, network.contacts[network.backbone[b]]);
     sum += stiffness[b].normal;
   }
-  if (options.law == StiffnessLaw::linear) {
-    const double uniform = options.linear_normal_stiffness.value_or(
-        stiffness.empty() ? 0.0 : sum / static_cast<double>(stiffness.size()));
-    GRANET_REQUIRE(std::isfinite(uniform) && uniform > 0.0, "linear contact law: K_N must be positive");
-    for (auto& s : stiffness) s.normal = uniform;
-  }
-  for (auto& s : stiffness) s.tangential = law.tangential_stiffness(s.normal);
+  if (options.law == StiffnessLaw::hertz) return stiffness;
+  const double uniform = options.linear_normal_stiffness.value_or(
+      stiffness.empty() ? 0.0 : sum / static_cast<double>(stiffness.size()));
+  GRANET_REQUIRE(std::isfinite(uniform) && uniform > 0.0, "linear contact law: K_N must be positive");
+  for (auto& s : stiffness) s = {uniform, law.tangential_stiffness(uniform)};
   return stiffness;
 }
 

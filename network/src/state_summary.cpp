@@ -4,6 +4,10 @@
 #include <cmath>
 #include <limits>
 
+#include "granet/core/equilibrium_measures.hpp"
+#include "granet/core/grain_inertia.hpp"
+#include "granet/core/hertz_mindlin.hpp"
+
 namespace granet::network {
 namespace {
 
@@ -11,20 +15,24 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 double legendre2(double x) { return 0.5 * (3.0 * x * x - 1.0); }
 
-/// Net force and torque on every grain, from all of its contacts. The lever arm of grain i is
-/// R_i n_ij and that of j is -R_j n_ij, as in the rigidity matrix (seed eq. A3).
-void net_loads(const Packing& packing, const ContactNetwork& network, std::vector<Eigen::Vector3d>& force,
-               std::vector<Eigen::Vector3d>& torque) {
-  force.assign(packing.n_grains(), Eigen::Vector3d::Zero());
-  torque.assign(packing.n_grains(), Eigen::Vector3d::Zero());
-  for (std::size_t c = 0; c < network.contacts.size(); ++c) {
+/// The equilibrium measures of docs/equilibrium.md over every contact of the network, with
+/// the forces the network holds (Hertz F_N from the overlaps, the stored F_T).
+EquilibriumMeasures measure_network_equilibrium(const Packing& packing, const ContactNetwork& network) {
+  const HertzMindlinLaw law(packing.material);
+  std::vector<ContactLoad> loads(network.contacts.size());
+  for (std::size_t c = 0; c < loads.size(); ++c) {
     const Contact& contact = network.contacts[c];
-    const Eigen::Vector3d f = network.force(c);  // exerted by i on j
-    force[contact.j] += f;
-    force[contact.i] -= f;
-    torque[contact.i] += (0.5 * packing.diameter[contact.i] * contact.normal).cross(-f);
-    torque[contact.j] += (-0.5 * packing.diameter[contact.j] * contact.normal).cross(f);
+    loads[c] = {contact.i, contact.j, contact.normal, network.normal_force[c], network.tangential_force[c],
+                law.respond(contact.contact_diameter, contact.overlap).energy};
   }
+  const std::size_t n = packing.n_grains();
+  std::vector<double> radius(n), mass(n), inertia(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    radius[k] = 0.5 * packing.diameter[k];
+    mass[k] = grain_mass(packing.diameter[k], packing.material.density);
+    inertia[k] = grain_moment_of_inertia(mass[k], packing.diameter[k]);
+  }
+  return measure_equilibrium(loads, {radius, mass, inertia, packing.velocity, packing.angular_velocity});
 }
 
 }  // namespace
@@ -65,11 +73,11 @@ StateSummary summarize(const Packing& packing, const ContactNetwork& network) {
   double solid = 0.0, diameter_sum = 0.0, kinetic = 0.0;
   for (std::size_t k = 0; k < n; ++k) {
     const double d = packing.diameter[k];
-    const double mass = packing.material.density * M_PI * d * d * d / 6.0;
+    const double mass = grain_mass(d, packing.material.density);
     solid += M_PI * d * d * d / 6.0;
     diameter_sum += d;
     kinetic += 0.5 * mass * packing.velocity[k].squaredNorm() +
-               0.5 * (mass * d * d / 10.0) * packing.angular_velocity[k].squaredNorm();
+               0.5 * grain_moment_of_inertia(mass, d) * packing.angular_velocity[k].squaredNorm();
   }
   s.solid_fraction = solid / s.volume;
   s.mean_diameter = diameter_sum / static_cast<double>(n);
@@ -88,7 +96,7 @@ StateSummary summarize(const Packing& packing, const ContactNetwork& network) {
   const std::size_t nb = network.backbone.size();
   if (nb == 0) {
     s.fabric.setConstant(kNaN);
-    s.c2 = s.f2 = s.mean_normal_force = s.mean_overlap = s.force_imbalance = s.torque_imbalance = kNaN;
+    s.c2 = s.f2 = s.mean_normal_force = s.mean_overlap = s.force_imbalance = s.torque_imbalance = s.kinetic_ratio = kNaN;
     return s;
   }
   double force_sum = 0.0, overlap_sum = 0.0;
@@ -110,16 +118,10 @@ StateSummary summarize(const Packing& packing, const ContactNetwork& network) {
   }
   s.f2 = force_anisotropy(normalised, n1);
 
-  std::vector<Eigen::Vector3d> force, torque;
-  net_loads(packing, network, force, torque);
-  double largest_force = 0.0, largest_torque = 0.0;
-  for (std::size_t k = 0; k < n; ++k) {
-    if (network.is_rattler[k]) continue;
-    largest_force = std::max(largest_force, force[k].norm());
-    largest_torque = std::max(largest_torque, torque[k].norm());
-  }
-  s.force_imbalance = largest_force / s.mean_normal_force;
-  s.torque_imbalance = largest_torque / (s.mean_normal_force * s.mean_diameter);
+  const EquilibriumMeasures equilibrium = measure_network_equilibrium(packing, network);
+  s.force_imbalance = equilibrium.force_imbalance;
+  s.torque_imbalance = equilibrium.torque_imbalance;
+  s.kinetic_ratio = equilibrium.kinetic_ratio;
   return s;
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "granet/core/error.hpp"
+#include "granet/core/grain_inertia.hpp"
 
 namespace granet::network {
 
@@ -28,23 +29,14 @@ ContactNetwork spring_network(const ContactNetwork& network, SpringSet set) {
   return springs;
 }
 
-double grain_mass(const Packing& packing, std::size_t grain) {
-  const double d = packing.diameter[grain];
-  return packing.material.density * M_PI * d * d * d / 6.0;
-}
-
-double grain_moment_of_inertia(const Packing& packing, std::size_t grain) {
-  const double d = packing.diameter[grain];
-  return grain_mass(packing, grain) * d * d / 10.0;
-}
-
 std::vector<double> coordinate_scale(const Packing& packing, const ElasticDofs& dofs, const VibrationOptions& options) {
   const int per_grain = dofs_per_grain(options.frictionless);
   std::vector<double> scale(dofs.n_nodes() * per_grain, 1.0);
   if (!options.mass_weighted) return scale;
   for (std::size_t node = 0; node < dofs.n_nodes(); ++node) {
     const std::size_t g = dofs.grain_of_node[node];
-    const double m = std::sqrt(grain_mass(packing, g)), i = std::sqrt(grain_moment_of_inertia(packing, g));
+    const double mass = grain_mass(packing.diameter[g], packing.material.density);
+    const double m = std::sqrt(mass), i = std::sqrt(grain_moment_of_inertia(mass, packing.diameter[g]));
     for (int k = 0; k < per_grain; ++k) scale[node * per_grain + k] = k < 3 ? m : i;
   }
   return scale;

@@ -10,7 +10,7 @@ namespace granet {
 TEST(HertzMindlin, ForceMatchesEquationOneForGlass) {
   const HertzMindlinLaw law(Material{});
   const double e_tilde = 70e9 / (1.0 - 0.09);
-  EXPECT_DOUBLE_EQ(law.effective_modulus, e_tilde);
+  EXPECT_DOUBLE_EQ(law.effective_modulus(), e_tilde);
   const double d = HertzMindlinLaw::contact_diameter(1e-3, 1.2e-3);
   EXPECT_DOUBLE_EQ(d, 2.0 * 1e-3 * 1.2e-3 / 2.2e-3);
   const double h = 1e-6;
@@ -33,13 +33,13 @@ TEST(HertzMindlin, StiffnessFromForceForm) {
   const HertzMindlinLaw law(Material{});
   const double d = 1.1e-3, h = 2e-7;
   const double f = law.normal_force(d, h);
-  const double k = std::cbrt(3.0) / 2.0 * std::pow(law.effective_modulus, 2.0 / 3.0) * std::cbrt(d) * std::cbrt(f);
+  const double k = std::cbrt(3.0) / 2.0 * std::pow(law.effective_modulus(), 2.0 / 3.0) * std::cbrt(d) * std::cbrt(f);
   EXPECT_NEAR(law.normal_stiffness(d, h), k, 1e-12 * k);
 }
 
 TEST(HertzMindlin, TangentialRatio) {
   const HertzMindlinLaw law(Material{});
-  EXPECT_DOUBLE_EQ(law.stiffness_ratio, 1.4 / 1.7);
+  EXPECT_DOUBLE_EQ(law.stiffness_ratio(), 1.4 / 1.7);
   EXPECT_DOUBLE_EQ(law.tangential_stiffness(2.0), 2.0 * 1.4 / 1.7);
 }
 

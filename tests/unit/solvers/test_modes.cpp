@@ -11,6 +11,7 @@
 #include <complex>
 #include <numeric>
 
+#include "granet/core/grain_inertia.hpp"
 #include "granet/core/hertz_mindlin.hpp"
 #include "granet/solvers/floppy_modes.hpp"
 #include "granet/solvers/vibration_modes.hpp"
@@ -79,7 +80,7 @@ std::vector<double> crystal_spectrum(const Packing& p, const std::vector<Eigen::
   const double d = p.diameter[0];
   const HertzMindlinLaw law(p.material);
   const double kn = law.normal_stiffness(d, d - bond), kt = law.tangential_stiffness(kn);
-  const double mass = network::grain_mass(p, 0), inertia = network::grain_moment_of_inertia(p, 0);
+  const double mass = grain_mass(p.diameter[0], p.material.density), inertia = grain_moment_of_inertia(mass, p.diameter[0]);
   std::vector<double> out;
   for (int x = 0; x < grid; ++x)
     for (int y = 0; y < grid; ++y)
@@ -175,7 +176,7 @@ TEST(Floppy, DimerHasNineZeroModesAndThreeVibrations) {
   EXPECT_EQ(a.spectrum.numerical_zero_modes, 9u);
   ASSERT_EQ(a.spectrum.modes.size(), 3u);
   const HertzMindlinLaw law(p.material);
-  const double kn = law.normal_stiffness(d, d * delta), m = network::grain_mass(p, 0);
+  const double kn = law.normal_stiffness(d, d * delta), m = grain_mass(p.diameter[0], p.material.density);
   // The stretching mode: omega^2 = K_N / (m / 2); it moves both grains equally, no rotation.
   const auto stretch = std::find_if(a.spectrum.modes.begin(), a.spectrum.modes.end(),
                                     [&](const Mode& mode) { return std::abs(mode.eigenvalue / (2 * kn / m) - 1) < 1e-12; });

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "granet/core/hertz_mindlin.hpp"
 #include "granet/core/packing.hpp"
 #include "granet/network/contact_network.hpp"
 
@@ -27,6 +28,9 @@ struct ContactStiffness {
   double normal = 0.0;      ///< K_N [N/m]
   double tangential = 0.0;  ///< K_T [N/m]
 };
+
+/// K_N and K_T of one contact under the Hertz law, from the kernel the DEM uses.
+ContactStiffness hertz_stiffness(const HertzMindlinLaw& law, const Contact& contact);
 
 /// One entry per backbone contact, in the order of network.backbone.
 std::vector<ContactStiffness> backbone_stiffnesses(const Packing& packing, const ContactNetwork& network,

@@ -33,8 +33,10 @@ struct StateSummary {
   double mean_normal_force = 0.0;         ///< <F_N> over backbone contacts [N]
   double mean_diameter = 0.0;             ///< <D> over all grains [m]
   double mean_overlap = 0.0;              ///< <h> / <D> over backbone contacts
-  double force_imbalance = 0.0;           ///< max |net force| on a backbone grain / <F_N>
+  // The equilibrium measures of docs/equilibrium.md (the DEM's criteria), over all contacts.
+  double force_imbalance = 0.0;           ///< max |net force| on a force-carrying grain / <F_N>
   double torque_imbalance = 0.0;          ///< max |net torque| / (<F_N> <D>)
+  double kinetic_ratio = 0.0;             ///< kinetic energy per grain / elastic energy per contact
   double kinetic_energy_per_grain = 0.0;  ///< translational + rotational [J]
 };
 

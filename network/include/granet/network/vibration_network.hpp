@@ -39,10 +39,6 @@ ContactNetwork spring_network(const ContactNetwork& network, SpringSet set);
 /// Unknowns per grain: 6 (u, theta), or 3 (u) when frictionless.
 inline int dofs_per_grain(bool frictionless) { return frictionless ? 3 : 6; }
 
-/// Mass m = rho pi D^3 / 6 and moment of inertia m D^2 / 10 of a solid sphere.
-double grain_mass(const Packing& packing, std::size_t grain);
-double grain_moment_of_inertia(const Packing& packing, std::size_t grain);
-
 /// The coordinate scaling y = S v of the symmetric problem A y = lambda y, A = S^-1 K~ S^-1:
 /// S = M^(1/2) (sqrt of the mass, or of the moment of inertia, per unknown) when mass-weighted,
 /// 1 otherwise. One entry per unknown, node-major in the order of `dofs`.

@@ -1,0 +1,71 @@
+#include "granet/core/equilibrium_measures.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <utility>
+
+#include <Eigen/Geometry>
+
+#include "granet/core/rattlers.hpp"
+
+namespace granet {
+
+EquilibriumMeasures measure_equilibrium(const std::vector<ContactLoad>& contacts, const GrainMotion& grains) {
+  EquilibriumMeasures out;
+  const std::size_t n = grains.radius.size();
+  std::vector<std::pair<std::size_t, std::size_t>> edges;
+  edges.reserve(contacts.size());
+  // `axis` holds a grain's first contact normal and is zeroed once a normal off that line is
+  // seen: what remains is the axis of the unresisted spin of a grain whose normals are collinear.
+  std::vector<Eigen::Vector3d> axis(n, Eigen::Vector3d::Zero());
+  std::vector<bool> axis_set(n, false);
+  auto see_normal = [&](std::size_t k, const Eigen::Vector3d& normal) {
+    if (!axis_set[k]) {
+      axis[k] = normal;
+      axis_set[k] = true;
+    } else if (axis[k].cross(normal).norm() > 1e-3) {
+      axis[k].setZero();
+    }
+  };
+  std::vector<Eigen::Vector3d> net_force(n, Eigen::Vector3d::Zero()), net_torque(n, Eigen::Vector3d::Zero());
+  double sum_fn = 0.0, sum_energy = 0.0;
+  for (const ContactLoad& c : contacts) {
+    edges.emplace_back(c.i, c.j);
+    see_normal(c.i, c.normal);
+    see_normal(c.j, c.normal);
+    const Eigen::Vector3d force = c.normal_force * c.normal + c.tangential_force;
+    const Eigen::Vector3d moment = c.normal.cross(force);
+    net_force[c.j] += force;
+    net_force[c.i] -= force;
+    net_torque[c.i] -= grains.radius[c.i] * moment;
+    net_torque[c.j] -= grains.radius[c.j] * moment;
+    sum_fn += c.normal_force;
+    sum_energy += c.energy;
+  }
+  out.contacts = contacts.size();
+  const std::vector<bool> rattler = find_rattlers(n, edges);
+  double sum_diameter = 0.0, kinetic = 0.0, largest_force = 0.0, largest_torque = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (rattler[k]) continue;
+    ++out.force_carrying_grains;
+    sum_diameter += 2.0 * grains.radius[k];
+    const Eigen::Vector3d resisted_spin = grains.spin[k] - grains.spin[k].dot(axis[k]) * axis[k];
+    kinetic += 0.5 * grains.mass[k] * grains.velocity[k].squaredNorm() +
+               0.5 * grains.moment_of_inertia[k] * resisted_spin.squaredNorm();
+    largest_force = std::max(largest_force, net_force[k].norm());
+    largest_torque = std::max(largest_torque, net_torque[k].norm());
+  }
+  if (out.contacts == 0 || out.force_carrying_grains == 0) {
+    out.force_imbalance = out.torque_imbalance = out.kinetic_ratio = std::numeric_limits<double>::infinity();
+    return out;
+  }
+  out.mean_normal_force = sum_fn / static_cast<double>(out.contacts);
+  const double mean_diameter = sum_diameter / static_cast<double>(out.force_carrying_grains);
+  out.force_imbalance = largest_force / out.mean_normal_force;
+  out.torque_imbalance = largest_torque / (out.mean_normal_force * mean_diameter);
+  const double energy_per_contact = sum_energy / static_cast<double>(out.contacts);
+  out.kinetic_ratio = kinetic / static_cast<double>(out.force_carrying_grains) / energy_per_contact;
+  return out;
+}
+
+}  // namespace granet
