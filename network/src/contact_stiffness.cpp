@@ -10,7 +10,7 @@ namespace granet::network {
 StiffnessLaw parse_stiffness_law(const std::string& name) {
   if (name == "hertz") return StiffnessLaw::hertz;
   if (name == "linear") return StiffnessLaw::linear;
-  throw InputError("--law: unknown contact law '" + name + "' (expected hertz or linear)");
+  throw InputError("contact law: unknown name '" + name + "' (expected hertz or linear)");
 }
 
 std::string stiffness_law_name(StiffnessLaw law) { return law == StiffnessLaw::hertz ? "hertz" : "linear"; }

@@ -11,7 +11,7 @@ namespace granet::network {
 SpringSet parse_spring_set(const std::string& name) {
   if (name == "backbone") return SpringSet::backbone;
   if (name == "all") return SpringSet::all;
-  throw InputError("--springs: unknown spring set '" + name + "' (expected backbone or all)");
+  throw InputError("spring set: unknown name '" + name + "' (expected backbone or all)");
 }
 
 std::string spring_set_name(SpringSet set) { return set == SpringSet::backbone ? "backbone" : "all"; }

@@ -29,7 +29,7 @@ Teuchos::ParameterList solver_parameters(const ModuliOptions& options, const tpe
   }
   if (!options.method.empty()) {
     GRANET_REQUIRE(options.method == "direct" || options.method == "iterative",
-                   "--solver: expected direct or iterative, got '" + options.method + "'");
+                   "moduli solver: expected direct or iterative, got '" + options.method + "'");
     parameters.set("Solver", options.method);
   }
   return parameters;
