@@ -4,6 +4,7 @@ add_executable(granet
   granet/mpi_session.cpp
   granet/packing_options.cpp
   granet/json_output.cpp
+  granet/state_checks.cpp
   granet/info_command.cpp
   granet/moduli_command.cpp
   granet/progress_line.cpp

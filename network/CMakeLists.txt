@@ -6,6 +6,7 @@ granet_add_module(NAME network
   SOURCES
     src/contact_network.cpp
     src/state_summary.cpp
+    src/physical_checks.cpp
     src/contact_stiffness.cpp
     src/rigidity_block.cpp
     src/elastic_dofs.cpp

@@ -9,6 +9,7 @@
 #include "json_output.hpp"
 #include "mode_options.hpp"
 #include "packing_options.hpp"
+#include "state_checks.hpp"
 
 namespace granet::apps {
 namespace {
@@ -89,7 +90,8 @@ void print_report(const std::string& path, const Packing& packing, const solvers
 
 void run_floppy(FloppyCommandOptions& options, const MpiSession& mpi) {
   const ReadResult read = read_packing(options.packing.path, options.packing.read_options());
-  const network::ContactNetwork net = network::build_contact_network(read.packing);
+  const CheckedNetwork checked = checked_network(options.packing.path, read, options.packing.strict, mpi.is_root());
+  const network::ContactNetwork& net = checked.network;
   solvers::ModesOptions modes = options.common.modes();
   modes.nev = 1;  // the kernel is confirmed once the search reaches one non-zero mode
   const solvers::NetworkModes a =
@@ -97,7 +99,9 @@ void run_floppy(FloppyCommandOptions& options, const MpiSession& mpi) {
   if (!mpi.is_root()) return;
   for (const std::string& note : read.notes) std::cerr << "note: " << options.packing.path << ": " << note << '\n';
   if (options.json) {
-    std::cout << to_json(read.packing, a.floppy).dump(2) << std::endl;
+    nlohmann::json out = to_json(read.packing, a.floppy);
+    out["checks"] = checks_json(checked.checks);
+    std::cout << out.dump(2) << std::endl;
   } else {
     print_report(options.packing.path, read.packing, a.floppy);
   }
@@ -109,6 +113,7 @@ void register_floppy_command(CLI::App& app, const MpiSession& mpi) {
   auto options = std::make_shared<FloppyCommandOptions>();
   CLI::App* command = app.add_subcommand("floppy", "Floppy modes: zero modes by kind, mechanisms, hyperstaticity");
   options->packing.declare(*command);
+  options->packing.declare_strict(*command);
   options->common.declare(*command);
   command->add_flag("--json", options->json, "Print one JSON object instead of a report");
   command->callback([options, &mpi] { run_floppy(*options, mpi); });

@@ -10,6 +10,7 @@
 #include "granet/network/state_summary.hpp"
 #include "json_output.hpp"
 #include "packing_options.hpp"
+#include "state_checks.hpp"
 
 namespace granet::apps {
 namespace {
@@ -30,7 +31,8 @@ std::string matrix_row(const Eigen::Matrix3d& m, int row, const char* format) {
   return "[" + number(m(row, 0), format) + ", " + number(m(row, 1), format) + ", " + number(m(row, 2), format) + "]";
 }
 
-void print_table(const std::string& path, const ReadResult& read, const network::StateSummary& s) {
+void print_table(const std::string& path, const ReadResult& read, const network::StateSummary& s,
+                 const std::vector<network::PhysicalCheck>& checks) {
   const Packing& p = read.packing;
   auto line = [](const std::string& label, const std::string& value) {
     std::printf("  %-34s %s\n", label.c_str(), value.c_str());
@@ -63,6 +65,18 @@ void print_table(const std::string& path, const ReadResult& read, const network:
   if (s.n_stale_stored_contacts > 0) {
     line("stored contacts no longer touching", std::to_string(s.n_stale_stored_contacts) + " (ignored)");
   }
+  std::string failed;
+  for (const auto& check : checks)
+    if (!check.passed) failed += (failed.empty() ? "" : ", ") + check.name;
+  line("physical checks", failed.empty() ? "all passed" : "FAILED: " + failed + " (see the warnings)");
+}
+
+/// The failed checks' names joined by '+', or "passed": one CSV field.
+std::string checks_field(const std::vector<network::PhysicalCheck>& checks) {
+  std::string failed;
+  for (const auto& check : checks)
+    if (!check.passed) failed += (failed.empty() ? "" : "+") + check.name;
+  return failed.empty() ? "passed" : failed;
 }
 
 /// --all-states: one row per state of the series.
@@ -70,24 +84,27 @@ void run_info_all_states(const InfoOptions& options, const MpiSession& mpi) {
   const std::size_t n = options.packing.count_states();
   nlohmann::json rows = nlohmann::json::array();
   if (mpi.is_root() && !options.json)
-    std::printf("index,label,sigma11,sigma22,sigma33,P,phi,z,z_star,x0,K0,c2,f2,force_imbalance\n");
+    std::printf("index,label,sigma11,sigma22,sigma33,P,phi,z,z_star,x0,K0,c2,f2,force_imbalance,checks\n");
   for (std::size_t k = 0; k < n; ++k) {
     PackingOptions one = options.packing;
     one.state = static_cast<long>(k);
     const ReadResult read = read_packing(one.path, one.read_options());
-    const network::ContactNetwork net = network::build_contact_network(read.packing);
-    const network::StateSummary s = network::summarize(read.packing, net);
+    const CheckedNetwork checked =
+        checked_network(one.path + " state " + std::to_string(k), read, options.packing.strict, mpi.is_root());
+    const network::StateSummary& s = checked.summary;
     if (!mpi.is_root()) continue;
     const std::string& label = read.label;
     if (options.json) {
       nlohmann::json row = to_json(s);
       row["index"] = k;
       row["label"] = label;
+      row["checks"] = checks_json(checked.checks);
       rows.push_back(row);
     } else {
-      std::printf("%zu,\"%s\",%.10g,%.10g,%.10g,%.10g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.4g\n", k, label.c_str(),
+      std::printf("%zu,\"%s\",%.10g,%.10g,%.10g,%.10g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.4g,%s\n", k, label.c_str(),
                   s.stress(0, 0), s.stress(1, 1), s.stress(2, 2), s.pressure, s.solid_fraction, s.coordination,
-                  s.backbone_coordination, s.rattler_fraction, s.k0, s.c2, s.f2, s.force_imbalance);
+                  s.backbone_coordination, s.rattler_fraction, s.k0, s.c2, s.f2, s.force_imbalance,
+                  checks_field(checked.checks).c_str());
     }
   }
   if (mpi.is_root() && options.json) std::cout << rows.dump(2) << std::endl;
@@ -97,15 +114,15 @@ void run_info(const InfoOptions& options, const MpiSession& mpi) {
   if (options.packing.all_states) return run_info_all_states(options, mpi);
   // Every rank reads and analyses the (small) state; rank 0 alone prints.
   const ReadResult read = read_packing(options.packing.path, options.packing.read_options());
-  const network::ContactNetwork contact_network = network::build_contact_network(read.packing);
-  const network::StateSummary summary = network::summarize(read.packing, contact_network);
+  const CheckedNetwork checked = checked_network(options.packing.path, read, options.packing.strict, mpi.is_root());
   if (!mpi.is_root()) return;
   for (const std::string& note : read.notes) std::cerr << "note: " << options.packing.path << ": " << note << '\n';
   if (!options.json) {
-    print_table(options.packing.path, read, summary);
+    print_table(options.packing.path, read, checked.summary, checked.checks);
     return;
   }
-  nlohmann::json out = to_json(summary);
+  nlohmann::json out = to_json(checked.summary);
+  out["checks"] = checks_json(checked.checks);
   out["file"] = options.packing.path;
   out["format"] = format_name(read.format);
   out["cell"] = to_json(Eigen::Matrix3d(read.packing.cell.h().transpose()));
@@ -122,6 +139,7 @@ void register_info_command(CLI::App& app, const MpiSession& mpi) {
   CLI::App* command = app.add_subcommand("info", "Describe a packing: density, coordination, stress, fabric, equilibrium");
   options->packing.declare(*command);
   options->packing.declare_all_states(*command);
+  options->packing.declare_strict(*command);
   command->add_flag("--json", options->json, "Print one JSON object instead of a table");
   command->callback([options, &mpi] { run_info(*options, mpi); });
 }

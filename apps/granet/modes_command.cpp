@@ -16,6 +16,7 @@
 #include "json_output.hpp"
 #include "mode_options.hpp"
 #include "packing_options.hpp"
+#include "state_checks.hpp"
 
 namespace granet::apps {
 namespace {
@@ -193,7 +194,8 @@ void write_modes(const std::string& path, const Packing& packing, const solvers:
 
 void run_modes(ModesCommandOptions& options, const MpiSession& mpi) {
   const ReadResult read = read_packing(options.packing.path, options.packing.read_options());
-  const network::ContactNetwork net = network::build_contact_network(read.packing);
+  const CheckedNetwork checked = checked_network(options.packing.path, read, options.packing.strict, mpi.is_root());
+  const network::ContactNetwork& net = checked.network;
   solvers::ModesOptions modes = options.common.modes();
   modes.nev = options.nev;
   if (!options.window.empty()) modes.window = parse_window(options.window);
@@ -213,7 +215,9 @@ void run_modes(ModesCommandOptions& options, const MpiSession& mpi) {
   if (!options.csv_path.empty()) write_csv(options.csv_path, a.spectrum);
   if (!options.modes_path.empty()) write_modes(options.modes_path, read.packing, a);
   if (options.json) {
-    std::cout << to_json(a, dos).dump(2) << std::endl;
+    nlohmann::json out = to_json(a, dos);
+    out["checks"] = checks_json(checked.checks);
+    std::cout << out.dump(2) << std::endl;
   } else {
     print_report(options.packing.path, a, dos);
   }
@@ -225,6 +229,7 @@ void register_modes_command(CLI::App& app, const MpiSession& mpi) {
   auto options = std::make_shared<ModesCommandOptions>();
   CLI::App* command = app.add_subcommand("modes", "Eigenmodes of the contact network: frequencies, participation, density of states");
   options->packing.declare(*command);
+  options->packing.declare_strict(*command);
   options->common.declare(*command);
   command->add_option("--nev", options->nev, "The lowest K non-zero modes (the dense path computes all)")
       ->check(CLI::PositiveNumber)

@@ -12,6 +12,7 @@
 #include "granet/solvers/moduli.hpp"
 #include "json_output.hpp"
 #include "packing_options.hpp"
+#include "state_checks.hpp"
 
 namespace granet::apps {
 namespace {
@@ -31,6 +32,7 @@ struct Analysis {
   solvers::DerivedModuli derived;
   double voigt_bulk = 0;
   solvers::ClosedFormEstimates estimates;
+  std::vector<network::PhysicalCheck> checks;
 };
 
 nlohmann::json to_json(const Analysis& a) {
@@ -55,6 +57,7 @@ nlohmann::json to_json(const Analysis& a) {
       {"velocities", {{"VP1", d.vp1}, {"VP2", d.vp2}, {"VS1", d.vs1}, {"VS2", d.vs2}}},
       {"symmetry_error", r.symmetry_error},
       {"state", apps::to_json(a.state)},
+      {"checks", checks_json(a.checks)},
       {"solver",
        {{"name", r.solve.name},
         {"ranks", r.ranks},
@@ -114,12 +117,19 @@ void print_report(const std::string& path, const Analysis& a) {
   std::printf("  solver %s on %d rank(s): residual %.2e, symmetry error %.2e, %.3f s (assembly %.3f s)\n",
               r.solve.name.c_str(), r.ranks, r.solve.residual, r.symmetry_error, r.total_seconds, r.assembly_seconds);
   std::printf("  zero modes handled: 3 translations (grounded), %zu two-coordinated grains\n", r.n_two_coordinated);
+  std::string failed;
+  for (const auto& check : a.checks)
+    if (!check.passed) failed += (failed.empty() ? "" : ", ") + check.name;
+  std::printf("  physical checks: %s\n", failed.empty() ? "all passed" : ("FAILED: " + failed + " (see the warnings)").c_str());
 }
 
-Analysis analyse(const ReadResult& read, ModuliCommandOptions& options) {
-  const network::ContactNetwork net = network::build_contact_network(read.packing);
+/// `warn`: print the failed physical checks (rank 0).
+Analysis analyse(const std::string& path, const ReadResult& read, ModuliCommandOptions& options, bool warn) {
+  CheckedNetwork checked = checked_network(path, read, options.packing.strict, warn);
+  const network::ContactNetwork& net = checked.network;
   Analysis a;
-  a.state = network::summarize(read.packing, net);
+  a.state = checked.summary;
+  a.checks = std::move(checked.checks);
   options.moduli.stiffness.law = network::parse_stiffness_law(options.law);
   options.moduli.stiffness.linear_normal_stiffness = options.linear_normal_stiffness;
   a.report = solvers::compute_moduli(MPI_COMM_WORLD, read.packing, net, options.moduli);
@@ -141,7 +151,7 @@ void run_moduli_all_states(ModuliCommandOptions& options, const MpiSession& mpi)
     PackingOptions one = options.packing;
     one.state = static_cast<long>(k);
     const ReadResult read = read_packing(one.path, one.read_options());
-    const Analysis a = analyse(read, options);
+    const Analysis a = analyse(one.path + " state " + std::to_string(k), read, options, mpi.is_root());
     if (!mpi.is_root()) continue;
     const std::string& label = read.label;
     if (options.json) {
@@ -164,7 +174,7 @@ void run_moduli_all_states(ModuliCommandOptions& options, const MpiSession& mpi)
 void run_moduli(ModuliCommandOptions& options, const MpiSession& mpi) {
   if (options.packing.all_states) return run_moduli_all_states(options, mpi);
   const ReadResult read = read_packing(options.packing.path, options.packing.read_options());
-  const Analysis a = analyse(read, options);
+  const Analysis a = analyse(options.packing.path, read, options, mpi.is_root());
   if (!mpi.is_root()) return;
   for (const std::string& note : read.notes) std::cerr << "note: " << options.packing.path << ": " << note << '\n';
   if (options.json) {
@@ -181,6 +191,7 @@ void register_moduli_command(CLI::App& app, const MpiSession& mpi) {
   CLI::App* command = app.add_subcommand("moduli", "Elastic moduli by the stiffness-matrix method (seed eq. 10)");
   options->packing.declare(*command);
   options->packing.declare_all_states(*command);
+  options->packing.declare_strict(*command);
   command->add_option("--law", options->law, "Contact stiffness: hertz (eqs. 2-3) or linear (one K_N for all)")
       ->check(CLI::IsMember({"hertz", "linear"}))
       ->capture_default_str();

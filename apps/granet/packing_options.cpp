@@ -24,6 +24,11 @@ void PackingOptions::declare_all_states(CLI::App& command) {
   all->excludes(command.get_option("--state"));
 }
 
+void PackingOptions::declare_strict(CLI::App& command) {
+  command.add_flag("--strict", strict,
+                   "Failed physical checks (solid fraction, overlaps, equilibrium) are errors (exit 2), not warnings");
+}
+
 std::size_t PackingOptions::count_states() const {
   GRANET_REQUIRE(detect_format(path) == PackingFormat::granet_hdf5,
                  path + ": --all-states needs a granet HDF5 series (this file is " + format_name(detect_format(path)) + ")");

@@ -15,11 +15,14 @@ struct PackingOptions {
   long state = -1;
   MaterialOverride material;
   bool all_states = false;
+  bool strict = false;
 
   /// Declares PACKING, --format, --frame, --state, --E, --nu, --mu, --density on `command`.
   void declare(CLI::App& command);
   /// Declares --all-states (commands that tabulate a granet HDF5 series).
   void declare_all_states(CLI::App& command);
+  /// Declares --strict (commands that check the packing's physics: info, moduli, modes, floppy).
+  void declare_strict(CLI::App& command);
   /// With --all-states: the number of states of the file (a granet HDF5 series, else an error).
   std::size_t count_states() const;
   ReadOptions read_options() const;

@@ -58,6 +58,8 @@ ReadResult read_packing(const std::string& path, const ReadOptions& options) {
       PackingState state = read_granet_hdf5_state(path, options.state);
       result.packing = std::move(state.packing);
       result.label = std::move(state.label);
+      const auto record = state.run_texts.find("equilibrium");
+      if (record != state.run_texts.end()) result.equilibrium = record->second;
       break;
     }
     case PackingFormat::lammps_dump: result.packing = read_lammps_dump(path, options.frame); break;

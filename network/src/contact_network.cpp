@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <string>
 #include <tuple>
 
 #include "granet/core/cell_list.hpp"
@@ -20,16 +21,37 @@ ContactKey key_of(std::size_t i, std::size_t j, const Eigen::Vector3i& image) {
   return {i, j, image[0], image[1], image[2]};
 }
 
+/// "id 12" where the packing has ids, else "#3" (the 0-based index).
+std::string grain_name(const Packing& packing, std::size_t k) {
+  return k < packing.id.size() ? "id " + std::to_string(packing.id[k]) : "#" + std::to_string(k);
+}
+
 }  // namespace
 
 std::vector<Contact> find_contacts(const Packing& packing) {
   std::vector<double> radius(packing.n_grains());
   for (std::size_t k = 0; k < radius.size(); ++k) radius[k] = 0.5 * packing.diameter[k];
   std::vector<Contact> contacts;
+  if (radius.empty()) return contacts;
+  const double largest = 2.0 * *std::max_element(radius.begin(), radius.end());
+  const double width = packing.cell.widths().minCoeff();
+  // A file whose radius column holds diameters doubles every diameter: then the cell is too
+  // narrow for the diameters read, but wide enough for half of them.
+  GRANET_REQUIRE(width > 2.0 * largest,
+                 "cell: its smallest width (" + std::to_string(width) + " m) must exceed twice the largest diameter (" +
+                     std::to_string(2.0 * largest) + " m) for contacts to be unique under the minimum-image convention" +
+                     (width > largest ? "; it would for diameters half as large: does the radius column hold diameters?"
+                                      : ""));
   for (const NearPair& pair : find_near_pairs(packing.cell, packing.position, radius, 0.0, "cell")) {
     const double distance = pair.branch.norm();
     const double overlap = radius[pair.i] + radius[pair.j] - distance;
     if (overlap <= 0.0) continue;
+    // Centres closer than a millionth of the diameters: no contact normal is defined.
+    GRANET_REQUIRE(distance > 1e-6 * (radius[pair.i] + radius[pair.j]),
+                   "grains " + grain_name(packing, pair.i) + " and " + grain_name(packing, pair.j) +
+                       " coincide (centres " + std::to_string(distance) + " m apart, diameters " +
+                       std::to_string(packing.diameter[pair.i]) + " and " + std::to_string(packing.diameter[pair.j]) +
+                       " m): remove one of them");
     Contact c;
     c.i = pair.i;
     c.j = pair.j;

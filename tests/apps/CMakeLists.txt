@@ -2,7 +2,7 @@
 # under mpiexec with 1 and 2 ranks. The test binary itself must not initialise MPI: a
 # singleton MPI process cannot launch mpiexec.
 add_executable(cli_tests test_info_cli.cpp test_moduli_cli.cpp test_relax_cli.cpp test_prepare_cli.cpp
-  test_modes_cli.cpp)
+  test_modes_cli.cpp test_checks_cli.cpp)
 target_link_libraries(cli_tests PRIVATE GTest::gtest_main granet_test_support granet::core nlohmann_json::nlohmann_json granet_warnings)
 target_compile_definitions(cli_tests PRIVATE
   GRANET_EXECUTABLE="$<TARGET_FILE:granet>"

@@ -37,6 +37,9 @@ struct ReadResult {
   PackingFormat format = PackingFormat::automatic;
   std::vector<std::string> notes;  ///< things the reader changed, e.g. grains wrapped
   std::string label;               ///< the state's label (granet HDF5); empty for other formats
+  /// The state's stored equilibrium record (granet HDF5 run/equilibrium: "met" or "not met");
+  /// empty when the file has none.
+  std::string equilibrium;
 };
 
 /// Looks at the first bytes: the HDF5 signature, a LAMMPS "ITEM:" header, else plain text.

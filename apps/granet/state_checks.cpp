@@ -1,0 +1,54 @@
+#include "state_checks.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+#include "granet/core/error.hpp"
+#include "json_output.hpp"
+
+namespace granet::apps {
+namespace {
+
+std::string describe(const network::PhysicalCheck& check) {
+  if (!std::isfinite(check.limit)) return check.name + ": " + check.advice;
+  char numbers[96];
+  std::snprintf(numbers, sizeof numbers, " %.4g (limit %.4g)", check.value, check.limit);
+  return check.name + numbers + ": " + check.advice;
+}
+
+}  // namespace
+
+CheckedNetwork checked_network(const std::string& path, const ReadResult& read, bool strict, bool warn) {
+  CheckedNetwork out;
+  try {
+    out.network = network::build_contact_network(read.packing);
+  } catch (const InputError& e) {
+    throw InputError(path + ": " + e.what());
+  }
+  out.summary = network::summarize(read.packing, out.network);
+  out.checks = network::check_physics(out.network, out.summary, read.equilibrium);
+  std::string failed;
+  for (const auto& check : out.checks) {
+    if (check.passed) continue;
+    if (warn) std::cerr << "warning: " << path << ": " << describe(check) << '\n';
+    failed += (failed.empty() ? "" : "; ") + describe(check);
+  }
+  GRANET_REQUIRE(!strict || failed.empty(), path + ": the packing fails its physical checks (--strict): " + failed);
+  return out;
+}
+
+nlohmann::json checks_json(const std::vector<network::PhysicalCheck>& checks) {
+  nlohmann::json list = nlohmann::json::array(), failed = nlohmann::json::array();
+  for (const auto& check : checks) {
+    list.push_back({{"name", check.name},
+                    {"passed", check.passed},
+                    {"value", to_json(check.value)},
+                    {"limit", to_json(check.limit)},
+                    {"advice", check.advice}});
+    if (!check.passed) failed.push_back(check.name);
+  }
+  return {{"passed", failed.empty()}, {"failed", failed}, {"list", list}};
+}
+
+}  // namespace granet::apps

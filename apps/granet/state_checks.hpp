@@ -1,0 +1,30 @@
+#pragma once
+// The contact network of a packing a command has read, with its summary and the physical
+// checks of network/physical_checks.hpp: failed checks are warnings on stderr (rank 0), and
+// bad input on every rank under --strict.
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "granet/core/packing_io.hpp"
+#include "granet/network/contact_network.hpp"
+#include "granet/network/physical_checks.hpp"
+#include "granet/network/state_summary.hpp"
+
+namespace granet::apps {
+
+struct CheckedNetwork {
+  network::ContactNetwork network;
+  network::StateSummary summary;
+  std::vector<network::PhysicalCheck> checks;
+};
+
+/// Builds the network of `read` (a failure names `path`), summarizes and checks it. `warn`:
+/// print the failed checks on stderr. `strict`: throw InputError if any failed.
+CheckedNetwork checked_network(const std::string& path, const ReadResult& read, bool strict, bool warn);
+
+/// {"passed": bool, "failed": [names], "list": [{name, passed, value, limit, advice}]}.
+nlohmann::json checks_json(const std::vector<network::PhysicalCheck>& checks);
+
+}  // namespace granet::apps
