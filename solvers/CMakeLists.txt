@@ -18,6 +18,7 @@ granet_add_module(NAME solvers
     src/moduli.cpp
     src/elastic_analysis.cpp
     src/estimates.cpp
+    src/direct_estimates.cpp
     src/dense_eigensolver.cpp
     src/anasazi_eigensolver.cpp
     src/vibration_modes.cpp

@@ -47,6 +47,7 @@ granet_add_gtest(NAME solver_tests NP 1 2 MAIN granet_gtest_trilinos_main
   SOURCES unit/solvers/test_elastic_system.cpp
           unit/solvers/test_moduli.cpp
           unit/solvers/test_elastic_analysis.cpp
+          unit/solvers/test_estimates.cpp
   LIBS granet::solvers granet::trilinos)
 
 granet_add_gtest(NAME modes_tests NP 1 2 MAIN granet_gtest_trilinos_main

@@ -1,16 +1,27 @@
 #include "granet/solvers/estimates.hpp"
 
 #include <cmath>
+#include <limits>
 
 namespace granet::solvers {
+namespace {
+
+/// Voigt index of the engineering shear strain gamma_bc (b != c): 23 -> 3, 31 -> 4, 12 -> 5.
+int shear_index(int b, int c) { return 6 - b - c; }
+
+}  // namespace
 
 ClosedFormEstimates closed_form_estimates(const Packing& packing, const network::ContactNetwork& network,
                                           const network::StateSummary& s) {
   ClosedFormEstimates e;
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const std::size_t nb = network.backbone.size();
-  if (nb == 0 || !(s.pressure > 0.0)) {
-    e = {nan, nan, nan, nan, nan, nan, nan, nan, nan, nan, nan, nan, nan, nan};
+  if (nb == 0 || !(s.pressure > 0.0) || !(s.stress(0, 0) > 0.0)) {
+    e.c0 = e.d_tilde = e.z13 = e.z53_tilde = nan;
+    e.voigt.setConstant(nan);
+    e.voigt_common_spin.setConstant(nan);
+    e.c11 = e.c22 = e.c12 = e.c23 = e.c44 = e.c55 = e.c55_affine = e.bulk = nan;
+    e.proportional_compliance = e.k0_first_order = nan;
     return e;
   }
   const Material& material = packing.material;
@@ -55,18 +66,35 @@ ClosedFormEstimates closed_form_estimates(const Packing& packing, const network:
   const double z_phi = s.coordination * s.solid_fraction;
   e.c0 = std::pow(3.0, 4.0 / 3.0) / (2.0 * std::pow(M_PI, 2.0 / 3.0)) * std::pow(z_phi, 2.0 / 3.0) * d73 /
          (std::pow(d3, 2.0 / 3.0) * std::cbrt(d1)) * std::pow(e_tilde, 2.0 / 3.0) * std::cbrt(s.pressure);
-  e.c11 = e.c0 * ((1 - alpha) * b(0, 0) + alpha * a[0]);
-  e.c22 = e.c0 * ((1 - alpha) * 0.5 * (b(1, 1) + b(2, 2)) + alpha * 0.5 * (a[1] + a[2]));
-  e.c12 = e.c0 * (1 - alpha) * 0.5 * (b(0, 1) + b(0, 2));
-  e.c23 = e.c0 * (1 - alpha) * b(1, 2);
-  e.c44 = e.c0 * ((1 - alpha) * b(1, 2) + 0.5 * alpha * 0.5 * (a[1] + a[2]));
-  const double a_lateral = 0.5 * (a[1] + a[2]);
-  e.c55 = e.c0 * ((1 - alpha) * 0.5 * (b(0, 1) + b(0, 2)) + alpha * a[0] * a_lateral / (a[0] + a_lateral));
-  e.c55_affine = e.c0 * ((1 - alpha) * 0.5 * (b(0, 1) + b(0, 2)) + alpha * 0.25 * (a[0] + a_lateral));
+  for (int p = 0; p < 3; ++p) {
+    e.voigt(p, p) = e.c0 * ((1 - alpha) * b(p, p) + alpha * a[p]);  // eq. (29)
+    for (int q = p + 1; q < 3; ++q) {
+      e.voigt(p, q) = e.voigt(q, p) = e.c0 * (1 - alpha) * b(p, q);  // eq. (30)
+      const int g = shear_index(p, q);
+      e.voigt(g, g) = e.c0 * ((1 - alpha) * b(p, q) + alpha * 0.25 * (a[p] + a[q]));  // eq. (31)
+    }
+  }
+  e.voigt_common_spin = e.voigt;
+  for (int p = 0; p < 3; ++p)
+    for (int q = p + 1; q < 3; ++q) {
+      const int g = shear_index(p, q);
+      e.voigt_common_spin(g, g) = e.c0 * ((1 - alpha) * b(p, q) + alpha * a[p] * a[q] / (a[p] + a[q]));  // eq. (32)
+    }
+  const Matrix6& v = e.voigt;
+  e.c11 = v(0, 0);
+  e.c22 = 0.5 * (v(1, 1) + v(2, 2));
+  e.c12 = 0.5 * (v(0, 1) + v(0, 2));
+  e.c23 = v(1, 2);
+  e.c44 = v(3, 3);
+  e.c55 = 0.5 * (e.voigt_common_spin(4, 4) + e.voigt_common_spin(5, 5));
+  e.c55_affine = 0.5 * (v(4, 4) + v(5, 5));
   e.bulk = e.c0 * e.z13 / 9.0;
+  // Eq. (37) is the energy of the trial increments divided by Omega delta^2 P^2 / 2; the measured
+  // S_P divides by Omega delta^2 sigma11^2 / 2 (docs/moduli.md derives both).
+  const double p_over_s11 = s.pressure / s.stress(0, 0);
   e.proportional_compliance = 2.0 * std::pow(3.0 * M_PI / z_phi, 2.0 / 3.0) * std::pow(d3, 2.0 / 3.0) * dm13 /
                               std::pow(d1, 5.0 / 3.0) * e.z53_tilde /
-                              (std::pow(e_tilde, 2.0 / 3.0) * std::cbrt(s.pressure));
+                              (std::pow(e_tilde, 2.0 / 3.0) * std::cbrt(s.pressure)) * p_over_s11 * p_over_s11;
   const double x = s.c2 + s.f2;
   e.k0_first_order = (2.0 - 3.0 * x) / (2.0 + 6.0 * x);
   return e;
