@@ -50,6 +50,12 @@ granet_add_gtest(NAME solver_tests NP 1 2 MAIN granet_gtest_trilinos_main
           unit/solvers/test_estimates.cpp
   LIBS granet::solvers granet::trilinos)
 
+# The estimates on small DEM states made in the test (seconds of DEM): one rank for the DEM,
+# the moduli on MPI_COMM_WORLD.
+granet_add_gtest(NAME estimates_dem_tests NP 1 MAIN granet_gtest_trilinos_main
+  SOURCES unit/solvers/test_estimates_dem.cpp
+  LIBS granet::dynamics granet::solvers)
+
 granet_add_gtest(NAME modes_tests NP 1 2 MAIN granet_gtest_trilinos_main
   SOURCES unit/solvers/test_modes.cpp
   LIBS granet::solvers granet::trilinos)

@@ -7,6 +7,7 @@
 
 #include "granet/network/contact_network.hpp"
 #include "granet/network/state_summary.hpp"
+#include "granet/solvers/direct_estimates.hpp"
 #include "granet/solvers/elastic_analysis.hpp"
 #include "granet/solvers/estimates.hpp"
 #include "granet/solvers/moduli.hpp"
@@ -30,6 +31,7 @@ struct Analysis {
   solvers::TransverseModuli ti;
   solvers::DerivedModuli derived;
   double voigt_bulk = 0;
+  solvers::DirectEstimates direct;  ///< the estimates by their definitions
   solvers::ClosedFormEstimates estimates;
 };
 
@@ -42,6 +44,7 @@ nlohmann::json to_json(const Analysis& a) {
   nlohmann::json out = {
       {"C", apps::to_json(r.stiffness)},
       {"C_voigt", apps::to_json(r.voigt)},
+      {"C_voigt_common_spin", apps::to_json(a.direct.voigt_common_spin)},
       {"moduli", {{"C11", t.c11}, {"C22", t.c22}, {"C12", t.c12}, {"C23", t.c23}, {"C44", t.c44}, {"C55", t.c55}}},
       {"ti_deviation", t.deviation},
       {"B", d.bulk},
@@ -51,7 +54,7 @@ nlohmann::json to_json(const Analysis& a) {
       {"nu12", d.poisson12},
       {"nu23", d.poisson23},
       {"S_P", d.proportional_compliance},
-      {"S_P_reuss", apps::to_json(e.proportional_compliance)},
+      {"S_P_reuss", apps::to_json(a.direct.reuss_compliance)},
       {"velocities", {{"VP1", d.vp1}, {"VP2", d.vp2}, {"VS1", d.vs1}, {"VS2", d.vs2}}},
       {"symmetry_error", r.symmetry_error},
       {"state", apps::to_json(a.state)},
@@ -83,6 +86,7 @@ nlohmann::json to_json(const Analysis& a) {
         {"C55", apps::to_json(e.c55)},
         {"C55_without_spin", apps::to_json(e.c55_affine)},
         {"B", apps::to_json(e.bulk)},
+        {"S_P_reuss", apps::to_json(e.proportional_compliance)},
         {"K0_first_order", apps::to_json(e.k0_first_order)}}},
   };
   return out;
@@ -109,7 +113,8 @@ void print_report(const std::string& path, const Analysis& a) {
   const auto& d = a.derived;
   std::printf("  B %.5e (Voigt %.5e)  E1 %.5e  E2 %.5e  nu12 %.4f  nu23 %.4f\n", d.bulk, a.voigt_bulk, d.young1,
               d.young2, d.poisson12, d.poisson23);
-  std::printf("  S_P %.5e 1/Pa (Reuss estimate %.5e)\n", d.proportional_compliance, a.estimates.proportional_compliance);
+  std::printf("  S_P %.5e 1/Pa (Reuss estimate %.5e, its closed form %.5e)\n", d.proportional_compliance,
+              a.direct.reuss_compliance, a.estimates.proportional_compliance);
   std::printf("  velocities [m/s]: VP1 %.1f  VP2 %.1f  VS1 %.1f  VS2 %.1f\n", d.vp1, d.vp2, d.vs1, d.vs2);
   std::printf("  solver %s on %d rank(s): residual %.2e, symmetry error %.2e, %.3f s (assembly %.3f s)\n",
               r.solve.name.c_str(), r.ranks, r.solve.residual, r.symmetry_error, r.total_seconds, r.assembly_seconds);
@@ -127,6 +132,7 @@ Analysis analyse(const ReadResult& read, ModuliCommandOptions& options) {
   const double effective_density = read.packing.material.density * a.state.solid_fraction * (1.0 - a.state.rattler_fraction);
   a.derived = solvers::derive(a.ti, a.state.k0, effective_density);
   a.voigt_bulk = a.report.voigt.topLeftCorner<3, 3>().sum() / 9.0;
+  a.direct = solvers::direct_estimates(read.packing, net, options.moduli.stiffness, a.state.stress);
   a.estimates = solvers::closed_form_estimates(read.packing, net, a.state);
   return a;
 }

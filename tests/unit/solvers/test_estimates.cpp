@@ -7,15 +7,9 @@
 // tolerance 3 h_max / D. Each on 1 and 2 ranks.
 #include <gtest/gtest.h>
 
-#include <mpi.h>
-
-#include <Eigen/LU>
 #include <cmath>
 
-#include "granet/network/state_summary.hpp"
-#include "granet/solvers/direct_estimates.hpp"
-#include "granet/solvers/estimates.hpp"
-#include "granet/solvers/moduli.hpp"
+#include "estimate_evaluation.hpp"
 
 namespace granet::solvers {
 namespace {
@@ -59,29 +53,8 @@ Packing tetragonal_fcc(int n, double h_axial, double h_lateral) {
   return p;
 }
 
-struct Evaluated {
-  network::StateSummary state;
-  ModuliReport moduli;
-  DerivedModuli derived;
-  DirectEstimates direct;
-  ClosedFormEstimates closed;
-  double full_compliance;  ///< sigma^T C^-1 sigma / sigma11^2 with the whole stress
-};
-
-Evaluated evaluate(const Packing& p) {
-  const network::ContactNetwork net = network::build_contact_network(p);
-  Evaluated e;
-  e.state = network::summarize(p, net);
-  e.moduli = compute_moduli(MPI_COMM_WORLD, p, net, ModuliOptions{});
-  e.derived = derive(transversely_isotropic(e.moduli.stiffness), e.state.k0, 1.0);
-  e.direct = direct_estimates(p, net, network::StiffnessOptions{}, e.state.stress);
-  e.closed = closed_form_estimates(p, net, e.state);
-  const Eigen::Matrix3d& s = e.state.stress;
-  Eigen::Matrix<double, 6, 1> sigma;
-  sigma << s(0, 0), s(1, 1), s(2, 2), s(1, 2), s(2, 0), s(0, 1);
-  e.full_compliance = sigma.dot(e.moduli.stiffness.inverse() * sigma) / (s(0, 0) * s(0, 0));
-  return e;
-}
+using Evaluated = testing::EstimateEvaluation;
+using testing::evaluate_estimates;
 
 double relative_difference(const Matrix6& a, const Matrix6& b) {
   return (a - b).cwiseAbs().maxCoeff() / b.cwiseAbs().maxCoeff();
@@ -91,7 +64,7 @@ TEST(Estimates, SimpleCubicUnderAnisotropicStressReussIsExact) {
   // Normal strains load only the contacts along their axis, without tangential displacement:
   // the response to delta sigma is the trial field delta F itself, so S_P^R = S_P.
   const double h_axial = 2e-4, h_lateral = 1e-4;
-  const Evaluated e = evaluate(tetragonal_simple_cubic(4, h_axial, h_lateral));
+  const Evaluated e = evaluate_estimates(tetragonal_simple_cubic(4, h_axial, h_lateral));
   ASSERT_LT(e.state.k0, 0.5);  // (1/2)^{3/2} up to the branch lengths
   EXPECT_NEAR(e.direct.reuss_compliance / e.derived.proportional_compliance, 1.0, 1e-10);
   EXPECT_NEAR(e.full_compliance / e.derived.proportional_compliance, 1.0, 1e-10);
@@ -105,7 +78,7 @@ TEST(Estimates, SimpleCubicUnderAnisotropicStressReussIsExact) {
 
 /// The checks of any Bravais lattice of equal grains; returns the evaluation for more.
 Evaluated check_bravais_lattice(const Packing& p, double h_max) {
-  const Evaluated e = evaluate(p);
+  const Evaluated e = evaluate_estimates(p);
   // The Voigt tensor summed contact by contact is the assembled k / Omega.
   EXPECT_LT(relative_difference(e.direct.voigt, e.moduli.voigt), 1e-12);
   // A Bravais lattice relaxes by the affine field plus one rotation common to all grains (by
