@@ -12,6 +12,8 @@ set(GRANET_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
 granet_add_gtest(NAME core_tests NP 1 2
   SOURCES unit/core/test_cell.cpp
+          unit/core/test_cell_list.cpp
+          unit/core/test_equilibrium_measures.cpp
           unit/core/test_hertz_mindlin.cpp
           unit/core/test_plain_text.cpp
           unit/core/test_lammps_dump.cpp
@@ -54,7 +56,14 @@ granet_add_gtest(NAME solver_tests NP 1 2 MAIN granet_gtest_trilinos_main
   SOURCES unit/solvers/test_elastic_system.cpp
           unit/solvers/test_moduli.cpp
           unit/solvers/test_elastic_analysis.cpp
+          unit/solvers/test_estimates.cpp
   LIBS granet::solvers granet::trilinos)
+
+# The estimates on small DEM states made in the test (seconds of DEM): one rank for the DEM,
+# the moduli on MPI_COMM_WORLD.
+granet_add_gtest(NAME estimates_dem_tests NP 1 MAIN granet_gtest_trilinos_main
+  SOURCES unit/solvers/test_estimates_dem.cpp
+  LIBS granet::dynamics granet::solvers)
 
 granet_add_gtest(NAME modes_tests NP 1 2 MAIN granet_gtest_trilinos_main
   SOURCES unit/solvers/test_modes.cpp
@@ -64,6 +73,8 @@ granet_add_gtest(NAME modes_tests NP 1 2 MAIN granet_gtest_trilinos_main
 # are computed on MPI_COMM_SELF.
 granet_add_gtest(NAME integration_tests NP 1 MAIN granet_gtest_trilinos_main
   SOURCES integration/test_probe_vs_moduli.cpp
+          integration/test_contact_kernel.cpp
+          integration/test_equilibrium_agreement.cpp
   LIBS granet::dynamics granet::solvers)
 
 add_subdirectory(apps)

@@ -7,11 +7,13 @@
 
 #include "granet/network/contact_network.hpp"
 #include "granet/network/state_summary.hpp"
+#include "granet/solvers/direct_estimates.hpp"
 #include "granet/solvers/elastic_analysis.hpp"
 #include "granet/solvers/estimates.hpp"
 #include "granet/solvers/moduli.hpp"
 #include "json_output.hpp"
 #include "packing_options.hpp"
+#include "state_checks.hpp"
 
 namespace granet::apps {
 namespace {
@@ -30,7 +32,9 @@ struct Analysis {
   solvers::TransverseModuli ti;
   solvers::DerivedModuli derived;
   double voigt_bulk = 0;
+  solvers::DirectEstimates direct;  ///< the estimates by their definitions
   solvers::ClosedFormEstimates estimates;
+  std::vector<network::PhysicalCheck> checks;
 };
 
 nlohmann::json to_json(const Analysis& a) {
@@ -42,6 +46,7 @@ nlohmann::json to_json(const Analysis& a) {
   nlohmann::json out = {
       {"C", apps::to_json(r.stiffness)},
       {"C_voigt", apps::to_json(r.voigt)},
+      {"C_voigt_common_spin", apps::to_json(a.direct.voigt_common_spin)},
       {"moduli", {{"C11", t.c11}, {"C22", t.c22}, {"C12", t.c12}, {"C23", t.c23}, {"C44", t.c44}, {"C55", t.c55}}},
       {"ti_deviation", t.deviation},
       {"B", d.bulk},
@@ -51,10 +56,11 @@ nlohmann::json to_json(const Analysis& a) {
       {"nu12", d.poisson12},
       {"nu23", d.poisson23},
       {"S_P", d.proportional_compliance},
-      {"S_P_reuss", apps::to_json(e.proportional_compliance)},
+      {"S_P_reuss", apps::to_json(a.direct.reuss_compliance)},
       {"velocities", {{"VP1", d.vp1}, {"VP2", d.vp2}, {"VS1", d.vs1}, {"VS2", d.vs2}}},
       {"symmetry_error", r.symmetry_error},
       {"state", apps::to_json(a.state)},
+      {"checks", checks_json(a.checks)},
       {"solver",
        {{"name", r.solve.name},
         {"ranks", r.ranks},
@@ -83,6 +89,7 @@ nlohmann::json to_json(const Analysis& a) {
         {"C55", apps::to_json(e.c55)},
         {"C55_without_spin", apps::to_json(e.c55_affine)},
         {"B", apps::to_json(e.bulk)},
+        {"S_P_reuss", apps::to_json(e.proportional_compliance)},
         {"K0_first_order", apps::to_json(e.k0_first_order)}}},
   };
   return out;
@@ -109,17 +116,25 @@ void print_report(const std::string& path, const Analysis& a) {
   const auto& d = a.derived;
   std::printf("  B %.5e (Voigt %.5e)  E1 %.5e  E2 %.5e  nu12 %.4f  nu23 %.4f\n", d.bulk, a.voigt_bulk, d.young1,
               d.young2, d.poisson12, d.poisson23);
-  std::printf("  S_P %.5e 1/Pa (Reuss estimate %.5e)\n", d.proportional_compliance, a.estimates.proportional_compliance);
+  std::printf("  S_P %.5e 1/Pa (Reuss estimate %.5e, its closed form %.5e)\n", d.proportional_compliance,
+              a.direct.reuss_compliance, a.estimates.proportional_compliance);
   std::printf("  velocities [m/s]: VP1 %.1f  VP2 %.1f  VS1 %.1f  VS2 %.1f\n", d.vp1, d.vp2, d.vs1, d.vs2);
   std::printf("  solver %s on %d rank(s): residual %.2e, symmetry error %.2e, %.3f s (assembly %.3f s)\n",
               r.solve.name.c_str(), r.ranks, r.solve.residual, r.symmetry_error, r.total_seconds, r.assembly_seconds);
   std::printf("  zero modes handled: 3 translations (grounded), %zu two-coordinated grains\n", r.n_two_coordinated);
+  std::string failed;
+  for (const auto& check : a.checks)
+    if (!check.passed) failed += (failed.empty() ? "" : ", ") + check.name;
+  std::printf("  physical checks: %s\n", failed.empty() ? "all passed" : ("FAILED: " + failed + " (see the warnings)").c_str());
 }
 
-Analysis analyse(const ReadResult& read, ModuliCommandOptions& options) {
-  const network::ContactNetwork net = network::build_contact_network(read.packing);
+/// `warn`: print the failed physical checks (rank 0).
+Analysis analyse(const std::string& path, const ReadResult& read, ModuliCommandOptions& options, bool warn) {
+  CheckedNetwork checked = checked_network(path, read, options.packing.strict, warn);
+  const network::ContactNetwork& net = checked.network;
   Analysis a;
-  a.state = network::summarize(read.packing, net);
+  a.state = checked.summary;
+  a.checks = std::move(checked.checks);
   options.moduli.stiffness.law = network::parse_stiffness_law(options.law);
   options.moduli.stiffness.linear_normal_stiffness = options.linear_normal_stiffness;
   a.report = solvers::compute_moduli(MPI_COMM_WORLD, read.packing, net, options.moduli);
@@ -127,6 +142,7 @@ Analysis analyse(const ReadResult& read, ModuliCommandOptions& options) {
   const double effective_density = read.packing.material.density * a.state.solid_fraction * (1.0 - a.state.rattler_fraction);
   a.derived = solvers::derive(a.ti, a.state.k0, effective_density);
   a.voigt_bulk = a.report.voigt.topLeftCorner<3, 3>().sum() / 9.0;
+  a.direct = solvers::direct_estimates(read.packing, net, options.moduli.stiffness, a.state.stress);
   a.estimates = solvers::closed_form_estimates(read.packing, net, a.state);
   return a;
 }
@@ -141,7 +157,7 @@ void run_moduli_all_states(ModuliCommandOptions& options, const MpiSession& mpi)
     PackingOptions one = options.packing;
     one.state = static_cast<long>(k);
     const ReadResult read = read_packing(one.path, one.read_options());
-    const Analysis a = analyse(read, options);
+    const Analysis a = analyse(one.path + " state " + std::to_string(k), read, options, mpi.is_root());
     if (!mpi.is_root()) continue;
     const std::string& label = read.label;
     if (options.json) {
@@ -164,7 +180,7 @@ void run_moduli_all_states(ModuliCommandOptions& options, const MpiSession& mpi)
 void run_moduli(ModuliCommandOptions& options, const MpiSession& mpi) {
   if (options.packing.all_states) return run_moduli_all_states(options, mpi);
   const ReadResult read = read_packing(options.packing.path, options.packing.read_options());
-  const Analysis a = analyse(read, options);
+  const Analysis a = analyse(options.packing.path, read, options, mpi.is_root());
   if (!mpi.is_root()) return;
   for (const std::string& note : read.notes) std::cerr << "note: " << options.packing.path << ": " << note << '\n';
   if (options.json) {
@@ -181,6 +197,7 @@ void register_moduli_command(CLI::App& app, const MpiSession& mpi) {
   CLI::App* command = app.add_subcommand("moduli", "Elastic moduli by the stiffness-matrix method (seed eq. 10)");
   options->packing.declare(*command);
   options->packing.declare_all_states(*command);
+  options->packing.declare_strict(*command);
   command->add_option("--law", options->law, "Contact stiffness: hertz (eqs. 2-3) or linear (one K_N for all)")
       ->check(CLI::IsMember({"hertz", "linear"}))
       ->capture_default_str();
