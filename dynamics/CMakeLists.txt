@@ -5,6 +5,7 @@ granet_add_module(NAME dynamics
     src/engine.cpp
     src/engine_state.cpp
     src/relaxation.cpp
+    src/run_record.cpp
     src/probe.cpp
     src/granular_gas.cpp
     src/preparation.cpp

@@ -25,6 +25,7 @@ granet_add_gtest(NAME dynamics_tests NP 1 2
           unit/dynamics/test_periodicity.cpp
           unit/dynamics/test_cell_control.cpp
           unit/dynamics/test_checkpoint.cpp
+          unit/dynamics/test_run_record.cpp
   LIBS granet::dynamics)
 
 # The protocols are serial DEM runs of seconds each: one rank, the two families of states in

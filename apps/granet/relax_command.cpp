@@ -12,6 +12,7 @@
 #include "granet/core/error.hpp"
 #include "granet/core/packing_io.hpp"
 #include "granet/dynamics/relaxation.hpp"
+#include "granet/dynamics/run_record.hpp"
 #include "granet/network/contact_network.hpp"
 #include "granet/network/state_summary.hpp"
 #include "json_output.hpp"
@@ -33,29 +34,6 @@ struct RelaxCommandOptions {
   bool json = false;
   bool quiet = false;
 };
-
-void put_criteria(PackingState& s, const dynamics::RelaxationOptions& r) {
-  s.run_numbers["criterion_force"] = r.criteria.force;
-  s.run_numbers["criterion_torque"] = r.criteria.torque;
-  s.run_numbers["criterion_stress"] = r.criteria.stress;
-  s.run_numbers["criterion_kinetic"] = r.criteria.kinetic;
-  s.run_numbers["relax_check_interval"] = static_cast<double>(r.check_interval);
-  s.run_numbers["relax_consecutive_checks"] = r.consecutive_checks;
-}
-
-void get_criteria(const PackingState& s, dynamics::RelaxationOptions& r) {
-  auto take = [&](const char* name) {
-    const auto it = s.run_numbers.find(name);
-    GRANET_REQUIRE(it != s.run_numbers.end(), std::string("resume: the checkpoint lacks run/") + name);
-    return it->second;
-  };
-  r.criteria.force = take("criterion_force");
-  r.criteria.torque = take("criterion_torque");
-  r.criteria.stress = take("criterion_stress");
-  r.criteria.kinetic = take("criterion_kinetic");
-  r.check_interval = static_cast<std::int64_t>(take("relax_check_interval"));
-  r.consecutive_checks = static_cast<int>(take("relax_consecutive_checks"));
-}
 
 std::string progress_text(const dynamics::Engine& e, const dynamics::EquilibriumReport& r, double seconds,
                           double tolerance, double first_imbalance, double first_seconds) {
@@ -91,10 +69,9 @@ void run_relax(RelaxCommandOptions& o, const MpiSession& mpi) {
   if (o.resume) {
     GRANET_REQUIRE(std::filesystem::exists(o.checkpoint), o.checkpoint + ": no checkpoint to resume from");
     const PackingState checkpoint = read_granet_hdf5_state(o.checkpoint, -1);
-    engine = std::make_unique<dynamics::Engine>(dynamics::Engine::resume(checkpoint));
-    get_criteria(checkpoint, relaxation);
-    const auto held = checkpoint.run_numbers.find("relax_consecutive_met");
-    if (held != checkpoint.run_numbers.end()) progress_state.consecutive_met = static_cast<int>(held->second);
+    engine = std::make_unique<dynamics::Engine>(dynamics::Engine::resume(checkpoint, o.checkpoint));
+    relaxation = dynamics::read_record(checkpoint, o.checkpoint, relaxation);
+    progress_state = dynamics::read_record<dynamics::RelaxationProgress>(checkpoint, o.checkpoint);
     source = o.checkpoint;
   } else {
     GRANET_REQUIRE(!o.packing.path.empty(), "relax: a PACKING file is required (or --resume)");
@@ -112,8 +89,8 @@ void run_relax(RelaxCommandOptions& o, const MpiSession& mpi) {
       const bool by_time = o.checkpoint_minutes > 0.0 && progress.elapsed() - last_checkpoint_seconds >= 60.0 * o.checkpoint_minutes;
       if (!by_steps && !by_time) return;
       PackingState s = e.state();
-      put_criteria(s, relaxation);
-      s.run_numbers["relax_consecutive_met"] = progress_state.consecutive_met;
+      dynamics::write_record(relaxation, s);
+      dynamics::write_record(progress_state, s);
       s.label = "checkpoint";
       write_granet_hdf5(o.checkpoint, std::vector<PackingState>{s});
       last_checkpoint_step = e.step_count();
@@ -136,7 +113,7 @@ void run_relax(RelaxCommandOptions& o, const MpiSession& mpi) {
 
   PackingState state = engine->state();
   state.label = "relaxed";
-  put_criteria(state, relaxation);
+  dynamics::write_record(relaxation, state);
   dynamics::record_equilibrium(state, result.report, result.converged);
   state.run_texts["source"] = source;
   write_granet_hdf5(o.out, std::vector<PackingState>{state});

@@ -3,17 +3,12 @@
 #include <algorithm>
 #include <chrono>
 
+#include "granet/dynamics/run_record.hpp"
+
 namespace granet::dynamics {
 
 void record_equilibrium(PackingState& s, const EquilibriumReport& e, bool converged) {
-  s.run_numbers["equilibrium_force_imbalance"] = e.force_imbalance;
-  s.run_numbers["equilibrium_torque_imbalance"] = e.torque_imbalance;
-  s.run_numbers["equilibrium_stress_error"] = e.stress_error;
-  s.run_numbers["equilibrium_kinetic_ratio"] = e.kinetic_ratio;
-  s.run_numbers["equilibrium_force_met"] = e.force_met;
-  s.run_numbers["equilibrium_torque_met"] = e.torque_met;
-  s.run_numbers["equilibrium_stress_met"] = e.stress_met;
-  s.run_numbers["equilibrium_kinetic_met"] = e.kinetic_met;
+  write_record(e, s);
   s.run_texts["equilibrium"] = converged ? "met" : "not met";
 }
 

@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -21,8 +22,8 @@ public:
   /// Starts from a packing (its velocities, spins and stored tangential forces are kept).
   Engine(const Packing& packing, const EngineParameters& parameters, const CellControl& control);
   /// Resumes exactly from a checkpoint: a state taken by `state()` inside the rebuild hook.
-  /// Parameters, control and friction come from the checkpoint.
-  static Engine resume(const PackingState& checkpoint);
+  /// Parameters, control and friction come from the checkpoint; `where` names it in errors.
+  static Engine resume(const PackingState& checkpoint, const std::string& where = "checkpoint");
 
   /// Called right after each neighbour rebuild, in the middle of a step, where `state()` is a
   /// checkpoint from which `resume` continues bitwise-identically. Empty: none.
@@ -87,7 +88,7 @@ private:
   };
 
   struct ResumeTag {};
-  Engine(const PackingState& checkpoint, ResumeTag);
+  Engine(const PackingState& checkpoint, const std::string& where, ResumeTag);
   void initialise(const Packing& packing);
   void rebuild_neighbours(bool wrap);
   bool neighbours_stale() const;
