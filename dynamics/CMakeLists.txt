@@ -6,6 +6,7 @@ granet_add_module(NAME dynamics
     src/engine_state.cpp
     src/relaxation.cpp
     src/run_record.cpp
+    src/checkpoint.cpp
     src/probe.cpp
     src/granular_gas.cpp
     src/preparation.cpp

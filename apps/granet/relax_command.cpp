@@ -2,15 +2,16 @@
 
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <string>
+#include <utility>
 
 #include "engine_options.hpp"
 #include "exit_status.hpp"
 #include "granet/core/error.hpp"
 #include "granet/core/packing_io.hpp"
+#include "granet/dynamics/checkpoint.hpp"
 #include "granet/dynamics/relaxation.hpp"
 #include "granet/dynamics/run_record.hpp"
 #include "granet/network/contact_network.hpp"
@@ -27,9 +28,7 @@ struct RelaxCommandOptions {
   EngineOptions engine;
   ImposedState imposed;
   std::string out;
-  std::string checkpoint;
-  long checkpoint_every = 0;
-  double checkpoint_minutes = 0.0;
+  dynamics::CheckpointSchedule checkpoint;
   bool resume = false;
   bool json = false;
   bool quiet = false;
@@ -58,8 +57,9 @@ std::string progress_text(const dynamics::Engine& e, const dynamics::Equilibrium
 
 void run_relax(RelaxCommandOptions& o, const MpiSession& mpi) {
   GRANET_REQUIRE(!o.out.empty(), "relax: --out FILE.h5 is required");
-  if (o.checkpoint.empty() && (o.checkpoint_every > 0 || o.checkpoint_minutes > 0.0 || o.resume))
-    o.checkpoint = o.out + ".checkpoint.h5";
+  dynamics::CheckpointSchedule& checkpoint = o.checkpoint;
+  if (checkpoint.path.empty() && (checkpoint.every_steps > 0 || checkpoint.every_minutes > 0.0 || o.resume))
+    checkpoint.path = o.out + ".checkpoint.h5";
   // The engine is serial: rank 0 runs it; the other ranks have nothing to do.
   if (!mpi.is_root()) return;
   dynamics::RelaxationOptions relaxation = o.engine.relaxation;
@@ -67,12 +67,11 @@ void run_relax(RelaxCommandOptions& o, const MpiSession& mpi) {
   std::unique_ptr<dynamics::Engine> engine;
   std::string source = o.packing.path;
   if (o.resume) {
-    GRANET_REQUIRE(std::filesystem::exists(o.checkpoint), o.checkpoint + ": no checkpoint to resume from");
-    const PackingState checkpoint = read_granet_hdf5_state(o.checkpoint, -1);
-    engine = std::make_unique<dynamics::Engine>(dynamics::Engine::resume(checkpoint, o.checkpoint));
-    relaxation = dynamics::read_record(checkpoint, o.checkpoint, relaxation);
-    progress_state = dynamics::read_record<dynamics::RelaxationProgress>(checkpoint, o.checkpoint);
-    source = o.checkpoint;
+    dynamics::ResumedRelaxation resumed = dynamics::resume_relaxation(checkpoint.path, relaxation);
+    engine = std::make_unique<dynamics::Engine>(std::move(resumed.engine));
+    relaxation = resumed.options;
+    progress_state = resumed.progress;
+    source = checkpoint.path;
   } else {
     GRANET_REQUIRE(!o.packing.path.empty(), "relax: a PACKING file is required (or --resume)");
     const ReadResult read = read_packing(o.packing.path, o.packing.read_options());
@@ -81,22 +80,8 @@ void run_relax(RelaxCommandOptions& o, const MpiSession& mpi) {
   }
 
   ProgressLine progress(!o.quiet);
-  std::int64_t last_checkpoint_step = engine->step_count();
-  double last_checkpoint_seconds = 0.0;
-  if (!o.checkpoint.empty() && (o.checkpoint_every > 0 || o.checkpoint_minutes > 0.0)) {
-    engine->set_rebuild_hook([&](const dynamics::Engine& e) {
-      const bool by_steps = o.checkpoint_every > 0 && e.step_count() - last_checkpoint_step >= o.checkpoint_every;
-      const bool by_time = o.checkpoint_minutes > 0.0 && progress.elapsed() - last_checkpoint_seconds >= 60.0 * o.checkpoint_minutes;
-      if (!by_steps && !by_time) return;
-      PackingState s = e.state();
-      dynamics::write_record(relaxation, s);
-      dynamics::write_record(progress_state, s);
-      s.label = "checkpoint";
-      write_granet_hdf5(o.checkpoint, std::vector<PackingState>{s});
-      last_checkpoint_step = e.step_count();
-      last_checkpoint_seconds = progress.elapsed();
-    });
-  }
+  dynamics::Checkpointer checkpointer(checkpoint, dynamics::relaxation_records(relaxation, progress_state));
+  checkpointer.attach(*engine);
   double first_imbalance = NAN, first_seconds = 0.0;
   const auto result = dynamics::relax(
       *engine, relaxation,
@@ -174,9 +159,9 @@ void register_relax_command(CLI::App& app, const MpiSession& mpi) {
   o->imposed.declare(*command);
   o->engine.declare(*command);
   command->add_option("--out", o->out, "Output granet HDF5 file for the equilibrated state")->required();
-  command->add_option("--checkpoint", o->checkpoint, "Checkpoint file (default: OUT.checkpoint.h5)");
-  command->add_option("--checkpoint-every", o->checkpoint_every, "Checkpoint every this many steps (0: off)");
-  command->add_option("--checkpoint-minutes", o->checkpoint_minutes, "Checkpoint every this many minutes (0: off)");
+  command->add_option("--checkpoint", o->checkpoint.path, "Checkpoint file (default: OUT.checkpoint.h5)");
+  command->add_option("--checkpoint-every", o->checkpoint.every_steps, "Checkpoint every this many steps (0: off)");
+  command->add_option("--checkpoint-minutes", o->checkpoint.every_minutes, "Checkpoint every this many minutes (0: off)");
   command->add_flag("--resume", o->resume, "Continue from the checkpoint file (bitwise as if never stopped)");
   command->add_flag("--json", o->json, "Print one JSON object");
   command->add_flag("--quiet", o->quiet, "No progress on stderr");

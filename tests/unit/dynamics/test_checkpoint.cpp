@@ -2,10 +2,12 @@
 // run resumed from a checkpoint file ends where the uninterrupted run ends.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <optional>
 
 #include "granet/core/error.hpp"
 #include "granet/core/packing_io.hpp"
+#include "granet/dynamics/checkpoint.hpp"
 #include "granet/dynamics/engine.hpp"
 #include "lattice_factory.hpp"
 
@@ -66,6 +68,57 @@ TEST(Checkpoint, ResumedRunEndsBitwiseWhereTheUninterruptedRunEnds) {
   EXPECT_EQ(resumed.friction(), 0.4);
   resumed.run(total - resumed.step_count());
   expect_identical(uninterrupted, resumed);
+}
+
+TEST(Checkpoint, AResumedRelaxationStopsBitwiseWhereTheUninterruptedOneStops) {
+  // 108 grains with overlaps near those of a 100 kPa state; frequent rebuilds.
+  const Packing p = testing::perturbed_fcc(3, 1e-3, 1.5e-4, 0.001, 5e-5, 3);
+  EngineParameters parameters;
+  parameters.skin_fraction = 0.0005;
+  const RelaxationOptions options;
+  Engine whole(p, parameters, CellControl::isotropic(1e5));
+  ASSERT_TRUE(relax(whole, options).converged);
+  ASSERT_GT(whole.step_count(), 3000);
+
+  // Stopped after 3000 steps (as if killed), with checkpoints every 1000 steps.
+  const std::string path = testing::scratch_path("relax-checkpoint.h5");
+  std::filesystem::remove(path);
+  {
+    Engine part(p, parameters, CellControl::isotropic(1e5));
+    RelaxationOptions limited = options;
+    limited.max_steps = 3000;
+    RelaxationProgress progress;
+    Checkpointer checkpointer({path, 1000, 0.0}, relaxation_records(limited, progress));
+    checkpointer.attach(part);
+    ASSERT_FALSE(relax(part, limited, {}, &progress).converged);
+    EXPECT_GE(checkpointer.written(), 2u);
+  }
+  ResumedRelaxation resumed = resume_relaxation(path, options);
+  EXPECT_EQ(resumed.options.max_steps, options.max_steps) << "the limit is the resuming caller's";
+  EXPECT_LT(resumed.engine.step_count(), 3000);
+  EXPECT_TRUE(relax(resumed.engine, resumed.options, {}, &resumed.progress).converged);
+  expect_identical(whole, resumed.engine);
+}
+
+TEST(Checkpoint, ByTimeEveryRebuildOnceTheTimeHasPassed) {
+  EngineParameters parameters;
+  parameters.skin_fraction = 0.002;
+  Engine e(start(), parameters, CellControl::isotropic(1e6));
+  Checkpointer checkpointer({testing::scratch_path("timed-checkpoint.h5"), 0, 1e-12});
+  checkpointer.attach(e);
+  const std::size_t before = e.n_neighbour_rebuilds();
+  e.run(2000);
+  ASSERT_GT(e.n_neighbour_rebuilds(), before);
+  EXPECT_EQ(checkpointer.written(), e.n_neighbour_rebuilds() - before);
+}
+
+TEST(Checkpoint, NoCheckpointFileIsAClearError) {
+  try {
+    resume_relaxation("/nonexistent/cp.h5", RelaxationOptions{});
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "/nonexistent/cp.h5: no checkpoint to resume from");
+  }
 }
 
 TEST(Checkpoint, RefusesAStateThatIsNotACheckpoint) {

@@ -1,0 +1,61 @@
+#pragma once
+// Checkpoints of a long DEM run and the resume from them. A checkpoint is written right after a
+// neighbour rebuild (the engine's rebuild hook), where `Engine::state()` is a state from which
+// `Engine::resume` continues bitwise, at the first rebuild a given number of steps or minutes
+// after the last one; it carries whatever the caller's loop needs besides the engine (for
+// `relax`, its options and progress), so that a resumed run stops at the same step.
+#include <chrono>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "granet/core/packing.hpp"
+#include "granet/dynamics/engine.hpp"
+#include "granet/dynamics/relaxation.hpp"
+
+namespace granet::dynamics {
+
+struct CheckpointSchedule {
+  std::string path;              ///< the checkpoint file, overwritten at each checkpoint
+  std::int64_t every_steps = 0;  ///< steps between checkpoints; 0: not by steps
+  double every_minutes = 0.0;    ///< wall-clock minutes between checkpoints; 0: not by time
+  bool active() const { return !path.empty() && (every_steps > 0 || every_minutes > 0.0); }
+};
+
+class Checkpointer {
+public:
+  /// Adds the caller's records to each checkpoint before it is written.
+  using Annotate = std::function<void(PackingState&)>;
+  Checkpointer(CheckpointSchedule schedule, Annotate annotate = {});
+  Checkpointer(const Checkpointer&) = delete;  // the engine's hook points at it
+  Checkpointer& operator=(const Checkpointer&) = delete;
+
+  /// Makes the schedule `engine`'s rebuild hook (nothing if it is inactive), counting from the
+  /// engine's current step and from now. The checkpointer must outlive the engine's runs.
+  void attach(Engine& engine);
+  std::size_t written() const { return written_; }
+
+private:
+  void at_rebuild(const Engine& engine);
+
+  CheckpointSchedule schedule_;
+  Annotate annotate_;
+  std::int64_t last_step_ = 0;
+  std::chrono::steady_clock::time_point last_time_;
+  std::size_t written_ = 0;
+};
+
+/// What a checkpoint of `relax` carries besides the engine: `options` and `progress` as they
+/// are when it is written (read through the references; both must outlive the checkpointer).
+Checkpointer::Annotate relaxation_records(const RelaxationOptions& options, const RelaxationProgress& progress);
+
+/// A relaxation taken up from the last state of a checkpoint file.
+struct ResumedRelaxation {
+  Engine engine;
+  RelaxationOptions options;  ///< as stored, with the step limit of `options` given to resume
+  RelaxationProgress progress;
+};
+ResumedRelaxation resume_relaxation(const std::string& path, const RelaxationOptions& options);
+
+}  // namespace granet::dynamics
