@@ -116,7 +116,10 @@ void register_compress_command(CLI::App& app, const MpiSession& mpi) {
   command->add_option("--stabilization", o->path.stabilization_steps, "Steps at fixed stress before storing a state")
       ->capture_default_str();
   command->add_option("--force-tol", o->path.criteria.force, "Equilibrium: max |net force| / <F_N>")->capture_default_str();
-  command->add_option("--global-damping", o->path.parameters.global_damping, "Cundall damping fraction")->capture_default_str();
+  // --global-damping: the former name, kept as an alias.
+  command->add_option("--local-damping,--global-damping", o->path.parameters.local_damping,
+                      "Cundall's local damping fraction")
+      ->capture_default_str();
   command->add_option("--max-steps", o->path.max_steps_per_level, "Give up a level after this many steps")
       ->capture_default_str();
   command->add_flag("--json", o->json, "Print one JSON object with a row per state");

@@ -11,7 +11,9 @@ void EngineOptions::declare(CLI::App& command) {
   command.add_option("--damping", p.normal_damping, "Normal viscous damping, fraction of critical")->capture_default_str();
   command.add_option("--tangential-damping", p.tangential_damping, "Tangential viscous damping, fraction of critical")
       ->capture_default_str();
-  command.add_option("--global-damping", p.global_damping, "Cundall's local damping fraction, 0 = off")->capture_default_str();
+  // --global-damping: the former name, kept as an alias.
+  command.add_option("--local-damping,--global-damping", p.local_damping, "Cundall's local damping fraction, 0 = off")
+      ->capture_default_str();
   command.add_option("--dt-fraction", p.time_step_fraction, "Time step as a fraction of min sqrt(m*/K_N)")
       ->capture_default_str();
   command.add_option("--skin", p.skin_fraction, "Verlet skin, fraction of the smallest diameter")->capture_default_str();

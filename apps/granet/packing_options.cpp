@@ -32,7 +32,11 @@ std::size_t PackingOptions::count_states() const {
 
 ReadOptions PackingOptions::read_options() const {
   ReadOptions options;
-  options.format = parse_format_name(format);
+  try {
+    options.format = parse_format_name(format);
+  } catch (const InputError& e) {
+    throw InputError(std::string("--format: ") + e.what());  // the library names the value, we the flag
+  }
   options.frame = frame;
   options.state = state;
   options.material = material;

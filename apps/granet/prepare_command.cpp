@@ -94,7 +94,9 @@ void register_prepare_command(CLI::App& app, const MpiSession& mpi) {
   command->add_option("--d1", p.smallest_diameter, "Smallest diameter D1 [m] (diameters in [D1, 1.2 D1])")
       ->capture_default_str();
   command->add_option("--gas-fraction", p.gas_solid_fraction, "Solid fraction of the initial gas")->capture_default_str();
-  command->add_option("--global-damping", p.parameters.global_damping, "Cundall damping of frictionless stages")
+  // --global-damping: the former name, kept as an alias.
+  command->add_option("--local-damping,--global-damping", p.parameters.local_damping,
+                      "Cundall's local damping of frictionless stages")
       ->capture_default_str();
   command->add_option("--settling-damping", p.settling_damping, "Cundall damping of frictionless stages once jammed")
       ->capture_default_str();

@@ -14,7 +14,7 @@ PackingFormat parse_format_name(const std::string& name) {
   if (name == "granet" || name == "hdf5") return PackingFormat::granet_hdf5;
   if (name == "lammps") return PackingFormat::lammps_dump;
   if (name == "text") return PackingFormat::plain_text;
-  throw InputError("--format: unknown format '" + name + "' (expected auto, granet, lammps or text)");
+  throw InputError("unknown packing format '" + name + "' (expected auto, granet, lammps or text)");
 }
 
 std::string format_name(PackingFormat format) {

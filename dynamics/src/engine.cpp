@@ -367,8 +367,8 @@ void Engine::compute_forces() {
     stress_valid_ = false;  // computed on demand by stress()
   }
   cell_modulus_ = modulus / omega_volume;
-  if (parameters_.global_damping > 0.0) {
-    const double lambda = parameters_.global_damping;
+  if (parameters_.local_damping > 0.0) {
+    const double lambda = parameters_.local_damping;
     for (std::size_t k = 0; k < n; ++k)
       for (int a = 0; a < 3; ++a) {
         // Cundall's local damping: oppose the force where it accelerates the grain.
@@ -429,9 +429,9 @@ void Engine::set_max_strain_rate(double rate) {
   parameters_.max_strain_rate = rate;
 }
 
-void Engine::set_global_damping(double fraction) {
-  GRANET_REQUIRE(fraction >= 0.0 && fraction < 1.0, "engine: global damping must lie in [0, 1)");
-  parameters_.global_damping = fraction;
+void Engine::set_local_damping(double fraction) {
+  GRANET_REQUIRE(fraction >= 0.0 && fraction < 1.0, "engine: local damping must lie in [0, 1)");
+  parameters_.local_damping = fraction;
 }
 
 void Engine::set_friction(double mu) {

@@ -35,7 +35,7 @@ void EngineParameters::validate() const {
   auto check = [](bool ok, const std::string& what) { GRANET_REQUIRE(ok, "engine parameters: " + what); };
   check(normal_damping >= 0.0 && std::isfinite(normal_damping), "normal damping must be finite and >= 0");
   check(tangential_damping >= 0.0 && std::isfinite(tangential_damping), "tangential damping must be finite and >= 0");
-  check(global_damping >= 0.0 && global_damping < 1.0, "global damping must lie in [0, 1)");
+  check(local_damping >= 0.0 && local_damping < 1.0, "local damping must lie in [0, 1)");
   check(time_step_fraction > 0.0 && time_step_fraction <= 0.5, "time-step fraction must lie in (0, 0.5]");
   check(skin_fraction > 0.0 && skin_fraction <= 1.0, "skin fraction must lie in (0, 1]");
   check(cell_mass_factor > 0.0 && std::isfinite(cell_mass_factor), "cell mass factor must be finite and > 0");

@@ -66,7 +66,7 @@ PreparationResult prepare(const PreparationOptions& o, const StageProgress& prog
 
   auto run_stage = [&](const std::string& name, const std::string& description, double friction) {
     engine.set_friction(friction);
-    engine.set_global_damping(friction > 0.0 ? o.frictional_damping : o.parameters.global_damping);
+    engine.set_local_damping(friction > 0.0 ? o.frictional_damping : o.parameters.local_damping);
     relaxation.max_steps = engine.step_count() + o.max_steps_per_stage;
     const auto report = [&](const Engine& e, const EquilibriumReport& r) {
       if (progress) progress(name, e, r);
@@ -82,7 +82,7 @@ PreparationResult prepare(const PreparationOptions& o, const StageProgress& prog
       jam.criteria.force = jam.criteria.torque = jam.criteria.kinetic = std::numeric_limits<double>::infinity();
       jam.criteria.stress = 0.1;
       relax(engine, jam, report);
-      engine.set_global_damping(o.settling_damping);
+      engine.set_local_damping(o.settling_damping);
     }
     RelaxationResult r = relax(engine, relaxation, report);
     r.steps = engine.step_count() - first_step;
@@ -137,7 +137,7 @@ PreparationResult prepare(const PreparationOptions& o, const StageProgress& prog
   for (std::size_t k = 0; k < result.stages.size(); ++k) {
     const StageReport& s = result.stages[k];
     stages << (k ? "; " : "") << s.name << ": " << s.description << " (mu = " << s.friction
-           << ", Cundall damping " << (s.friction > 0.0 ? o.frictional_damping : o.parameters.global_damping) << ", " << s.steps
+           << ", Cundall damping " << (s.friction > 0.0 ? o.frictional_damping : o.parameters.local_damping) << ", " << s.steps
            << " steps, " << (s.converged ? "equilibrium met" : "NOT met") << ")";
     state.run_numbers["stage_" + std::to_string(k) + "_steps"] = static_cast<double>(s.steps);
     state.run_numbers["stage_" + std::to_string(k) + "_solid_fraction"] = s.solid_fraction;

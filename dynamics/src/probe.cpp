@@ -28,7 +28,7 @@ Eigen::Matrix<double, 6, 1> voigt_stress(const Eigen::Matrix3d& s) {
 }  // namespace
 
 ProbeOptions::ProbeOptions() {
-  parameters.global_damping = 0.3;  // speeds up the relaxations; no effect on the equilibria
+  parameters.local_damping = 0.3;  // speeds up the relaxations; no effect on the equilibria
   relaxation.criteria.force = 1e-8;
   relaxation.criteria.torque = 1e-8;
   relaxation.criteria.kinetic = 1e-12;

@@ -101,6 +101,17 @@ TEST(RelaxCli, ResumedRunEndsBitwiseWhereTheUninterruptedRunEnds) {
     for (int d = 0; d < 3; ++d) ASSERT_EQ(a.packing.position[k][d], b.packing.position[k][d]) << k;
 }
 
+TEST(RelaxCli, LocalDampingUnderItsNameAndItsFormerOne) {
+  const std::string start = start_file("relax-damping.txt");
+  for (const std::string option : {"--local-damping", "--global-damping"}) {
+    const std::string out = testing::scratch_path("relax-damping.h5");
+    const CommandResult r =
+        run(granet_command("relax --quiet --pressure 1e5 --max-steps 10 " + option + " 0.25 --out " + out + " " + start));
+    EXPECT_EQ(r.exit_code, 5) << option << ": " << r.out;  // stopped at the limit, state written
+    EXPECT_EQ(read_granet_hdf5_state(out, -1).run_numbers.at("local_damping"), 0.25) << option;
+  }
+}
+
 TEST(RelaxCli, BadRequestsAreClearErrors) {
   const std::string start = start_file("relax-bad.txt");
   const std::string out = testing::scratch_path("relax-bad.h5");

@@ -112,7 +112,7 @@ TEST(FormatDetection, FromContent) {
   EXPECT_EQ(detect_format(text_file("a.txt", "1 1 1\n1 0 0 0 1\n")), PackingFormat::plain_text);
   expect_input_error([] { detect_format(text_file("zero.bin", "")); }, {"zero.bin", "empty file"});
   EXPECT_EQ(parse_format_name("lammps"), PackingFormat::lammps_dump);
-  expect_input_error([] { parse_format_name("xyz"); }, {"--format", "xyz"});
+  expect_input_error([] { parse_format_name("xyz"); }, {"packing format", "xyz"});
 }
 
 TEST(FormatDetection, ForcedFormatOverridesContent) {

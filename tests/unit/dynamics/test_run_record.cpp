@@ -138,6 +138,18 @@ TYPED_TEST(RunRecord, AnAbsentOptionalFieldKeepsTheStartingValue) {
   expect_same(written, read_record<Struct>(state, "old.h5", start), start, "old file", /*optional_absent=*/true);
 }
 
+TEST(RunRecordValues, AFileWrittenBeforeARenameReadsUnderTheFormerName) {
+  PackingState s;
+  EngineParameters p;
+  p.local_damping = 0.3;
+  write_record(p, s);
+  ASSERT_EQ(s.run_numbers.erase("local_damping"), 1u);
+  s.run_numbers["global_damping"] = 0.3;
+  EXPECT_EQ(read_record<EngineParameters>(s, "old.h5").local_damping, 0.3);
+  s.run_numbers["local_damping"] = 0.2;  // both: the current name wins
+  EXPECT_EQ(read_record<EngineParameters>(s, "old.h5").local_damping, 0.2);
+}
+
 TEST(RunRecordValues, AFlagOrACountThatIsNotOneIsRefused) {
   PackingState s;
   write_record(EquilibriumReport{}, s);

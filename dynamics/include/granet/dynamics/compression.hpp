@@ -23,7 +23,7 @@ struct CompressionOptions {
   std::int64_t max_steps_per_level = 50'000'000;
   /// Cundall damping 0.3 by default, as in the frictional stages of the preparation.
   EngineParameters parameters;
-  CompressionOptions() { parameters.global_damping = 0.3; }
+  CompressionOptions() { parameters.local_damping = 0.3; }
 };
 
 /// One stored state of the path, with what the engine knows of it.

@@ -44,7 +44,7 @@ public:
   /// Changes the strain-rate cap of stress-controlled directions (a path's levels differ).
   void set_max_strain_rate(double rate);
   /// Changes Cundall's local damping (protocols use it in some stages only).
-  void set_global_damping(double fraction);
+  void set_local_damping(double fraction);
 
   /// Homogeneous strain applied at once (compression positive, tensor components): the cell
   /// and every grain move affinely, x -> x - E x, and the tangential springs take up the

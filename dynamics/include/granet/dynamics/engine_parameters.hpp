@@ -12,8 +12,9 @@ struct EngineParameters {
   /// Viscous tangential damping, fraction of 2 sqrt(m* K_T) (not stored in the spring).
   double tangential_damping = 0.0;
   /// Cundall's local non-viscous damping: each force and torque component is reduced by
-  /// this fraction of its magnitude when it accelerates the grain. 0 = off.
-  double global_damping = 0.0;
+  /// this fraction of its magnitude when it accelerates the grain. 0 = off. (Stored as
+  /// run/local_damping; files written before the rename have run/global_damping.)
+  double local_damping = 0.0;
   /// Time step = fraction * min over contacts of sqrt(m* / K_N) (the period is 2 pi times that).
   double time_step_fraction = 0.1;
   /// Verlet skin, as a fraction of the smallest diameter.

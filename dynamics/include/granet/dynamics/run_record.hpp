@@ -68,7 +68,7 @@ struct Record<EngineParameters> {
   static constexpr auto fields = std::make_tuple(
       field("normal_damping", &EngineParameters::normal_damping),
       field("tangential_damping", &EngineParameters::tangential_damping),
-      field("global_damping", &EngineParameters::global_damping),
+      field("local_damping", &EngineParameters::local_damping, Presence::required, "global_damping"),
       field("time_step_fraction", &EngineParameters::time_step_fraction),
       field("skin_fraction", &EngineParameters::skin_fraction),
       field("cell_mass_factor", &EngineParameters::cell_mass_factor),
