@@ -30,11 +30,11 @@ granet_add_gtest(NAME dynamics_tests NP 1 2
 
 # The protocols are serial DEM runs of seconds each: one rank, the two families of states in
 # two processes that ctest runs side by side.
-add_executable(preparation_tests unit/dynamics/test_preparation.cpp)
+add_executable(preparation_tests unit/dynamics/test_preparation.cpp unit/dynamics/test_preparation_stages.cpp)
 target_link_libraries(preparation_tests PRIVATE granet::dynamics granet::network granet_test_support
   granet_gtest_mpi_main granet_warnings)
 add_test(NAME preparation_isotropic COMMAND preparation_tests
-  --gtest_filter=PreparationIsotropic.*:Preparation.*:OedometricPath.*)
+  --gtest_filter=PreparationIsotropic.*:Preparation.*:OedometricPath.*:PreparationStages.*)
 add_test(NAME preparation_oedometric COMMAND preparation_tests --gtest_filter=PreparationOedometric.*)
 set_tests_properties(preparation_isotropic preparation_oedometric PROPERTIES
   ENVIRONMENT "${GRANET_MPI_TEST_ENV}" TIMEOUT 600)

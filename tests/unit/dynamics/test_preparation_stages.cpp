@@ -1,0 +1,86 @@
+// The protocols as tables of stages give, for a given state and seed, bit for bit the state the
+// former nested conditions on the state's name gave: a fingerprint of every number of the final
+// state (grains, cell, contacts, step, time, the run/ record with its texts) against the value
+// the code before the stage tables gave for the same options. How the values were obtained:
+// this test was run on commit ee205a6 (the last one with the nested conditions) with the
+// expected values zeroed, and the printed values copied here; Release build of tools/setup.sh,
+// GCC 12, x86-64. Another compiler or flags may round differently: then rerun it on that
+// commit. The stage limit of 200 000 steps cuts the longer stages short (60 grains at a fast
+// assembly), which still goes through every stage of every protocol.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <cstring>
+#include <string>
+
+#include "granet/dynamics/preparation.hpp"
+
+namespace granet::dynamics {
+namespace {
+
+/// FNV-1a over the bytes of every number and text of the state.
+class Fingerprint {
+public:
+  void bytes(const void* data, std::size_t size) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (std::size_t k = 0; k < size; ++k) hash_ = (hash_ ^ p[k]) * 1099511628211ull;
+  }
+  void number(double x) { bytes(&x, sizeof x); }
+  void text(const std::string& s) { bytes(s.data(), s.size()); }
+  template <class Vectors>
+  void vectors(const Vectors& v) {
+    for (const auto& x : v)
+      for (int d = 0; d < 3; ++d) number(x[d]);
+  }
+  std::uint64_t value() const { return hash_; }
+
+private:
+  std::uint64_t hash_ = 14695981039346656037ull;
+};
+
+std::uint64_t fingerprint(const PackingState& s) {
+  Fingerprint f;
+  const Packing& p = s.packing;
+  f.vectors(p.position);
+  f.vectors(p.velocity);
+  f.vectors(p.angular_velocity);
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) f.number(p.cell.h()(r, c));
+  for (const StoredContact& c : p.contacts) {
+    f.number(static_cast<double>(c.i));
+    f.number(static_cast<double>(c.j));
+    f.number(c.normal_force);
+    for (int d = 0; d < 3; ++d) f.number(c.tangential_force[d]);
+  }
+  f.number(static_cast<double>(s.step));
+  f.number(s.time);
+  for (const auto& [name, value] : s.run_numbers) {
+    f.text(name);
+    f.number(value);
+  }
+  for (const auto& [name, value] : s.run_texts) {
+    f.text(name);
+    f.text(value);
+  }
+  return f.value();
+}
+
+TEST(PreparationStages, EveryProtocolGivesTheStateOfTheFormerCodeBitForBit) {
+  const std::pair<const char*, std::uint64_t> expected[] = {
+      {"DHi", 2845374901982392343ull}, {"DHo", 5712495624325242619ull}, {"DLi", 1485946442912149583ull},
+      {"DLo", 4729140588261247586ull}, {"LLi", 4236774180113123890ull}, {"LLo", 7055573912161122014ull},
+  };
+  for (const auto& [state, value] : expected) {
+    PreparationOptions o;
+    o.state = state;
+    o.n = 60;
+    o.seed = 5;
+    o.inertia = 3e-2;
+    o.max_steps_per_stage = 200'000;
+    const PreparationResult r = prepare(o);
+    EXPECT_EQ(fingerprint(r.state), value) << state << " (" << r.state.step << " steps)";
+  }
+}
+
+}  // namespace
+}  // namespace granet::dynamics
