@@ -34,8 +34,9 @@ add_executable(preparation_tests unit/dynamics/test_preparation.cpp unit/dynamic
 target_link_libraries(preparation_tests PRIVATE granet::dynamics granet::network granet_test_support
   granet_gtest_mpi_main granet_warnings)
 add_test(NAME preparation_isotropic COMMAND preparation_tests
-  --gtest_filter=PreparationIsotropic.*:Preparation.*:OedometricPath.*:PreparationStages.*)
-add_test(NAME preparation_oedometric COMMAND preparation_tests --gtest_filter=PreparationOedometric.*)
+  --gtest_filter=PreparationIsotropic.*:Preparation.*:OedometricPath.*)
+# The fingerprints of the stage tables go with the shorter family.
+add_test(NAME preparation_oedometric COMMAND preparation_tests --gtest_filter=PreparationOedometric.*:PreparationStages.*)
 set_tests_properties(preparation_isotropic preparation_oedometric PROPERTIES
   ENVIRONMENT "${GRANET_MPI_TEST_ENV}" TIMEOUT 600)
 

@@ -14,32 +14,93 @@
 namespace granet::dynamics {
 namespace {
 
-struct Protocol {
-  char density;      ///< 'D' dense, 'L' loose
-  char coordination; ///< 'H' high, 'L' low
-  bool oedometric;
+// The protocols of docs/preparation.md as data: each is its loading (isotropic or oedometric,
+// imposed throughout) and a list of stages, which one loop (`prepare`) runs in order. A stage
+// is relaxed to equilibrium under the protocol's target; its damping follows from its friction
+// (frictionless: undamped until jammed, then settling damping; frictional: frictional damping).
+
+enum class StageFriction { none, final };  ///< mu = 0, or the final state's mu
+enum class BeforeStage { nothing, dilate_and_agitate };
+
+struct Stage {
+  const char* name;
+  StageFriction friction;
+  /// Done to the state before it is relaxed: DL's dilation of the dense state by
+  /// `dilation`, every grain given a random velocity of rms `agitation` <D> times the rate cap.
+  BeforeStage before;
+  std::string (*describe)(const PreparationOptions&, const std::string& loading);
 };
 
-Protocol parse(const std::string& name) {
-  const auto& names = preparation_states();
-  GRANET_REQUIRE(std::find(names.begin(), names.end(), name) != names.end(),
-                 "prepare: unknown state '" + name + "' (expected DHi, DHo, DLi, DLo, LLi or LLo)");
-  return {name[0], name[1], name[2] == 'o'};
+std::string compressed_with_friction(const PreparationOptions&, const std::string& loading) {
+  return "gas compressed " + loading + " with friction to equilibrium";
+}
+std::string compressed_without_friction(const PreparationOptions&, const std::string& loading) {
+  return "gas compressed " + loading + " without friction to equilibrium";
+}
+std::string friction_restored(const PreparationOptions&, const std::string&) {
+  return "friction restored, equilibrium checked";
+}
+std::string recompressed_after_agitation(const PreparationOptions& o, const std::string& loading) {
+  return "dilated by " + std::to_string(o.dilation) + ", agitated (rms velocity " + std::to_string(o.agitation) +
+         " <D> times the rate cap), recompressed " + loading + " with friction";
 }
 
-CellControl target(const Protocol& p, double sigma1) {
-  return p.oedometric ? CellControl::oedometric(sigma1) : CellControl::isotropic(sigma1);
+// LL: friction acts throughout; the gas jams loose.
+const Stage kCompressWithFriction{"compress", StageFriction::final, BeforeStage::nothing, compressed_with_friction};
+// DH and DL start from the frictionless dense state (random close packing).
+const Stage kCompressWithoutFriction{"compress", StageFriction::none, BeforeStage::nothing,
+                                     compressed_without_friction};
+// DH: friction restored on the equilibrated frictionless state (no tangential force yet, so it
+// stays in equilibrium); a short check confirms it.
+const Stage kRestoreFriction{"friction", StageFriction::final, BeforeStage::nothing, friction_restored};
+// DL (after Agnolin & Roux's vibration-like procedure): dilate the dense frictionless state so
+// that its contacts open, shake every grain within its cage, and recompress with friction;
+// contacts re-form with friction at nearly the same density, fewer of them.
+const Stage kRecompressAfterAgitation{"recompress", StageFriction::final, BeforeStage::dilate_and_agitate,
+                                      recompressed_after_agitation};
+
+struct Protocol {
+  const char* name;
+  bool oedometric;  ///< sigma_11 imposed with eps22 = eps33 = 0, else isotropic
+  std::vector<Stage> stages;
+};
+
+const std::vector<Protocol>& protocols() {
+  static const std::vector<Protocol> table{
+      {"DHi", false, {kCompressWithoutFriction, kRestoreFriction}},
+      {"DHo", true, {kCompressWithoutFriction, kRestoreFriction}},
+      {"DLi", false, {kCompressWithoutFriction, kRecompressAfterAgitation}},
+      {"DLo", true, {kCompressWithoutFriction, kRecompressAfterAgitation}},
+      {"LLi", false, {kCompressWithFriction}},
+      {"LLo", true, {kCompressWithFriction}},
+  };
+  return table;
+}
+
+const Protocol& find_protocol(const std::string& name) {
+  for (const Protocol& p : protocols())
+    if (p.name == name) return p;
+  throw InputError("prepare: unknown state '" + name + "' (expected DHi, DHo, DLi, DLo, LLi or LLo)");
+}
+
+bool agitates(const Protocol& p) {
+  return std::any_of(p.stages.begin(), p.stages.end(),
+                     [](const Stage& s) { return s.before == BeforeStage::dilate_and_agitate; });
 }
 
 }  // namespace
 
 const std::vector<std::string>& preparation_states() {
-  static const std::vector<std::string> names{"DHi", "DHo", "DLi", "DLo", "LLi", "LLo"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const Protocol& p : protocols()) out.push_back(p.name);
+    return out;
+  }();
   return names;
 }
 
 PreparationResult prepare(const PreparationOptions& o, const StageProgress& progress) {
-  const Protocol protocol = parse(o.state);
+  const Protocol& protocol = find_protocol(o.state);
   GRANET_REQUIRE(std::isfinite(o.sigma1) && o.sigma1 > 0.0, "prepare: sigma1 must be positive");
   GRANET_REQUIRE(o.inertia > 0.0 && o.inertia <= 1.0, "prepare: the inertia number must lie in (0, 1]");
   GRANET_REQUIRE(o.dilation > 0.0 && o.dilation < 0.1, "prepare: the dilation must lie in (0, 0.1)");
@@ -58,7 +119,9 @@ PreparationResult prepare(const PreparationOptions& o, const StageProgress& prog
   parameters.max_strain_rate = rate_cap;
   parameters.reference_stress = o.sigma1;
   const double final_friction = o.material.friction;
-  Engine engine(start, parameters, target(protocol, o.sigma1));
+  const CellControl target =
+      protocol.oedometric ? CellControl::oedometric(o.sigma1) : CellControl::isotropic(o.sigma1);
+  Engine engine(start, parameters, target);
   PreparationResult result;
   RelaxationOptions relaxation;
   relaxation.criteria = o.criteria;
@@ -100,20 +163,8 @@ PreparationResult prepare(const PreparationOptions& o, const StageProgress& prog
   };
 
   const std::string how = protocol.oedometric ? "oedometric (sigma11 imposed, eps22 = eps33 = 0)" : "isotropic";
-  if (protocol.density == 'L') {
-    // LL: friction acts throughout; the gas jams loose.
-    run_stage("compress", "gas compressed " + how + " with friction to equilibrium", final_friction);
-  } else {
-    // DH and DL start from the frictionless dense state (random close packing).
-    run_stage("compress", "gas compressed " + how + " without friction to equilibrium", 0.0);
-    if (protocol.coordination == 'H') {
-      // DH: friction restored on the equilibrated frictionless state (no tangential force yet,
-      // so it stays in equilibrium); a short check confirms it.
-      run_stage("friction", "friction restored, equilibrium checked", final_friction);
-    } else {
-      // DL (after Agnolin & Roux's vibration-like procedure): dilate the dense frictionless
-      // state so that its contacts open, shake every grain within its cage, and recompress with
-      // friction; contacts re-form with friction at nearly the same density, fewer of them.
+  for (const Stage& stage : protocol.stages) {
+    if (stage.before == BeforeStage::dilate_and_agitate) {
       Eigen::Matrix3d stretch = Eigen::Matrix3d::Zero();
       stretch(0, 0) = -o.dilation;
       if (!protocol.oedometric) stretch(1, 1) = stretch(2, 2) = -o.dilation;
@@ -121,11 +172,8 @@ PreparationResult prepare(const PreparationOptions& o, const StageProgress& prog
       engine.apply_strain(stretch);
       std::normal_distribution<double> normal(0.0, o.agitation * mean_diameter * rate_cap);
       engine.agitate([&] { return normal(rng); });
-      run_stage("recompress", "dilated by " + std::to_string(o.dilation) +
-                                  ", agitated (rms velocity " + std::to_string(o.agitation) +
-                                  " <D> times the rate cap), recompressed " + how + " with friction",
-                final_friction);
     }
+    run_stage(stage.name, stage.describe(o, how), stage.friction == StageFriction::final ? final_friction : 0.0);
   }
   result.converged = std::all_of(result.stages.begin(), result.stages.end(), [](const StageReport& s) { return s.converged; });
 
@@ -150,7 +198,7 @@ PreparationResult prepare(const PreparationOptions& o, const StageProgress& prog
   state.run_numbers["strain_rate_cap"] = rate_cap;
   state.run_numbers["gas_solid_fraction"] = o.gas_solid_fraction;
   state.run_numbers["smallest_diameter"] = o.smallest_diameter;
-  if (protocol.coordination == 'L' && protocol.density == 'D') {
+  if (agitates(protocol)) {
     state.run_numbers["dilation"] = o.dilation;
     state.run_numbers["agitation"] = o.agitation;
   }
