@@ -13,6 +13,7 @@ granet_add_module(NAME core
     src/lammps_dump_format.cpp
     src/hdf5_handles.cpp
     src/granet_hdf5_format.cpp
+    src/granet_hdf5_groups.cpp
     src/mode_file.cpp
     src/packing_reader.cpp
   PUBLIC_DEPS Eigen3::Eigen

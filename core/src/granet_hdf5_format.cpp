@@ -1,10 +1,12 @@
-// The granet HDF5 format (docs/hdf5_schema.md): a series of states along a loading path.
-#include <cmath>
+// The granet HDF5 format (docs/hdf5_schema.md): a series of states along a loading path. This
+// file holds the file and its states; each group of a state is written and read in
+// granet_hdf5_groups.cpp.
 #include <cstdio>
 
 #include "granet/core/error.hpp"
 #include "granet/core/packing_io.hpp"
 #include "granet/version.hpp"
+#include "granet_hdf5_groups.hpp"
 #include "hdf5_handles.hpp"
 
 namespace granet {
@@ -19,105 +21,20 @@ std::string state_name(std::size_t index) {
   return name;
 }
 
-std::vector<double> flatten(const std::vector<Eigen::Vector3d>& vectors) {
-  std::vector<double> flat(3 * vectors.size());
-  for (std::size_t k = 0; k < vectors.size(); ++k)
-    for (int d = 0; d < 3; ++d) flat[3 * k + d] = vectors[k][d];
-  return flat;
-}
-
-std::vector<Eigen::Vector3d> unflatten(const std::vector<double>& flat) {
-  std::vector<Eigen::Vector3d> vectors(flat.size() / 3);
-  for (std::size_t k = 0; k < vectors.size(); ++k) vectors[k] = {flat[3 * k], flat[3 * k + 1], flat[3 * k + 2]};
-  return vectors;
-}
-
-/// Row-major 3x3 dataset <-> Eigen matrix (row a = first index).
-std::vector<double> rows_of(const Eigen::Matrix3d& m) {
-  std::vector<double> flat(9);
-  for (int a = 0; a < 3; ++a)
-    for (int b = 0; b < 3; ++b) flat[3 * a + b] = m(a, b);
-  return flat;
-}
-
-Eigen::Matrix3d matrix_of(const std::vector<double>& flat) {
-  Eigen::Matrix3d m;
-  for (int a = 0; a < 3; ++a)
-    for (int b = 0; b < 3; ++b) m(a, b) = flat[3 * a + b];
-  return m;
-}
-
 void write_state(const H5Location& states, std::size_t index, const PackingState& state) {
-  const Packing& p = state.packing;
-  const hsize_t n = p.n_grains();
-  Hid group = detail::create_group(states, state_name(index));
-  const H5Location at{group.get(), states.file, states.path + "/" + state_name(index)};
+  const std::string name = state_name(index);
+  Hid group = detail::create_group(states, name);
+  const H5Location at{group.get(), states.file, states.path + "/" + name};
   detail::write_attribute(group.get(), "label", state.label);
   detail::write_attribute(group.get(), "step", static_cast<long long>(state.step));
   detail::write_attribute(group.get(), "time", state.time);
-
-  Hid material = detail::create_group(at, "material");
-  detail::write_attribute(material.get(), "youngs_modulus", p.material.youngs_modulus);
-  detail::write_attribute(material.get(), "poisson_ratio", p.material.poisson_ratio);
-  detail::write_attribute(material.get(), "friction", p.material.friction);
-  detail::write_attribute(material.get(), "density", p.material.density);
-
-  // Cell vectors are stored as rows (row k = vector a_k), the usual convention of LAMMPS/ASE.
-  detail::write_doubles(at, "cell_vectors", rows_of(p.cell.h().transpose()).data(), {3, 3});
-  detail::write_doubles(at, "cell_origin", p.cell.origin().data(), {3});
-
-  Hid grains_group = detail::create_group(at, "grains");
-  const H5Location grains{grains_group.get(), at.file, at.path + "/grains"};
-  const std::vector<long long> ids(p.id.begin(), p.id.end());
-  detail::write_int64s(grains, "id", ids.data(), {n});
-  detail::write_doubles(grains, "position", flatten(p.position).data(), {n, 3});
-  detail::write_doubles(grains, "diameter", p.diameter.data(), {n});
-  detail::write_doubles(grains, "velocity", flatten(p.velocity).data(), {n, 3});
-  detail::write_doubles(grains, "angular_velocity", flatten(p.angular_velocity).data(), {n, 3});
-  if (!p.reported_force.empty()) detail::write_doubles(grains, "force", flatten(p.reported_force).data(), {n, 3});
-
-  if (p.has_contacts) {
-    Hid contacts_group = detail::create_group(at, "contacts");
-    const H5Location contacts{contacts_group.get(), at.file, at.path + "/contacts"};
-    const hsize_t nc = p.contacts.size();
-    std::vector<long long> i(nc), j(nc);
-    std::vector<int> image(3 * nc);
-    std::vector<Eigen::Vector3d> displacement(nc), tangential(nc);
-    std::vector<double> normal(nc), stiffness(nc);
-    for (std::size_t c = 0; c < nc; ++c) {
-      const StoredContact& s = p.contacts[c];
-      stiffness[c] = s.tangential_stiffness;
-      i[c] = static_cast<long long>(s.i);
-      j[c] = static_cast<long long>(s.j);
-      for (int d = 0; d < 3; ++d) image[3 * c + d] = s.image[d];
-      displacement[c] = s.tangential_displacement;
-      tangential[c] = s.tangential_force;
-      normal[c] = s.normal_force;
-    }
-    detail::write_int64s(contacts, "i", i.data(), {nc});
-    detail::write_int64s(contacts, "j", j.data(), {nc});
-    detail::write_int32s(contacts, "image", image.data(), {nc, 3});
-    detail::write_doubles(contacts, "tangential_displacement", flatten(displacement).data(), {nc, 3});
-    detail::write_doubles(contacts, "normal_force", normal.data(), {nc});
-    detail::write_doubles(contacts, "tangential_force", flatten(tangential).data(), {nc, 3});
-    detail::write_doubles(contacts, "tangential_stiffness", stiffness.data(), {nc});
-  }
-
-  Hid loading_group = detail::create_group(at, "loading");
-  const H5Location loading{loading_group.get(), at.file, at.path + "/loading"};
-  detail::write_doubles(loading, "imposed_stress", rows_of(state.imposed_stress).data(), {3, 3});
-  detail::write_doubles(loading, "strain", rows_of(state.strain).data(), {3, 3});
-  detail::write_doubles(loading, "cell_rate", rows_of(state.cell_rate).data(), {3, 3});
-  if (!state.run_numbers.empty() || !state.run_texts.empty()) {
-    Hid run = detail::create_group(at, "run");
-    for (const auto& [name, value] : state.run_numbers) detail::write_attribute(run.get(), name, value);
-    for (const auto& [name, value] : state.run_texts) detail::write_attribute(run.get(), name, value);
-  }
-  detail::create_group(at, "results");  // room for results (moduli, spectra) written later
-}
-
-void require_finite(const std::vector<double>& values, const std::string& where) {
-  for (double v : values) GRANET_REQUIRE(std::isfinite(v), where + ": contains a non-finite value");
+  detail::write_material(at, state.packing.material);
+  detail::write_cell(at, state.packing.cell);
+  detail::write_grains(at, state.packing);
+  detail::write_contacts(at, state.packing);
+  detail::write_loading(at, state);
+  detail::write_run(at, state);
+  detail::write_results(at);
 }
 
 PackingState read_state(const H5Location& states, std::size_t index) {
@@ -129,113 +46,12 @@ PackingState read_state(const H5Location& states, std::size_t index) {
   if (detail::has_attribute(group.get(), "label")) state.label = detail::read_string_attribute(group.get(), "label", where);
   if (detail::has_attribute(group.get(), "step")) state.step = detail::read_int_attribute(group.get(), "step", where);
   if (detail::has_attribute(group.get(), "time")) state.time = detail::read_double_attribute(group.get(), "time", where);
-
-  Packing& p = state.packing;
-  if (detail::has_link(at, "material")) {
-    Hid material = detail::open_group(at, "material");
-    const std::string mwhere = where + "/material";
-    p.material.youngs_modulus = detail::read_double_attribute(material.get(), "youngs_modulus", mwhere);
-    p.material.poisson_ratio = detail::read_double_attribute(material.get(), "poisson_ratio", mwhere);
-    p.material.friction = detail::read_double_attribute(material.get(), "friction", mwhere);
-    p.material.density = detail::read_double_attribute(material.get(), "density", mwhere);
-  }
-  std::vector<hsize_t> d33{3, 3}, d3{3};
-  const auto cell_rows = detail::read_doubles(at, "cell_vectors", d33);
-  const auto origin = detail::read_doubles(at, "cell_origin", d3);
-  require_finite(cell_rows, at.where("cell_vectors"));
-  require_finite(origin, at.where("cell_origin"));
-  try {
-    p.cell = Cell(matrix_of(cell_rows).transpose(), Eigen::Vector3d(origin[0], origin[1], origin[2]));
-  } catch (const InputError& e) {
-    throw InputError(at.where("cell_vectors") + ": " + e.what());
-  }
-
-  Hid grains_group = detail::open_group(at, "grains");
-  const H5Location grains{grains_group.get(), at.file, at.path + "/grains"};
-  std::vector<hsize_t> dn{0};
-  const auto ids = detail::read_int64s(grains, "id", dn);
-  const hsize_t n = dn[0];
-  GRANET_REQUIRE(n > 0, grains.where("id") + ": no grains");
-  std::vector<hsize_t> dn3{n, 3}, dn1{n};
-  auto vectors = [&](const std::string& field) {
-    std::vector<hsize_t> dims = dn3;
-    auto values = detail::read_doubles(grains, field, dims);
-    require_finite(values, grains.where(field));
-    return unflatten(values);
-  };
-  p.id.assign(ids.begin(), ids.end());
-  p.position = vectors("position");
-  p.diameter = detail::read_doubles(grains, "diameter", dn1);
-  require_finite(p.diameter, grains.where("diameter"));
-  for (std::size_t k = 0; k < n; ++k)
-    GRANET_REQUIRE(p.diameter[k] > 0.0, grains.where("diameter") + ": entry " + std::to_string(k) + " is not positive");
-  p.velocity = detail::has_link(grains, "velocity") ? vectors("velocity") : std::vector<Eigen::Vector3d>(n, Eigen::Vector3d::Zero());
-  p.angular_velocity = detail::has_link(grains, "angular_velocity") ? vectors("angular_velocity")
-                                                                    : std::vector<Eigen::Vector3d>(n, Eigen::Vector3d::Zero());
-  if (detail::has_link(grains, "force")) p.reported_force = vectors("force");
-
-  if (detail::has_link(at, "contacts")) {
-    Hid contacts_group = detail::open_group(at, "contacts");
-    const H5Location contacts{contacts_group.get(), at.file, at.path + "/contacts"};
-    std::vector<hsize_t> dc{0};
-    const auto i = detail::read_int64s(contacts, "i", dc);
-    const hsize_t nc = dc[0];
-    std::vector<hsize_t> dc1{nc}, dc3{nc, 3};
-    const auto j = detail::read_int64s(contacts, "j", dc1);
-    const auto image = detail::read_int32s(contacts, "image", dc3);
-    auto cvectors = [&](const std::string& field) {
-      std::vector<hsize_t> dims{nc, 3};
-      auto values = detail::read_doubles(contacts, field, dims);
-      require_finite(values, contacts.where(field));
-      return unflatten(values);
-    };
-    const auto displacement = cvectors("tangential_displacement");
-    const auto tangential = cvectors("tangential_force");
-    std::vector<hsize_t> dn_c{nc};
-    const auto normal = detail::read_doubles(contacts, "normal_force", dn_c);
-    require_finite(normal, contacts.where("normal_force"));
-    std::vector<double> stiffness(nc, 0.0);
-    if (detail::has_link(contacts, "tangential_stiffness")) {
-      stiffness = detail::read_doubles(contacts, "tangential_stiffness", dn_c);
-      require_finite(stiffness, contacts.where("tangential_stiffness"));
-    }
-    p.has_contacts = true;
-    p.contacts.resize(nc);
-    for (std::size_t c = 0; c < nc; ++c) {
-      GRANET_REQUIRE(i[c] >= 0 && j[c] >= 0 && static_cast<hsize_t>(i[c]) < n && static_cast<hsize_t>(j[c]) < n,
-                     contacts.where("i") + ": contact " + std::to_string(c) + " refers to a grain index outside [0, " +
-                         std::to_string(n) + ")");
-      StoredContact& s = p.contacts[c];
-      s.i = static_cast<std::size_t>(i[c]);
-      s.j = static_cast<std::size_t>(j[c]);
-      s.image = Eigen::Vector3i(image[3 * c], image[3 * c + 1], image[3 * c + 2]);
-      s.tangential_displacement = displacement[c];
-      s.tangential_force = tangential[c];
-      s.normal_force = normal[c];
-      s.tangential_stiffness = stiffness[c];
-    }
-  }
-  if (detail::has_link(at, "loading")) {
-    Hid loading_group = detail::open_group(at, "loading");
-    const H5Location loading{loading_group.get(), at.file, at.path + "/loading"};
-    std::vector<hsize_t> dims{3, 3};
-    state.imposed_stress = matrix_of(detail::read_doubles(loading, "imposed_stress", dims));
-    state.strain = matrix_of(detail::read_doubles(loading, "strain", dims));
-    if (detail::has_link(loading, "cell_rate")) {
-      state.cell_rate = matrix_of(detail::read_doubles(loading, "cell_rate", dims));
-      require_finite(rows_of(state.cell_rate), loading.where("cell_rate"));
-    }
-  }
-  if (detail::has_link(at, "run")) {
-    Hid run = detail::open_group(at, "run");
-    const std::string run_where = where + "/run";
-    for (const std::string& name : detail::attribute_names(run.get())) {
-      if (detail::is_string_attribute(run.get(), name))
-        state.run_texts[name] = detail::read_string_attribute(run.get(), name, run_where);
-      else
-        state.run_numbers[name] = detail::read_double_attribute(run.get(), name, run_where);
-    }
-  }
+  detail::read_material(at, state.packing.material);
+  state.packing.cell = detail::read_cell(at);
+  detail::read_grains(at, state.packing);
+  detail::read_contacts(at, state.packing);
+  detail::read_loading(at, state);
+  detail::read_run(at, state);
   return state;
 }
 

@@ -1,0 +1,261 @@
+// The groups of a granet HDF5 state, a write/read pair each (granet_hdf5_groups.hpp).
+#include "granet_hdf5_groups.hpp"
+
+#include <cmath>
+
+#include "granet/core/error.hpp"
+
+namespace granet::detail {
+namespace {
+
+/// A group held open, with its location for the datasets inside it.
+struct Group {
+  Hid hid;
+  H5Location at;
+};
+
+Group create(const H5Location& parent, const std::string& name) {
+  Hid hid = create_group(parent, name);
+  const hid_t id = hid.get();
+  return {std::move(hid), H5Location{id, parent.file, parent.path + "/" + name}};
+}
+
+Group open(const H5Location& parent, const std::string& name) {
+  Hid hid = open_group(parent, name);
+  const hid_t id = hid.get();
+  return {std::move(hid), H5Location{id, parent.file, parent.path + "/" + name}};
+}
+
+std::vector<double> flatten(const std::vector<Eigen::Vector3d>& vectors) {
+  std::vector<double> flat(3 * vectors.size());
+  for (std::size_t k = 0; k < vectors.size(); ++k)
+    for (int d = 0; d < 3; ++d) flat[3 * k + d] = vectors[k][d];
+  return flat;
+}
+
+std::vector<Eigen::Vector3d> unflatten(const std::vector<double>& flat) {
+  std::vector<Eigen::Vector3d> vectors(flat.size() / 3);
+  for (std::size_t k = 0; k < vectors.size(); ++k) vectors[k] = {flat[3 * k], flat[3 * k + 1], flat[3 * k + 2]};
+  return vectors;
+}
+
+/// Row-major 3x3 dataset <-> Eigen matrix (row a = first index).
+std::vector<double> rows_of(const Eigen::Matrix3d& m) {
+  std::vector<double> flat(9);
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) flat[3 * a + b] = m(a, b);
+  return flat;
+}
+
+Eigen::Matrix3d matrix_of(const std::vector<double>& flat) {
+  Eigen::Matrix3d m;
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) m(a, b) = flat[3 * a + b];
+  return m;
+}
+
+void require_finite(const std::vector<double>& values, const std::string& where) {
+  for (double v : values) GRANET_REQUIRE(std::isfinite(v), where + ": contains a non-finite value");
+}
+
+/// An (n,3) dataset of finite values.
+std::vector<Eigen::Vector3d> read_vectors(const H5Location& at, const std::string& name, hsize_t n) {
+  std::vector<hsize_t> dims{n, 3};
+  const auto values = read_doubles(at, name, dims);
+  require_finite(values, at.where(name));
+  return unflatten(values);
+}
+
+}  // namespace
+
+// ---- material/ -------------------------------------------------------------------------------
+
+void write_material(const H5Location& state, const Material& material) {
+  const Group g = create(state, "material");
+  write_attribute(g.hid.get(), "youngs_modulus", material.youngs_modulus);
+  write_attribute(g.hid.get(), "poisson_ratio", material.poisson_ratio);
+  write_attribute(g.hid.get(), "friction", material.friction);
+  write_attribute(g.hid.get(), "density", material.density);
+}
+
+void read_material(const H5Location& state, Material& material) {
+  if (!has_link(state, "material")) return;
+  const Group g = open(state, "material");
+  const std::string where = g.at.file + ": " + g.at.path;
+  material.youngs_modulus = read_double_attribute(g.hid.get(), "youngs_modulus", where);
+  material.poisson_ratio = read_double_attribute(g.hid.get(), "poisson_ratio", where);
+  material.friction = read_double_attribute(g.hid.get(), "friction", where);
+  material.density = read_double_attribute(g.hid.get(), "density", where);
+}
+
+// ---- cell_vectors, cell_origin ---------------------------------------------------------------
+
+void write_cell(const H5Location& state, const Cell& cell) {
+  // Cell vectors are stored as rows (row k = vector a_k), the usual convention of LAMMPS/ASE.
+  write_doubles(state, "cell_vectors", rows_of(cell.h().transpose()).data(), {3, 3});
+  write_doubles(state, "cell_origin", cell.origin().data(), {3});
+}
+
+Cell read_cell(const H5Location& state) {
+  std::vector<hsize_t> d33{3, 3}, d3{3};
+  const auto rows = read_doubles(state, "cell_vectors", d33);
+  const auto origin = read_doubles(state, "cell_origin", d3);
+  require_finite(rows, state.where("cell_vectors"));
+  require_finite(origin, state.where("cell_origin"));
+  try {
+    return Cell(matrix_of(rows).transpose(), Eigen::Vector3d(origin[0], origin[1], origin[2]));
+  } catch (const InputError& e) {
+    throw InputError(state.where("cell_vectors") + ": " + e.what());
+  }
+}
+
+// ---- grains/ ---------------------------------------------------------------------------------
+
+void write_grains(const H5Location& state, const Packing& p) {
+  const Group g = create(state, "grains");
+  const hsize_t n = p.n_grains();
+  const std::vector<long long> ids(p.id.begin(), p.id.end());
+  write_int64s(g.at, "id", ids.data(), {n});
+  write_doubles(g.at, "position", flatten(p.position).data(), {n, 3});
+  write_doubles(g.at, "diameter", p.diameter.data(), {n});
+  write_doubles(g.at, "velocity", flatten(p.velocity).data(), {n, 3});
+  write_doubles(g.at, "angular_velocity", flatten(p.angular_velocity).data(), {n, 3});
+  if (!p.reported_force.empty()) write_doubles(g.at, "force", flatten(p.reported_force).data(), {n, 3});
+}
+
+void read_grains(const H5Location& state, Packing& p) {
+  const Group g = open(state, "grains");
+  const H5Location& grains = g.at;
+  std::vector<hsize_t> dn{0};
+  const auto ids = read_int64s(grains, "id", dn);
+  const hsize_t n = dn[0];
+  GRANET_REQUIRE(n > 0, grains.where("id") + ": no grains");
+  p.id.assign(ids.begin(), ids.end());
+  p.position = read_vectors(grains, "position", n);
+  std::vector<hsize_t> dn1{n};
+  p.diameter = read_doubles(grains, "diameter", dn1);
+  require_finite(p.diameter, grains.where("diameter"));
+  for (std::size_t k = 0; k < n; ++k)
+    GRANET_REQUIRE(p.diameter[k] > 0.0, grains.where("diameter") + ": entry " + std::to_string(k) + " is not positive");
+  const std::vector<Eigen::Vector3d> zero(n, Eigen::Vector3d::Zero());
+  p.velocity = has_link(grains, "velocity") ? read_vectors(grains, "velocity", n) : zero;
+  p.angular_velocity = has_link(grains, "angular_velocity") ? read_vectors(grains, "angular_velocity", n) : zero;
+  if (has_link(grains, "force")) p.reported_force = read_vectors(grains, "force", n);
+}
+
+// ---- contacts/ -------------------------------------------------------------------------------
+
+void write_contacts(const H5Location& state, const Packing& p) {
+  if (!p.has_contacts) return;
+  const Group g = create(state, "contacts");
+  const hsize_t nc = p.contacts.size();
+  std::vector<long long> i(nc), j(nc);
+  std::vector<int> image(3 * nc);
+  std::vector<Eigen::Vector3d> displacement(nc), tangential(nc);
+  std::vector<double> normal(nc), stiffness(nc);
+  for (std::size_t c = 0; c < nc; ++c) {
+    const StoredContact& s = p.contacts[c];
+    stiffness[c] = s.tangential_stiffness;
+    i[c] = static_cast<long long>(s.i);
+    j[c] = static_cast<long long>(s.j);
+    for (int d = 0; d < 3; ++d) image[3 * c + d] = s.image[d];
+    displacement[c] = s.tangential_displacement;
+    tangential[c] = s.tangential_force;
+    normal[c] = s.normal_force;
+  }
+  write_int64s(g.at, "i", i.data(), {nc});
+  write_int64s(g.at, "j", j.data(), {nc});
+  write_int32s(g.at, "image", image.data(), {nc, 3});
+  write_doubles(g.at, "tangential_displacement", flatten(displacement).data(), {nc, 3});
+  write_doubles(g.at, "normal_force", normal.data(), {nc});
+  write_doubles(g.at, "tangential_force", flatten(tangential).data(), {nc, 3});
+  write_doubles(g.at, "tangential_stiffness", stiffness.data(), {nc});
+}
+
+void read_contacts(const H5Location& state, Packing& p) {
+  if (!has_link(state, "contacts")) return;
+  const Group g = open(state, "contacts");
+  const H5Location& contacts = g.at;
+  const hsize_t n = p.n_grains();
+  std::vector<hsize_t> dc{0};
+  const auto i = read_int64s(contacts, "i", dc);
+  const hsize_t nc = dc[0];
+  std::vector<hsize_t> dc1{nc}, dc3{nc, 3};
+  const auto j = read_int64s(contacts, "j", dc1);
+  const auto image = read_int32s(contacts, "image", dc3);
+  const auto displacement = read_vectors(contacts, "tangential_displacement", nc);
+  const auto tangential = read_vectors(contacts, "tangential_force", nc);
+  std::vector<hsize_t> dn_c{nc};
+  const auto normal = read_doubles(contacts, "normal_force", dn_c);
+  require_finite(normal, contacts.where("normal_force"));
+  std::vector<double> stiffness(nc, 0.0);
+  if (has_link(contacts, "tangential_stiffness")) {
+    stiffness = read_doubles(contacts, "tangential_stiffness", dn_c);
+    require_finite(stiffness, contacts.where("tangential_stiffness"));
+  }
+  p.has_contacts = true;
+  p.contacts.resize(nc);
+  for (std::size_t c = 0; c < nc; ++c) {
+    GRANET_REQUIRE(i[c] >= 0 && j[c] >= 0 && static_cast<hsize_t>(i[c]) < n && static_cast<hsize_t>(j[c]) < n,
+                   contacts.where("i") + ": contact " + std::to_string(c) + " refers to a grain index outside [0, " +
+                       std::to_string(n) + ")");
+    StoredContact& s = p.contacts[c];
+    s.i = static_cast<std::size_t>(i[c]);
+    s.j = static_cast<std::size_t>(j[c]);
+    s.image = Eigen::Vector3i(image[3 * c], image[3 * c + 1], image[3 * c + 2]);
+    s.tangential_displacement = displacement[c];
+    s.tangential_force = tangential[c];
+    s.normal_force = normal[c];
+    s.tangential_stiffness = stiffness[c];
+  }
+}
+
+// ---- loading/ --------------------------------------------------------------------------------
+
+void write_loading(const H5Location& state, const PackingState& values) {
+  const Group g = create(state, "loading");
+  write_doubles(g.at, "imposed_stress", rows_of(values.imposed_stress).data(), {3, 3});
+  write_doubles(g.at, "strain", rows_of(values.strain).data(), {3, 3});
+  write_doubles(g.at, "cell_rate", rows_of(values.cell_rate).data(), {3, 3});
+}
+
+void read_loading(const H5Location& state, PackingState& values) {
+  if (!has_link(state, "loading")) return;
+  const Group g = open(state, "loading");
+  std::vector<hsize_t> dims{3, 3};
+  values.imposed_stress = matrix_of(read_doubles(g.at, "imposed_stress", dims));
+  values.strain = matrix_of(read_doubles(g.at, "strain", dims));
+  if (has_link(g.at, "cell_rate")) {
+    values.cell_rate = matrix_of(read_doubles(g.at, "cell_rate", dims));
+    require_finite(rows_of(values.cell_rate), g.at.where("cell_rate"));
+  }
+}
+
+// ---- run/ ------------------------------------------------------------------------------------
+
+void write_run(const H5Location& state, const PackingState& values) {
+  if (values.run_numbers.empty() && values.run_texts.empty()) return;
+  const Group g = create(state, "run");
+  for (const auto& [name, value] : values.run_numbers) write_attribute(g.hid.get(), name, value);
+  for (const auto& [name, value] : values.run_texts) write_attribute(g.hid.get(), name, value);
+}
+
+void read_run(const H5Location& state, PackingState& values) {
+  if (!has_link(state, "run")) return;
+  const Group g = open(state, "run");
+  const std::string where = g.at.file + ": " + g.at.path;
+  for (const std::string& name : attribute_names(g.hid.get())) {
+    if (is_string_attribute(g.hid.get(), name))
+      values.run_texts[name] = read_string_attribute(g.hid.get(), name, where);
+    else
+      values.run_numbers[name] = read_double_attribute(g.hid.get(), name, where);
+  }
+}
+
+// ---- results/ --------------------------------------------------------------------------------
+
+void write_results(const H5Location& state) {
+  create_group(state, "results");  // room for results (moduli, spectra) written later
+}
+
+}  // namespace granet::detail

@@ -1,0 +1,41 @@
+#pragma once
+// The groups of one state of the granet HDF5 format (docs/hdf5_schema.md), a write/read pair
+// each; granet_hdf5_format.cpp puts them together into states and files. Private to core.
+#include "granet/core/packing.hpp"
+#include "hdf5_handles.hpp"
+
+namespace granet::detail {
+
+// Each pair takes the state's group. Readers check shapes and finiteness and name the HDF5
+// path of what is wrong.
+
+/// material/: attributes youngs_modulus, poisson_ratio, friction, density (optional group:
+/// without it the material stays as it is).
+void write_material(const H5Location& state, const Material& material);
+void read_material(const H5Location& state, Material& material);
+
+/// cell_vectors (rows are the cell vectors) and cell_origin.
+void write_cell(const H5Location& state, const Cell& cell);
+Cell read_cell(const H5Location& state);
+
+/// grains/: id, position, diameter, velocity, angular_velocity (optional on read: zero), force
+/// (optional).
+void write_grains(const H5Location& state, const Packing& packing);
+void read_grains(const H5Location& state, Packing& packing);
+
+/// contacts/ (when the packing has its contact state; needs the grains read first).
+void write_contacts(const H5Location& state, const Packing& packing);
+void read_contacts(const H5Location& state, Packing& packing);
+
+/// loading/: imposed_stress, strain, cell_rate (optional on read: zero).
+void write_loading(const H5Location& state, const PackingState& values);
+void read_loading(const H5Location& state, PackingState& values);
+
+/// run/: the state's named numbers and texts (when it has any).
+void write_run(const H5Location& state, const PackingState& values);
+void read_run(const H5Location& state, PackingState& values);
+
+/// results/: reserved for results stored with the state; nothing of it is read yet.
+void write_results(const H5Location& state);
+
+}  // namespace granet::detail
