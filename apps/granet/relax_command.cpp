@@ -2,16 +2,18 @@
 
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <string>
+#include <utility>
 
 #include "engine_options.hpp"
 #include "exit_status.hpp"
 #include "granet/core/error.hpp"
 #include "granet/core/packing_io.hpp"
+#include "granet/dynamics/checkpoint.hpp"
 #include "granet/dynamics/relaxation.hpp"
+#include "granet/dynamics/run_record.hpp"
 #include "granet/network/contact_network.hpp"
 #include "granet/network/state_summary.hpp"
 #include "json_output.hpp"
@@ -26,36 +28,11 @@ struct RelaxCommandOptions {
   EngineOptions engine;
   ImposedState imposed;
   std::string out;
-  std::string checkpoint;
-  long checkpoint_every = 0;
-  double checkpoint_minutes = 0.0;
+  dynamics::CheckpointSchedule checkpoint;
   bool resume = false;
   bool json = false;
   bool quiet = false;
 };
-
-void put_criteria(PackingState& s, const dynamics::RelaxationOptions& r) {
-  s.run_numbers["criterion_force"] = r.criteria.force;
-  s.run_numbers["criterion_torque"] = r.criteria.torque;
-  s.run_numbers["criterion_stress"] = r.criteria.stress;
-  s.run_numbers["criterion_kinetic"] = r.criteria.kinetic;
-  s.run_numbers["relax_check_interval"] = static_cast<double>(r.check_interval);
-  s.run_numbers["relax_consecutive_checks"] = r.consecutive_checks;
-}
-
-void get_criteria(const PackingState& s, dynamics::RelaxationOptions& r) {
-  auto take = [&](const char* name) {
-    const auto it = s.run_numbers.find(name);
-    GRANET_REQUIRE(it != s.run_numbers.end(), std::string("resume: the checkpoint lacks run/") + name);
-    return it->second;
-  };
-  r.criteria.force = take("criterion_force");
-  r.criteria.torque = take("criterion_torque");
-  r.criteria.stress = take("criterion_stress");
-  r.criteria.kinetic = take("criterion_kinetic");
-  r.check_interval = static_cast<std::int64_t>(take("relax_check_interval"));
-  r.consecutive_checks = static_cast<int>(take("relax_consecutive_checks"));
-}
 
 std::string progress_text(const dynamics::Engine& e, const dynamics::EquilibriumReport& r, double seconds,
                           double tolerance, double first_imbalance, double first_seconds) {
@@ -80,8 +57,9 @@ std::string progress_text(const dynamics::Engine& e, const dynamics::Equilibrium
 
 void run_relax(RelaxCommandOptions& o, const MpiSession& mpi) {
   GRANET_REQUIRE(!o.out.empty(), "relax: --out FILE.h5 is required");
-  if (o.checkpoint.empty() && (o.checkpoint_every > 0 || o.checkpoint_minutes > 0.0 || o.resume))
-    o.checkpoint = o.out + ".checkpoint.h5";
+  dynamics::CheckpointSchedule& checkpoint = o.checkpoint;
+  if (checkpoint.path.empty() && (checkpoint.every_steps > 0 || checkpoint.every_minutes > 0.0 || o.resume))
+    checkpoint.path = o.out + ".checkpoint.h5";
   // The engine is serial: rank 0 runs it; the other ranks have nothing to do.
   if (!mpi.is_root()) return;
   dynamics::RelaxationOptions relaxation = o.engine.relaxation;
@@ -89,13 +67,11 @@ void run_relax(RelaxCommandOptions& o, const MpiSession& mpi) {
   std::unique_ptr<dynamics::Engine> engine;
   std::string source = o.packing.path;
   if (o.resume) {
-    GRANET_REQUIRE(std::filesystem::exists(o.checkpoint), o.checkpoint + ": no checkpoint to resume from");
-    const PackingState checkpoint = read_granet_hdf5_state(o.checkpoint, -1);
-    engine = std::make_unique<dynamics::Engine>(dynamics::Engine::resume(checkpoint));
-    get_criteria(checkpoint, relaxation);
-    const auto held = checkpoint.run_numbers.find("relax_consecutive_met");
-    if (held != checkpoint.run_numbers.end()) progress_state.consecutive_met = static_cast<int>(held->second);
-    source = o.checkpoint;
+    dynamics::ResumedRelaxation resumed = dynamics::resume_relaxation(checkpoint.path, relaxation);
+    engine = std::make_unique<dynamics::Engine>(std::move(resumed.engine));
+    relaxation = resumed.options;
+    progress_state = resumed.progress;
+    source = checkpoint.path;
   } else {
     GRANET_REQUIRE(!o.packing.path.empty(), "relax: a PACKING file is required (or --resume)");
     const ReadResult read = read_packing(o.packing.path, o.packing.read_options());
@@ -104,22 +80,8 @@ void run_relax(RelaxCommandOptions& o, const MpiSession& mpi) {
   }
 
   ProgressLine progress(!o.quiet);
-  std::int64_t last_checkpoint_step = engine->step_count();
-  double last_checkpoint_seconds = 0.0;
-  if (!o.checkpoint.empty() && (o.checkpoint_every > 0 || o.checkpoint_minutes > 0.0)) {
-    engine->set_rebuild_hook([&](const dynamics::Engine& e) {
-      const bool by_steps = o.checkpoint_every > 0 && e.step_count() - last_checkpoint_step >= o.checkpoint_every;
-      const bool by_time = o.checkpoint_minutes > 0.0 && progress.elapsed() - last_checkpoint_seconds >= 60.0 * o.checkpoint_minutes;
-      if (!by_steps && !by_time) return;
-      PackingState s = e.state();
-      put_criteria(s, relaxation);
-      s.run_numbers["relax_consecutive_met"] = progress_state.consecutive_met;
-      s.label = "checkpoint";
-      write_granet_hdf5(o.checkpoint, std::vector<PackingState>{s});
-      last_checkpoint_step = e.step_count();
-      last_checkpoint_seconds = progress.elapsed();
-    });
-  }
+  dynamics::Checkpointer checkpointer(checkpoint, dynamics::relaxation_records(relaxation, progress_state));
+  checkpointer.attach(*engine);
   double first_imbalance = NAN, first_seconds = 0.0;
   const auto result = dynamics::relax(
       *engine, relaxation,
@@ -136,7 +98,7 @@ void run_relax(RelaxCommandOptions& o, const MpiSession& mpi) {
 
   PackingState state = engine->state();
   state.label = "relaxed";
-  put_criteria(state, relaxation);
+  dynamics::write_record(relaxation, state);
   dynamics::record_equilibrium(state, result.report, result.converged);
   state.run_texts["source"] = source;
   write_granet_hdf5(o.out, std::vector<PackingState>{state});
@@ -197,9 +159,9 @@ void register_relax_command(CLI::App& app, const MpiSession& mpi) {
   o->imposed.declare(*command);
   o->engine.declare(*command);
   command->add_option("--out", o->out, "Output granet HDF5 file for the equilibrated state")->required();
-  command->add_option("--checkpoint", o->checkpoint, "Checkpoint file (default: OUT.checkpoint.h5)");
-  command->add_option("--checkpoint-every", o->checkpoint_every, "Checkpoint every this many steps (0: off)");
-  command->add_option("--checkpoint-minutes", o->checkpoint_minutes, "Checkpoint every this many minutes (0: off)");
+  command->add_option("--checkpoint", o->checkpoint.path, "Checkpoint file (default: OUT.checkpoint.h5)");
+  command->add_option("--checkpoint-every", o->checkpoint.every_steps, "Checkpoint every this many steps (0: off)");
+  command->add_option("--checkpoint-minutes", o->checkpoint.every_minutes, "Checkpoint every this many minutes (0: off)");
   command->add_flag("--resume", o->resume, "Continue from the checkpoint file (bitwise as if never stopped)");
   command->add_flag("--json", o->json, "Print one JSON object");
   command->add_flag("--quiet", o->quiet, "No progress on stderr");

@@ -81,8 +81,8 @@ void Engine::compute_forces() {
     stress_valid_ = false;  // computed on demand by stress()
   }
   cell_modulus_ = modulus / omega_volume;
-  if (parameters_.global_damping > 0.0) {
-    const double lambda = parameters_.global_damping;
+  if (parameters_.local_damping > 0.0) {
+    const double lambda = parameters_.local_damping;
     for (std::size_t k = 0; k < n; ++k)
       for (int a = 0; a < 3; ++a) {
         // Cundall's local damping: oppose the force where it accelerates the grain.
