@@ -10,6 +10,8 @@ granet_add_module(NAME dynamics
     src/equilibrium.cpp
     src/engine_state.cpp
     src/relaxation.cpp
+    src/run_record.cpp
+    src/checkpoint.cpp
     src/probe.cpp
     src/granular_gas.cpp
     src/preparation.cpp

@@ -109,9 +109,9 @@ void Engine::set_max_strain_rate(double rate) {
   parameters_.max_strain_rate = rate;
 }
 
-void Engine::set_global_damping(double fraction) {
-  GRANET_REQUIRE(fraction >= 0.0 && fraction < 1.0, "engine: global damping must lie in [0, 1)");
-  parameters_.global_damping = fraction;
+void Engine::set_local_damping(double fraction) {
+  GRANET_REQUIRE(fraction >= 0.0 && fraction < 1.0, "engine: local damping must lie in [0, 1)");
+  parameters_.local_damping = fraction;
 }
 
 void Engine::set_friction(double mu) {
