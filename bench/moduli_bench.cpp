@@ -237,8 +237,8 @@ int main(int argc, char** argv) {
       out["setup_seconds"] = s.report.setup_seconds;
       out["solve_seconds"] = s.report.solve_seconds;
       out["iterations"] = s.report.iterations;
-      out["C11"] = s.stiffness(0, 0);
-      out["C44"] = s.stiffness(3, 3);
+      out["C11"] = s.moduli(0, 0);
+      out["C44"] = s.moduli(3, 3);
       out["schur_seconds"] = since(solve_start);
       residual = s.report.residual;
       out["pipeline_seconds"] = since(start);

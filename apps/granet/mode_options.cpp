@@ -8,7 +8,7 @@ void ModeCommandOptions::declare(CLI::App& command) {
       ->check(CLI::IsMember({"backbone", "all"}))
       ->capture_default_str();
   command.add_flag("--frictionless", frictionless, "Normal springs only (K_T = 0); 3 unknowns (translations) per grain");
-  command.add_option("--law", law, "Contact stiffness: hertz or linear")
+  command.add_option("--law", law, "Contact law: hertz or linear (one K_N for all)")
       ->check(CLI::IsMember({"hertz", "linear"}))
       ->capture_default_str();
   command.add_option("--method", method, "Eigensolver: auto, dense, lobpcg, block-davidson or krylov-schur")
@@ -29,7 +29,7 @@ network::VibrationOptions ModeCommandOptions::vibration(bool mass_weighted) cons
   v.springs = network::parse_spring_set(springs);
   v.frictionless = frictionless;
   v.mass_weighted = mass_weighted;
-  v.stiffness.law = network::parse_stiffness_law(law);
+  v.contact_law.law = network::parse_contact_law(law);
   return v;
 }
 

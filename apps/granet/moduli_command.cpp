@@ -44,7 +44,7 @@ nlohmann::json to_json(const Analysis& a) {
   const auto& r = a.report;
   const double reduce = r.mean_contact_diameter / r.mean_normal_stiffness;  // eq. (39)
   nlohmann::json out = {
-      {"C", apps::to_json(r.stiffness)},
+      {"C", apps::to_json(r.moduli)},
       {"C_voigt", apps::to_json(r.voigt)},
       {"C_voigt_common_spin", apps::to_json(a.direct.voigt_common_spin)},
       {"moduli", {{"C11", t.c11}, {"C22", t.c22}, {"C12", t.c12}, {"C23", t.c23}, {"C44", t.c44}, {"C55", t.c55}}},
@@ -104,7 +104,7 @@ void print_report(const std::string& path, const Analysis& a) {
   std::printf("  C =\n");
   for (int i = 0; i < 6; ++i) {
     std::printf("   ");
-    for (int j = 0; j < 6; ++j) std::printf(" %12.5e", r.stiffness(i, j));
+    for (int j = 0; j < 6; ++j) std::printf(" %12.5e", r.moduli(i, j));
     std::printf("\n");
   }
   const auto& t = a.ti;
@@ -135,14 +135,14 @@ Analysis analyse(const std::string& path, const ReadResult& read, ModuliCommandO
   Analysis a;
   a.state = checked.summary;
   a.checks = std::move(checked.checks);
-  options.moduli.stiffness.law = network::parse_stiffness_law(options.law);
-  options.moduli.stiffness.linear_normal_stiffness = options.linear_normal_stiffness;
+  options.moduli.contact_law.law = network::parse_contact_law(options.law);
+  options.moduli.contact_law.linear_normal_stiffness = options.linear_normal_stiffness;
   a.report = solvers::compute_moduli(MPI_COMM_WORLD, read.packing, net, options.moduli);
-  a.ti = solvers::transversely_isotropic(a.report.stiffness);
+  a.ti = solvers::transversely_isotropic(a.report.moduli);
   const double effective_density = read.packing.material.density * a.state.solid_fraction * (1.0 - a.state.rattler_fraction);
   a.derived = solvers::derive(a.ti, a.state.k0, effective_density);
   a.voigt_bulk = a.report.voigt.topLeftCorner<3, 3>().sum() / 9.0;
-  a.direct = solvers::direct_estimates(read.packing, net, options.moduli.stiffness, a.state.stress);
+  a.direct = solvers::direct_estimates(read.packing, net, options.moduli.contact_law, a.state.stress);
   a.estimates = solvers::closed_form_estimates(read.packing, net, a.state);
   return a;
 }
@@ -198,7 +198,7 @@ void register_moduli_command(CLI::App& app, const MpiSession& mpi) {
   options->packing.declare(*command);
   options->packing.declare_all_states(*command);
   options->packing.declare_strict(*command);
-  command->add_option("--law", options->law, "Contact stiffness: hertz (eqs. 2-3) or linear (one K_N for all)")
+  command->add_option("--law", options->law, "Contact law: hertz (eqs. 2-3) or linear (one K_N for all)")
       ->check(CLI::IsMember({"hertz", "linear"}))
       ->capture_default_str();
   command->add_option("--kn", options->linear_normal_stiffness,

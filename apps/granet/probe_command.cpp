@@ -35,9 +35,9 @@ void run_probe(const ProbeCommandOptions& o, const MpiSession& mpi) {
   options.parameters = o.engine.parameters;
   options.relaxation = o.engine.relaxation;
   const dynamics::ProbeResult r = dynamics::probe_moduli(read.packing, options);
-  const double symmetry = (r.stiffness - r.stiffness.transpose()).cwiseAbs().maxCoeff() / r.stiffness.cwiseAbs().maxCoeff();
+  const double symmetry = (r.moduli - r.moduli.transpose()).cwiseAbs().maxCoeff() / r.moduli.cwiseAbs().maxCoeff();
   if (o.json) {
-    const nlohmann::json out = {{"C", to_json(r.stiffness)},
+    const nlohmann::json out = {{"C", to_json(r.moduli)},
                                 {"amplitude", o.amplitude},
                                 {"sliding", o.slip},
                                 {"sliding_contacts", r.sliding_contacts},
@@ -51,7 +51,7 @@ void run_probe(const ProbeCommandOptions& o, const MpiSession& mpi) {
                 o.slip ? "contacts may slide" : "no sliding");
     for (int i = 0; i < 6; ++i) {
       std::printf("   ");
-      for (int j = 0; j < 6; ++j) std::printf(" %12.5e", r.stiffness(i, j));
+      for (int j = 0; j < 6; ++j) std::printf(" %12.5e", r.moduli(i, j));
       std::printf("\n");
     }
     std::printf("  symmetry error %.2e, sliding contacts %zu, %lld steps, %.2f s%s\n", symmetry, r.sliding_contacts,

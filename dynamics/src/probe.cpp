@@ -54,7 +54,7 @@ ProbeResult probe_moduli(const Packing& packing, const ProbeOptions& options) {
       result.sliding_contacts = std::max(result.sliding_contacts, engine.n_sliding());
       response[side] = voigt_stress(engine.stress());  // eq. (5); its kinetic part is nil at rest
     }
-    result.stiffness.col(k) = (response[0] - response[1]) / (2.0 * options.amplitude);
+    result.moduli.col(k) = (response[0] - response[1]) / (2.0 * options.amplitude);
   }
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;

@@ -3,9 +3,9 @@
 namespace granet::network {
 
 ContactBlocks contact_blocks(const Packing& packing, const ContactNetwork& network, const ElasticDofs& dofs,
-                             const StiffnessOptions& stiffness) {
+                             const ContactLawOptions& contact_law) {
   ContactBlocks out;
-  out.stiffness = backbone_stiffnesses(packing, network, stiffness);
+  out.stiffness = backbone_stiffnesses(packing, network, contact_law);
   const std::size_t nb = network.backbone.size();
   out.blocks.reserve(nb);
   out.nodes.resize(nb);

@@ -20,6 +20,6 @@ struct ContactBlocks {
 };
 
 ContactBlocks contact_blocks(const Packing& packing, const ContactNetwork& network, const ElasticDofs& dofs,
-                             const StiffnessOptions& stiffness);
+                             const ContactLawOptions& contact_law);
 
 }  // namespace granet::network

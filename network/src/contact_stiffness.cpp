@@ -7,13 +7,13 @@
 
 namespace granet::network {
 
-StiffnessLaw parse_stiffness_law(const std::string& name) {
-  if (name == "hertz") return StiffnessLaw::hertz;
-  if (name == "linear") return StiffnessLaw::linear;
+ContactLaw parse_contact_law(const std::string& name) {
+  if (name == "hertz") return ContactLaw::hertz;
+  if (name == "linear") return ContactLaw::linear;
   throw InputError("contact law: unknown name '" + name + "' (expected hertz or linear)");
 }
 
-std::string stiffness_law_name(StiffnessLaw law) { return law == StiffnessLaw::hertz ? "hertz" : "linear"; }
+std::string contact_law_name(ContactLaw law) { return law == ContactLaw::hertz ? "hertz" : "linear"; }
 
 ContactStiffness hertz_stiffness(const HertzMindlinLaw& law, const Contact& contact) {
   const ContactResponse response = law.respond(contact.contact_diameter, contact.overlap);
@@ -21,7 +21,7 @@ ContactStiffness hertz_stiffness(const HertzMindlinLaw& law, const Contact& cont
 }
 
 std::vector<ContactStiffness> backbone_stiffnesses(const Packing& packing, const ContactNetwork& network,
-                                                   const StiffnessOptions& options) {
+                                                   const ContactLawOptions& options) {
   const HertzMindlinLaw law(packing.material);
   std::vector<ContactStiffness> stiffness(network.backbone.size());
   double sum = 0.0;
@@ -29,7 +29,7 @@ std::vector<ContactStiffness> backbone_stiffnesses(const Packing& packing, const
     stiffness[b] = hertz_stiffness(law, network.contacts[network.backbone[b]]);
     sum += stiffness[b].normal;
   }
-  if (options.law == StiffnessLaw::hertz) return stiffness;
+  if (options.law == ContactLaw::hertz) return stiffness;
   const double uniform = options.linear_normal_stiffness.value_or(
       stiffness.empty() ? 0.0 : sum / static_cast<double>(stiffness.size()));
   GRANET_REQUIRE(std::isfinite(uniform) && uniform > 0.0, "linear contact law: K_N must be positive");

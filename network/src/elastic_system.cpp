@@ -28,7 +28,7 @@ std::vector<long long> grounded_dofs(const ElasticDofs& dofs, const AssemblyOpti
 }  // namespace
 
 ElasticSystem assemble_elastic_system(const tpetra::CommPtr& comm, const Packing& packing,
-                                      const ContactNetwork& network, const StiffnessOptions& stiffness,
+                                      const ContactNetwork& network, const ContactLawOptions& contact_law,
                                       const AssemblyOptions& options) {
   ElasticSystem system;
   system.dofs = number_elastic_dofs(packing, network);
@@ -36,7 +36,7 @@ ElasticSystem assemble_elastic_system(const tpetra::CommPtr& comm, const Packing
   system.n_contacts = network.backbone.size();
   system.n_two_coordinated = count_two_coordinated(network, packing.n_grains());
   system.grounded = options.ground;
-  const ContactBlocks contacts = contact_blocks(packing, network, system.dofs, stiffness);
+  const ContactBlocks contacts = contact_blocks(packing, network, system.dofs, contact_law);
   system.layout = DofLayout(system.dofs.n_nodes(), 6, comm->getRank(), comm->getSize(), contacts.nodes);
   BlockAssembler assembler(comm, system.layout, contacts.nodes, grounded_dofs(system.dofs, options));
   system.map = assembler.maps().owned;

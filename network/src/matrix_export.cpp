@@ -15,12 +15,12 @@
 namespace granet::network {
 
 RigidityMatrices build_rigidity_matrices(const tpetra::CommPtr& comm, const Packing& packing,
-                                         const ContactNetwork& network, const StiffnessOptions& stiffness) {
+                                         const ContactNetwork& network, const ContactLawOptions& contact_law) {
   using GO = tpetra::GlobalOrdinal;
   RigidityMatrices out;
   out.dofs = number_elastic_dofs(packing, network);
   const ElasticDofs& dofs = out.dofs;
-  const ContactBlocks contacts = contact_blocks(packing, network, dofs, stiffness);
+  const ContactBlocks contacts = contact_blocks(packing, network, dofs, contact_law);
   const DofLayout layout(dofs.n_nodes(), 6, comm->getRank(), comm->getSize(), contacts.nodes);
   const auto invalid = Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid();
 

@@ -41,7 +41,7 @@ VibrationSystem assemble_vibration_system(const tpetra::CommPtr& comm, const Pac
   const int rows_per_contact = options.frictionless ? 1 : 3;
   system.n_constraints = system.springs.backbone.size() * static_cast<std::size_t>(rows_per_contact);
 
-  const ContactBlocks contacts = contact_blocks(packing, system.springs, system.dofs, options.stiffness);
+  const ContactBlocks contacts = contact_blocks(packing, system.springs, system.dofs, options.contact_law);
   system.layout = DofLayout(system.dofs.n_nodes(), per_grain, comm->getRank(), comm->getSize(), contacts.nodes);
   BlockAssembler assembler(comm, system.layout, contacts.nodes);
   system.map = assembler.maps().owned;

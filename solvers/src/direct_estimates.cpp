@@ -22,7 +22,7 @@ Eigen::Matrix3d pseudo_inverse(const Eigen::Matrix3d& m) {
 }  // namespace
 
 DirectEstimates direct_estimates(const Packing& packing, const network::ContactNetwork& net,
-                                 const network::StiffnessOptions& options, const Eigen::Matrix3d& stress) {
+                                 const network::ContactLawOptions& options, const Eigen::Matrix3d& stress) {
   DirectEstimates e;
   const auto stiffness = network::backbone_stiffnesses(packing, net, options);
   // Energy of the six strains and a common rotation theta of every grain (theta_i = theta_j),

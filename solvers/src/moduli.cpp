@@ -43,11 +43,11 @@ ModuliReport compute_moduli(MPI_Comm mpi_comm, const Packing& packing, const net
   const tpetra::CommPtr comm = Teuchos::rcp(new Teuchos::MpiComm<int>(mpi_comm));
   const Teuchos::ParameterList parameters = solver_parameters(options, *comm);
   GRANET_REQUIRE(!network.backbone.empty(), "moduli: the packing has no force-carrying contacts (every grain is a rattler)");
-  const network::ElasticSystem system = network::assemble_elastic_system(comm, packing, network, options.stiffness);
+  const network::ElasticSystem system = network::assemble_elastic_system(comm, packing, network, options.contact_law);
   ModuliReport report;
   report.assembly_seconds = std::chrono::duration<double>(Clock::now() - start).count();
   const SchurComplement schur = schur_complement(system, parameters);
-  report.stiffness = schur.stiffness;
+  report.moduli = schur.moduli;
   report.voigt = schur.voigt;
   report.symmetry_error = schur.symmetry_error;
   report.solve = schur.report;
@@ -56,13 +56,13 @@ ModuliReport compute_moduli(MPI_Comm mpi_comm, const Packing& packing, const net
   report.n_dofs = system.dofs.n_dofs();
   report.n_contacts = system.n_contacts;
   report.n_two_coordinated = system.n_two_coordinated;
-  const auto stiffness = network::backbone_stiffnesses(packing, network, options.stiffness);
+  const auto stiffness = network::backbone_stiffnesses(packing, network, options.contact_law);
   for (std::size_t b = 0; b < stiffness.size(); ++b) {
     report.mean_normal_stiffness += stiffness[b].normal / static_cast<double>(stiffness.size());
     report.mean_contact_diameter += network.contacts[network.backbone[b]].contact_diameter / static_cast<double>(stiffness.size());
   }
   if (!options.export_directory.empty()) {
-    const auto matrices = network::build_rigidity_matrices(comm, packing, network, options.stiffness);
+    const auto matrices = network::build_rigidity_matrices(comm, packing, network, options.contact_law);
     network::write_matrices(options.export_directory, matrices, packing);
   }
   report.total_seconds = std::chrono::duration<double>(Clock::now() - start).count();

@@ -44,9 +44,9 @@ SchurComplement schur_complement(const network::ElasticSystem& system, LinearSol
   out.report = solver.solve(*system.l_transpose, x);
   require_residual(out.report, residual_tolerance, "moduli (K~ X = L^T)");
   out.voigt = system.k_strain / system.volume;
-  out.stiffness = (system.k_strain - transpose_product(*system.l_transpose, x)) / system.volume;
-  const double scale = out.stiffness.norm();
-  out.symmetry_error = scale > 0.0 ? (out.stiffness - out.stiffness.transpose()).norm() / scale : 0.0;
+  out.moduli = (system.k_strain - transpose_product(*system.l_transpose, x)) / system.volume;
+  const double scale = out.moduli.norm();
+  out.symmetry_error = scale > 0.0 ? (out.moduli - out.moduli.transpose()).norm() / scale : 0.0;
   return out;
 }
 

@@ -37,8 +37,8 @@ double relative_difference(const Packing& packing, double amplitude) {
   const dynamics::ProbeResult probe = dynamics::probe_moduli(packing, options);
   EXPECT_TRUE(probe.converged);
   EXPECT_EQ(probe.sliding_contacts, 0u);
-  const double scale = moduli.stiffness.cwiseAbs().maxCoeff();
-  return (probe.stiffness - moduli.stiffness).cwiseAbs().maxCoeff() / scale;
+  const double scale = moduli.moduli.cwiseAbs().maxCoeff();
+  return (probe.moduli - moduli.moduli).cwiseAbs().maxCoeff() / scale;
 }
 
 TEST(ProbeVersusModuli, AgreeToOnePerMilleOnWellDefinedContacts) {

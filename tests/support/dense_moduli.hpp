@@ -14,7 +14,7 @@
 namespace granet::testing {
 
 struct DenseModuli {
-  Matrix6 stiffness;  ///< C [Pa]
+  Matrix6 moduli;  ///< C [Pa]
   Matrix6 voigt;      ///< k / Omega
   int n_zero_modes;   ///< eigenvalues of K~ below 1e-9 of the largest (translations included)
 };
@@ -26,7 +26,7 @@ inline Eigen::Matrix3d voigt_strain_tensor(const Eigen::Matrix<double, 6, 1>& e)
 }
 
 inline DenseModuli dense_moduli(const Packing& packing, const network::ContactNetwork& net,
-                                const network::StiffnessOptions& options) {
+                                const network::ContactLawOptions& options) {
   const auto stiffness = network::backbone_stiffnesses(packing, net, options);
   std::vector<long> node(packing.n_grains(), -1);
   long n_nodes = 0;

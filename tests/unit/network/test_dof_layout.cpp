@@ -28,7 +28,7 @@ std::vector<ContactNodes> disordered_contacts(std::size_t& n_nodes) {
   const ContactNetwork net = build_contact_network(p);
   const ElasticDofs dofs = number_elastic_dofs(p, net);
   n_nodes = dofs.n_nodes();
-  return contact_blocks(p, net, dofs, StiffnessOptions{}).nodes;
+  return contact_blocks(p, net, dofs, ContactLawOptions{}).nodes;
 }
 
 TEST(DofLayout, EveryNodeHasExactlyOneOwnerAndRanksHoldContiguousBalancedBlocks) {

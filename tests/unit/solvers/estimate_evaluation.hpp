@@ -29,13 +29,13 @@ inline EstimateEvaluation evaluate_estimates(const Packing& p) {
   EstimateEvaluation e;
   e.state = network::summarize(p, net);
   e.moduli = solvers::compute_moduli(MPI_COMM_WORLD, p, net, solvers::ModuliOptions{});
-  e.derived = solvers::derive(solvers::transversely_isotropic(e.moduli.stiffness), e.state.k0, 1.0);
-  e.direct = solvers::direct_estimates(p, net, network::StiffnessOptions{}, e.state.stress);
+  e.derived = solvers::derive(solvers::transversely_isotropic(e.moduli.moduli), e.state.k0, 1.0);
+  e.direct = solvers::direct_estimates(p, net, network::ContactLawOptions{}, e.state.stress);
   e.closed = solvers::closed_form_estimates(p, net, e.state);
   const Eigen::Matrix3d& s = e.state.stress;
   Eigen::Matrix<double, 6, 1> sigma;
   sigma << s(0, 0), s(1, 1), s(2, 2), s(1, 2), s(2, 0), s(0, 1);
-  e.full_compliance = sigma.dot(e.moduli.stiffness.inverse() * sigma) / (s(0, 0) * s(0, 0));
+  e.full_compliance = sigma.dot(e.moduli.moduli.inverse() * sigma) / (s(0, 0) * s(0, 0));
   return e;
 }
 

@@ -54,7 +54,7 @@ TEST(ElasticSystem, BlockAssemblyEqualsSparseProductOfGTransposeKlocG) {
   const Packing p = testing::perturbed_fcc(2, 1e-3, 2e-3, 0.01, 0.003, 11);
   const ContactNetwork net = build_contact_network(p);
   ASSERT_GT(net.backbone.size(), 100u);
-  const StiffnessOptions hertz;
+  const ContactLawOptions hertz;
   AssemblyOptions no_ground;
   no_ground.ground = false;
   const ElasticSystem system = assemble_elastic_system(comm, p, net, hertz, no_ground);
@@ -74,7 +74,7 @@ TEST(ElasticSystem, GroundingFixesOneGrainsTranslations) {
   const auto comm = Tpetra::getDefaultComm();
   const Packing p = testing::face_centred_cubic(2, 1e-3, 1e-3);
   const ContactNetwork net = build_contact_network(p);
-  const ElasticSystem system = assemble_elastic_system(comm, p, net, StiffnessOptions{});
+  const ElasticSystem system = assemble_elastic_system(comm, p, net, ContactLawOptions{});
   const long m = static_cast<long>(system.dofs.n_dofs());
   const Eigen::MatrixXd kt = to_dense(*system.k_tilde, m, m);
   for (int r = 0; r < 3; ++r) {

@@ -83,7 +83,7 @@ Evaluated check_bravais_lattice(const Packing& p, double h_max) {
   EXPECT_LT(relative_difference(e.direct.voigt, e.moduli.voigt), 1e-12);
   // A Bravais lattice relaxes by the affine field plus one rotation common to all grains (by
   // translation invariance), so C is exactly the Voigt tensor with the best common spin.
-  EXPECT_LT(relative_difference(e.direct.voigt_common_spin, e.moduli.stiffness), 1e-9);
+  EXPECT_LT(relative_difference(e.direct.voigt_common_spin, e.moduli.moduli), 1e-9);
   // The closed forms, eqs. (29)-(32), entry by entry, and B^V (eq. 34).
   EXPECT_LT(relative_difference(e.closed.voigt, e.direct.voigt), 3 * h_max);
   EXPECT_LT(relative_difference(e.closed.voigt_common_spin, e.direct.voigt_common_spin), 3 * h_max);

@@ -105,7 +105,7 @@ TEST(EstimatesDem, VoigtClosedFormsAgreeWithTheAssembledTensor) {
     EXPECT_NEAR(e.closed.bulk / (e.moduli.voigt.topLeftCorner<3, 3>().sum() / 9), 1.0, 0.015) << name;
     // The common spin is one more trial field of the energy minimum: C <= C^V(spin) <= C^V.
     for (int k = 3; k < 6; ++k) {
-      EXPECT_LE(e.moduli.stiffness(k, k), e.direct.voigt_common_spin(k, k)) << name;
+      EXPECT_LE(e.moduli.moduli(k, k), e.direct.voigt_common_spin(k, k)) << name;
       EXPECT_LE(e.direct.voigt_common_spin(k, k), e.direct.voigt(k, k) * (1 + 1e-12)) << name;
     }
   }
@@ -116,7 +116,7 @@ TEST(EstimatesDem, ProportionalComplianceIsOneOverBInTheIsotropicState) {
   // S_P = v^T M v with v = (1, K0, K0); 1/B = 9 / (1^T C 1). By Cauchy-Schwarz they are equal
   // when 1 is an eigenvector of C, and differ at second order in the departure r of C 1 from
   // it; K0 - 1 enters at first order. Both are measured here and set the tolerance.
-  const Eigen::Vector3d c1 = e.moduli.stiffness.topLeftCorner<3, 3>() * Eigen::Vector3d::Ones();
+  const Eigen::Vector3d c1 = e.moduli.moduli.topLeftCorner<3, 3>() * Eigen::Vector3d::Ones();
   const double r = (c1.array() - c1.mean()).abs().maxCoeff() / c1.mean();
   const double tolerance = 2 * r * r + 4 * std::abs(e.state.k0 - 1);
   ASSERT_LT(tolerance, 0.01);

@@ -28,11 +28,11 @@ struct Computed {
 };
 
 Computed moduli(const Packing& p, const Teuchos::ParameterList& parameters = {},
-                const network::StiffnessOptions& law = {}, tpetra::CommPtr comm = Tpetra::getDefaultComm()) {
+                const network::ContactLawOptions& law = {}, tpetra::CommPtr comm = Tpetra::getDefaultComm()) {
   const network::ContactNetwork net = network::build_contact_network(p);
   const network::ElasticSystem system = network::assemble_elastic_system(comm, p, net, law);
   const SchurComplement s = schur_complement(system, parameters);
-  return {s.stiffness, s.voigt, s.symmetry_error, s.report, system.n_two_coordinated};
+  return {s.moduli, s.voigt, s.symmetry_error, s.report, system.n_two_coordinated};
 }
 
 double relative_difference(const Matrix6& a, const Matrix6& b) {
@@ -67,12 +67,12 @@ class AgainstDenseReference : public ::testing::TestWithParam<int> {};
 TEST_P(AgainstDenseReference, PerturbedLatticesAgreeToTenDigits) {
   const int seed = GetParam();
   const Packing p = testing::perturbed_fcc(2, 1e-3, 3e-3, 0.02, 0.004, static_cast<unsigned>(seed));
-  for (const auto law : {network::StiffnessLaw::hertz, network::StiffnessLaw::linear}) {
-    network::StiffnessOptions options;
+  for (const auto law : {network::ContactLaw::hertz, network::ContactLaw::linear}) {
+    network::ContactLawOptions options;
     options.law = law;
     const Computed m = moduli(p, {}, options);
     const testing::DenseModuli reference = testing::dense_moduli(p, network::build_contact_network(p), options);
-    EXPECT_LT(relative_difference(m.c, reference.stiffness), 1e-10) << "law " << network::stiffness_law_name(law);
+    EXPECT_LT(relative_difference(m.c, reference.moduli), 1e-10) << "law " << network::contact_law_name(law);
     EXPECT_LT(relative_difference(m.voigt, reference.voigt), 1e-12);
     EXPECT_LT(m.symmetry_error, 1e-12);
     // Positive definite, and below the Voigt bound as quadratic forms.
@@ -103,7 +103,7 @@ TEST(Moduli, StrainAndStressRoutesAgree) {
   const network::ElasticSystem system = network::assemble_elastic_system(comm, p, net, {});
   const SchurComplement s = schur_complement(system, Teuchos::ParameterList{});
   const Matrix6 compliance = compliance_by_stress_route(system, Teuchos::ParameterList{});
-  EXPECT_LT((s.stiffness * compliance - Matrix6::Identity()).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_LT((s.moduli * compliance - Matrix6::Identity()).cwiseAbs().maxCoeff(), 1e-9);
 }
 
 TEST(Moduli, InvariantUnderRelabellingAndTranslation) {
@@ -129,7 +129,7 @@ TEST(Moduli, DiamondRelaxesNonAffinelyUnderShearWithFloppyModes) {
   const Computed m = moduli(p);
   const testing::DenseModuli reference = testing::dense_moduli(p, network::build_contact_network(p), {});
   EXPECT_GT(reference.n_zero_modes, 6);  // translations, staggered rotations and more
-  EXPECT_LT(relative_difference(m.c, reference.stiffness), 1e-10);
+  EXPECT_LT(relative_difference(m.c, reference.moduli), 1e-10);
   // Shear moves the two FCC sublattices against each other (internal strain): C44 drops 0.83 %
   // below Voigt with these Hertz-Mindlin contacts, while uniaxial strain along a cube axis, by
   // symmetry, relaxes nothing.
@@ -146,7 +146,7 @@ TEST(Moduli, TwoCoordinatedGrainAndBipartiteRotationsAreHandled) {
   // 3 translations, 1 floppy grain; the lattice is bipartite (n even) but the small grain
   // breaks the staggered counter-rotations of equal spheres only where it sits.
   EXPECT_GE(reference.n_zero_modes, 4);
-  EXPECT_LT(relative_difference(m.c, reference.stiffness), 1e-10);
+  EXPECT_LT(relative_difference(m.c, reference.moduli), 1e-10);
 }
 
 TEST(Moduli, SolversAgree) {
@@ -162,8 +162,8 @@ TEST(Moduli, SolversAgree) {
 
 TEST(Moduli, LinearLawScalesWithItsStiffness) {
   const Packing p = testing::perturbed_fcc(2, 1e-3, 3e-3, 0.02, 0.004, 4);
-  network::StiffnessOptions linear;
-  linear.law = network::StiffnessLaw::linear;
+  network::ContactLawOptions linear;
+  linear.law = network::ContactLaw::linear;
   linear.linear_normal_stiffness = 1e5;
   const Matrix6 soft = moduli(p, {}, linear).c;
   linear.linear_normal_stiffness = 3e5;

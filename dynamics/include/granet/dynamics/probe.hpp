@@ -22,7 +22,7 @@ struct ProbeOptions {
 };
 
 struct ProbeResult {
-  Eigen::Matrix<double, 6, 6> stiffness = Eigen::Matrix<double, 6, 6>::Zero();  ///< C [Pa], Voigt
+  Eigen::Matrix<double, 6, 6> moduli = Eigen::Matrix<double, 6, 6>::Zero();  ///< C [Pa], Voigt
   std::size_t sliding_contacts = 0;  ///< largest number sliding at the end of one probe
   bool converged = true;             ///< every relaxation met its criteria
   std::int64_t steps = 0;

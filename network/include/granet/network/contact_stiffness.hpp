@@ -12,14 +12,14 @@ namespace granet::network {
 
 /// `hertz`: K_N of seed eq. (2) at each contact's overlap. `linear`: one K_N for every contact
 /// (the seed's Sec. VI.B.2 comparison). Both use K_T = alpha_T K_N (eq. 3).
-enum class StiffnessLaw { hertz, linear };
+enum class ContactLaw { hertz, linear };
 
 /// "hertz" or "linear"; throws InputError otherwise.
-StiffnessLaw parse_stiffness_law(const std::string& name);
-std::string stiffness_law_name(StiffnessLaw law);
+ContactLaw parse_contact_law(const std::string& name);
+std::string contact_law_name(ContactLaw law);
 
-struct StiffnessOptions {
-  StiffnessLaw law = StiffnessLaw::hertz;
+struct ContactLawOptions {
+  ContactLaw law = ContactLaw::hertz;
   /// K_N of the linear law [N/m]; default: the backbone mean of the Hertz K_N.
   std::optional<double> linear_normal_stiffness;
 };
@@ -34,6 +34,6 @@ ContactStiffness hertz_stiffness(const HertzMindlinLaw& law, const Contact& cont
 
 /// One entry per backbone contact, in the order of network.backbone.
 std::vector<ContactStiffness> backbone_stiffnesses(const Packing& packing, const ContactNetwork& network,
-                                                   const StiffnessOptions& options);
+                                                   const ContactLawOptions& options);
 
 }  // namespace granet::network

@@ -39,7 +39,7 @@ struct AssemblyOptions {
 };
 
 ElasticSystem assemble_elastic_system(const tpetra::CommPtr& comm, const Packing& packing,
-                                      const ContactNetwork& network, const StiffnessOptions& stiffness,
+                                      const ContactNetwork& network, const ContactLawOptions& contact_law,
                                       const AssemblyOptions& options = {});
 
 }  // namespace granet::network

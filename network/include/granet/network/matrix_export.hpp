@@ -19,7 +19,7 @@ struct RigidityMatrices {
 };
 
 RigidityMatrices build_rigidity_matrices(const tpetra::CommPtr& comm, const Packing& packing,
-                                         const ContactNetwork& network, const StiffnessOptions& stiffness);
+                                         const ContactNetwork& network, const ContactLawOptions& contact_law);
 
 /// Writes G.mtx, Kloc.mtx, K.mtx (MatrixMarket, Tpetra's writer) and dofs.txt (what each
 /// column is) into `directory`, creating it. Collective.

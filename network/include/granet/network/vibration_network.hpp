@@ -30,7 +30,7 @@ struct VibrationOptions {
   bool frictionless = false;
   /// K~ v = omega^2 M v (true) or the plain stiffness problem K~ v = lambda v (false).
   bool mass_weighted = true;
-  StiffnessOptions stiffness;
+  ContactLawOptions contact_law;
 };
 
 /// A copy of `network` whose `backbone` lists the spring contacts. Its `is_rattler` and

@@ -26,6 +26,6 @@ struct DirectEstimates {
 
 /// `stress` is the network's sigma (eq. 5); S_P^R is NaN unless sigma11 > 0.
 DirectEstimates direct_estimates(const Packing& packing, const network::ContactNetwork& network,
-                                 const network::StiffnessOptions& stiffness, const Eigen::Matrix3d& stress);
+                                 const network::ContactLawOptions& contact_law, const Eigen::Matrix3d& stress);
 
 }  // namespace granet::solvers

@@ -15,14 +15,14 @@
 namespace granet::solvers {
 
 struct ModuliOptions {
-  network::StiffnessOptions stiffness;
+  network::ContactLawOptions contact_law;
   std::string method = "direct";  ///< "direct" or "iterative"; overrides "Solver" of the XML file
   std::string parameter_file;     ///< Teuchos XML ParameterList merged over the defaults
   std::string export_directory;   ///< if set, write G, Kloc, K (MatrixMarket) there
 };
 
 struct ModuliReport {
-  Eigen::Matrix<double, 6, 6> stiffness = Eigen::Matrix<double, 6, 6>::Zero();  ///< C [Pa]
+  Eigen::Matrix<double, 6, 6> moduli = Eigen::Matrix<double, 6, 6>::Zero();  ///< C [Pa]
   Eigen::Matrix<double, 6, 6> voigt = Eigen::Matrix<double, 6, 6>::Zero();      ///< k / Omega
   double symmetry_error = 0.0;
   SolveReport solve;

@@ -10,7 +10,7 @@
 namespace granet::solvers {
 
 struct SchurComplement {
-  Matrix6 stiffness = Matrix6::Zero();  ///< C [Pa], Voigt, engineering shear
+  Matrix6 moduli = Matrix6::Zero();  ///< C [Pa], Voigt, engineering shear
   Matrix6 voigt = Matrix6::Zero();      ///< C^V = k / Omega
   double symmetry_error = 0.0;          ///< ||C - C^T||_F / ||C||_F
   SolveReport report;
