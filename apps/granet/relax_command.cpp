@@ -160,7 +160,7 @@ void register_relax_command(CLI::App& app, const MpiSession& mpi) {
   o->engine.declare(*command);
   command->add_option("--out", o->out, "Output granet HDF5 file for the equilibrated state")->required();
   command->add_option("--checkpoint", o->checkpoint.path, "Checkpoint file (default: OUT.checkpoint.h5)");
-  command->add_option("--checkpoint-every", o->checkpoint.every_steps, "Checkpoint every this many steps (0: off)");
+  command->add_option("--checkpoint-every", o->checkpoint.every_steps, "Checkpoint every this many steps (0: off), written at the next neighbour rebuild");
   command->add_option("--checkpoint-minutes", o->checkpoint.every_minutes, "Checkpoint every this many minutes (0: off)");
   command->add_flag("--resume", o->resume, "Continue from the checkpoint file (bitwise as if never stopped)");
   command->add_flag("--json", o->json, "Print one JSON object");

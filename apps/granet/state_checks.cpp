@@ -27,9 +27,15 @@ CheckedNetwork checked_network(const std::string& path, const ReadResult& read, 
     throw InputError(path + ": " + e.what());
   }
   out.summary = network::summarize(read.packing, out.network);
-  out.checks = network::check_physics(out.network, out.summary, read.equilibrium);
+  network::StateRecord record;
+  record.equilibrium = read.equilibrium;
+  const auto force = read.run_numbers.find("criterion_force"), torque = read.run_numbers.find("criterion_torque");
+  if (force != read.run_numbers.end()) record.force_criterion = force->second;
+  if (torque != read.run_numbers.end()) record.torque_criterion = torque->second;
+  out.checks = network::check_physics(read.packing, out.network, out.summary, record);
   std::string failed;
   for (const auto& check : out.checks) {
+    if (!check.measured && warn) std::cerr << "note: " << path << ": " << check.name << ": " << check.advice << '\n';
     if (check.passed) continue;
     if (warn) std::cerr << "warning: " << path << ": " << describe(check) << '\n';
     failed += (failed.empty() ? "" : "; ") + describe(check);
@@ -43,6 +49,7 @@ nlohmann::json checks_json(const std::vector<network::PhysicalCheck>& checks) {
   for (const auto& check : checks) {
     list.push_back({{"name", check.name},
                     {"passed", check.passed},
+                    {"measured", check.measured},
                     {"value", to_json(check.value)},
                     {"limit", to_json(check.limit)},
                     {"advice", check.advice}});

@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <limits>
+#include <string>
 #include <utility>
 
 #include <Eigen/Geometry>
 
+#include "granet/core/error.hpp"
 #include "granet/core/rattlers.hpp"
 
 namespace granet {
@@ -13,6 +15,12 @@ namespace granet {
 EquilibriumMeasures measure_equilibrium(const std::vector<ContactLoad>& contacts, const GrainMotion& grains) {
   EquilibriumMeasures out;
   const std::size_t n = grains.radius.size();
+  GRANET_REQUIRE(grains.mass.size() == n && grains.moment_of_inertia.size() == n && grains.velocity.size() == n &&
+                     grains.spin.size() == n,
+                 "equilibrium measures: one radius, mass, moment of inertia, velocity and spin per grain");
+  for (const ContactLoad& c : contacts)
+    GRANET_REQUIRE(c.i < n && c.j < n, "equilibrium measures: a contact names a grain beyond the " +
+                                           std::to_string(n) + " grains");
   std::vector<std::pair<std::size_t, std::size_t>> edges;
   edges.reserve(contacts.size());
   // `axis` holds a grain's first contact normal and is zeroed once a normal off that line is

@@ -60,6 +60,7 @@ ReadResult read_packing(const std::string& path, const ReadOptions& options) {
       result.label = std::move(state.label);
       const auto record = state.run_texts.find("equilibrium");
       if (record != state.run_texts.end()) result.equilibrium = record->second;
+      result.run_numbers = std::move(state.run_numbers);
       break;
     }
     case PackingFormat::lammps_dump: result.packing = read_lammps_dump(path, options.frame); break;

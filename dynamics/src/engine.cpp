@@ -87,13 +87,15 @@ void Engine::initialise(const Packing& packing) {
   mass_.resize(n);
   inverse_mass_.resize(n);
   inverse_inertia_.resize(n);
+  inertia_.resize(n);
   double total_mass = 0.0;
   for (std::size_t k = 0; k < n; ++k) {
     const double d = packing.diameter[k];
     radius_[k] = 0.5 * d;
     mass_[k] = grain_mass(d, material_.density);
     inverse_mass_[k] = 1.0 / mass_[k];
-    inverse_inertia_[k] = 1.0 / grain_moment_of_inertia(mass_[k], d);
+    inertia_[k] = grain_moment_of_inertia(mass_[k], d);
+    inverse_inertia_[k] = 1.0 / inertia_[k];
     total_mass += mass_[k];
   }
   largest_radius_ = *std::max_element(radius_.begin(), radius_.end());
@@ -199,9 +201,8 @@ const Eigen::Matrix3d& Engine::stress() const {
 }
 
 double Engine::solid_fraction() const {
-  constexpr double kPi = 3.14159265358979323846;
   double solid = 0.0;
-  for (double r : radius_) solid += 4.0 / 3.0 * kPi * r * r * r;
+  for (double r : radius_) solid += grain_volume(2.0 * r);
   return solid / volume();
 }
 

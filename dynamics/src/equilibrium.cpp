@@ -22,9 +22,7 @@ EquilibriumReport Engine::equilibrium(const EquilibriumCriteria& criteria) const
     const ContactResponse elastic = law_.respond(pair_diameter_[q], radius_[i] + radius_[j] - distance);
     loads.push_back({i, j, r / distance, elastic.normal_force, pair_force_[q], elastic.energy});
   }
-  std::vector<double> inertia(inverse_inertia_.size());
-  for (std::size_t k = 0; k < inertia.size(); ++k) inertia[k] = 1.0 / inverse_inertia_[k];
-  const EquilibriumMeasures measures = measure_equilibrium(loads, {radius_, mass_, inertia, velocity_, spin_});
+  const EquilibriumMeasures measures = measure_equilibrium(loads, {radius_, mass_, inertia_, velocity_, spin_});
   EquilibriumReport report;
   report.contacts = measures.contacts;
   report.force_carrying_grains = measures.force_carrying_grains;

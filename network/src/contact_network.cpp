@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <string>
 #include <tuple>
@@ -19,6 +20,12 @@ using ContactKey = std::tuple<std::size_t, std::size_t, int, int, int>;
 
 ContactKey key_of(std::size_t i, std::size_t j, const Eigen::Vector3i& image) {
   return {i, j, image[0], image[1], image[2]};
+}
+
+std::string format_length(double metres) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g m", metres);
+  return text;
 }
 
 /// "id 12" where the packing has ids, else "#3" (the 0-based index).
@@ -49,9 +56,9 @@ std::vector<Contact> find_contacts(const Packing& packing) {
     // Centres closer than a millionth of the diameters: no contact normal is defined.
     GRANET_REQUIRE(distance > 1e-6 * (radius[pair.i] + radius[pair.j]),
                    "grains " + grain_name(packing, pair.i) + " and " + grain_name(packing, pair.j) +
-                       " coincide (centres " + std::to_string(distance) + " m apart, diameters " +
-                       std::to_string(packing.diameter[pair.i]) + " and " + std::to_string(packing.diameter[pair.j]) +
-                       " m): remove one of them");
+                       " coincide (centres " + format_length(distance) + " apart, diameters " +
+                       format_length(packing.diameter[pair.i]) + " and " + format_length(packing.diameter[pair.j]) +
+                       "): remove one of them");
     Contact c;
     c.i = pair.i;
     c.j = pair.j;

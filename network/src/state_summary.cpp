@@ -74,7 +74,7 @@ StateSummary summarize(const Packing& packing, const ContactNetwork& network) {
   for (std::size_t k = 0; k < n; ++k) {
     const double d = packing.diameter[k];
     const double mass = grain_mass(d, packing.material.density);
-    solid += M_PI * d * d * d / 6.0;
+    solid += grain_volume(d);
     diameter_sum += d;
     kinetic += 0.5 * mass * packing.velocity[k].squaredNorm() +
                0.5 * grain_moment_of_inertia(mass, d) * packing.angular_velocity[k].squaredNorm();

@@ -17,7 +17,7 @@ EigenMethod parse_eigen_method(const std::string& name) {
   if (name == "lobpcg") return EigenMethod::lobpcg;
   if (name == "block-davidson") return EigenMethod::block_davidson;
   if (name == "krylov-schur") return EigenMethod::krylov_schur;
-  throw InputError("--method: unknown eigensolver '" + name + "' (expected auto, dense, lobpcg, block-davidson or krylov-schur)");
+  throw InputError("eigensolver: unknown name '" + name + "' (expected auto, dense, lobpcg, block-davidson or krylov-schur)");
 }
 
 std::string eigen_method_name(EigenMethod method) {
@@ -34,10 +34,10 @@ std::string eigen_method_name(EigenMethod method) {
 ModeSpectrum compute_modes(const network::VibrationSystem& system, const network::StructuralKernel& kernel,
                            const ModesOptions& options) {
   const auto start = std::chrono::steady_clock::now();
-  GRANET_REQUIRE(options.nev > 0, "--nev: must be positive");
+  GRANET_REQUIRE(options.nev > 0, "number of modes: must be positive");
   if (options.window)
     GRANET_REQUIRE(options.window->first >= 0.0 && options.window->second > options.window->first,
-                   "--window: needs 0 <= wmin < wmax");
+                   "frequency window: needs 0 <= wmin < wmax");
   ModeSpectrum out;
   out.structural_zero_modes = kernel.in_matrix();
   out.springless_zero_modes = kernel.springless_modes();

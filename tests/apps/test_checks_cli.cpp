@@ -43,6 +43,18 @@ TEST(ChecksCli, SilentOnEquilibratedPackings) {
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_EQ(r.out.find("warning"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("physical checks: all passed"), std::string::npos) << r.out;
+  // The same frictional state as plain text, without its tangential forces: the force check is
+  // the Coulomb bound (passed), the torque check is not measured, and nothing fails.
+  const std::string text = testing::scratch_path("checks-relaxed.txt");
+  write_plain_text(text, read_packing(relaxed).packing);
+  const CommandResult plain = run(granet_command("info --json --strict " + text));
+  ASSERT_EQ(plain.exit_code, 0) << plain.out;
+  const nlohmann::json checks = nlohmann::json::parse(plain.out)["checks"];
+  EXPECT_TRUE(checks["failed"].empty()) << checks.dump();
+  for (const auto& check : checks["list"])
+    if (check["name"] == "torque_imbalance") {
+      EXPECT_FALSE(check["measured"].get<bool>());
+    }
 }
 
 TEST(ChecksCli, DiametersReadAsRadiiAreFlagged) {

@@ -125,7 +125,7 @@ TEST(EstimatesDem, ProportionalComplianceIsOneOverBInTheIsotropicState) {
 
 TEST(EstimatesDem, StressRatioOfEquation13IsThatOfTheNormalForces) {
   for (const auto& [name, e] : all_states()) {
-    // Eq. (13) (NOTES 3) is the first-order expansion, in c2 + f2 ~ 0.14, of the normal forces'
+    // Eq. (13) (docs/seed-corrections.md item 3) is the first-order expansion, in c2 + f2 ~ 0.14, of the normal forces'
     // stress ratio: second-order terms (c2 + f2)^2 ~ 0.02.
     EXPECT_NEAR(e.closed.k0_first_order, e.direct.k0_normal_forces, 0.02) << name;
   }

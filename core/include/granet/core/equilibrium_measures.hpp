@@ -28,7 +28,8 @@ struct ContactLoad {
 };
 
 /// The grains: radii (lever arms, as in the rigidity matrix), masses, moments of inertia and
-/// velocities, one entry per grain.
+/// velocities, one entry per grain. A view for the length of one call: it refers to the
+/// caller's vectors and must not outlive them.
 struct GrainMotion {
   const std::vector<double>& radius;
   const std::vector<double>& mass;

@@ -3,6 +3,12 @@
 // vibration problem and the state summary.
 namespace granet {
 
+/// V = pi D^3 / 6 [m^3].
+inline double grain_volume(double diameter) {
+  constexpr double kPi = 3.14159265358979323846;
+  return kPi * diameter * diameter * diameter / 6.0;
+}
+
 /// m = rho pi D^3 / 6 [kg].
 inline double grain_mass(double diameter, double density) {
   constexpr double kPi = 3.14159265358979323846;

@@ -3,6 +3,7 @@
 // Formats are described in docs/formats.md and docs/hdf5_schema.md.
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -40,6 +41,8 @@ struct ReadResult {
   /// The state's stored equilibrium record (granet HDF5 run/equilibrium: "met" or "not met");
   /// empty when the file has none.
   std::string equilibrium;
+  /// The state's run/ numbers (granet HDF5): criteria, engine parameters; empty otherwise.
+  std::map<std::string, double> run_numbers;
 };
 
 /// Looks at the first bytes: the HDF5 signature, a LAMMPS "ITEM:" header, else plain text.

@@ -107,7 +107,7 @@ private:
 
   // Grains (structure of arrays).
   std::vector<Eigen::Vector3d> position_, velocity_, spin_, force_, torque_;
-  std::vector<double> radius_, inverse_mass_, inverse_inertia_, mass_;
+  std::vector<double> radius_, inverse_mass_, inverse_inertia_, mass_, inertia_;
   // Cell.
   Eigen::Matrix3d h_ = Eigen::Matrix3d::Identity();
   Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();

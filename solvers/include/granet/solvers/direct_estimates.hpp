@@ -17,7 +17,7 @@ struct DirectEstimates {
   Matrix6 voigt = Matrix6::Zero();              ///< C^V = k / Omega [Pa]
   Matrix6 voigt_common_spin = Matrix6::Zero();  ///< affine strain plus the best common spin [Pa]
   /// S_P^R = sum_c (F_N^2 / K_N + |F_T|^2 / K_T) / (Omega sigma11^2) [1/Pa]: the energy of the
-  /// trial increments dF_c = delta F_c, normalised as the measured S_P (NOTES 5).
+  /// trial increments dF_c = delta F_c, normalised as the measured S_P (docs/seed-corrections.md item 5).
   double reuss_compliance = 0;
   /// (s22 + s33) / (2 s11) of s = sum_c F_N n (x) r / Omega, the stress of the normal forces
   /// alone: what eq. (13) expands (it leaves out the tangential forces' share of the stress).

@@ -26,7 +26,7 @@ struct DerivedModuli {
   double bulk = 0;              ///< B = (1/9) sum_{a,b<=3} C_ab (eq. 20)
   double young1 = 0, young2 = 0;  ///< E1, E2 (eq. 21)
   double poisson12 = 0, poisson23 = 0;  ///< nu12, nu23 (eqs. 21, 23)
-  double proportional_compliance = 0;   ///< S_P = v^T M~ v, v = (1, K0, K0) (eq. 36, NOTES 5)
+  double proportional_compliance = 0;   ///< S_P = v^T M~ v, v = (1, K0, K0) (eq. 36, docs/seed-corrections.md item 5)
   double vp1 = 0, vp2 = 0, vs1 = 0, vs2 = 0;  ///< wave velocities (eq. 24) [m/s]
 };
 

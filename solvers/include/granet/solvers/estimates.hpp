@@ -3,7 +3,7 @@
 // Voigt (eqs. 26-32, 34), the Reuss estimate of the proportional-load compliance (eqs. 37-38,
 // normalised as the measured S_P) and K0 (eq. 13). Their references, the same estimates summed
 // contact by contact, are in direct_estimates.hpp. Trilinos-free; formulas, their assumptions
-// and the corrections of NOTES.md in docs/moduli.md.
+// and the corrections of docs/seed-corrections.md in docs/moduli.md.
 #include "granet/core/packing.hpp"
 #include "granet/network/contact_network.hpp"
 #include "granet/network/state_summary.hpp"
@@ -26,11 +26,11 @@ struct ClosedFormEstimates {
   double c11 = 0, c22 = 0, c12 = 0, c23 = 0, c44 = 0;
   double c55 = 0;         ///< (C55 + C66)/2 with the common spin, eq. (32)
   double c55_affine = 0;  ///< without it
-  double bulk = 0;        ///< B^V = C0 Z(1/3) / 9 (eq. 34, corrected: NOTES 2)
+  double bulk = 0;        ///< B^V = C0 Z(1/3) / 9 (eq. 34, corrected: docs/seed-corrections.md item 2)
   /// S_P^R of eq. (37) times (P / sigma11)^2: for the increment delta sigma, normalised as the
-  /// measured S_P (NOTES 5); the printed eq. (37) holds for K0 = 1 only [1/Pa].
+  /// measured S_P (docs/seed-corrections.md item 5); the printed eq. (37) holds for K0 = 1 only [1/Pa].
   double proportional_compliance = 0;
-  double k0_first_order = 0;  ///< K0 from c2 and f2 (eq. 13, corrected: NOTES 3)
+  double k0_first_order = 0;  ///< K0 from c2 and f2 (eq. 13, corrected: docs/seed-corrections.md item 3)
 };
 
 ClosedFormEstimates closed_form_estimates(const Packing& packing, const network::ContactNetwork& network,
