@@ -5,6 +5,7 @@ add_executable(granet
   granet/packing_options.cpp
   granet/json_output.cpp
   granet/state_checks.cpp
+  granet/provenance.cpp
   granet/info_command.cpp
   granet/moduli_command.cpp
   granet/progress_line.cpp

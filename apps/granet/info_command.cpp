@@ -10,6 +10,7 @@
 #include "granet/network/state_summary.hpp"
 #include "json_output.hpp"
 #include "packing_options.hpp"
+#include "provenance.hpp"
 #include "state_checks.hpp"
 
 namespace granet::apps {
@@ -123,6 +124,7 @@ void run_info(const InfoOptions& options, const MpiSession& mpi) {
   }
   nlohmann::json out = to_json(checked.summary);
   out["checks"] = checks_json(checked.checks);
+  out["source"] = provenance_json(options.packing, read);
   out["file"] = options.packing.path;
   out["format"] = format_name(read.format);
   out["cell"] = to_json(Eigen::Matrix3d(read.packing.cell.h().transpose()));

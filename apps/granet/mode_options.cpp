@@ -44,4 +44,10 @@ solvers::ModesOptions ModeCommandOptions::modes() const {
   return m;
 }
 
+nlohmann::json ModeCommandOptions::settings_json() const {
+  return {{"springs", springs},   {"frictionless", frictionless},     {"contact_law", law},
+          {"method", method},     {"dense_limit", dense_limit},       {"tolerance", tolerance},
+          {"zero_threshold", zero_threshold}, {"max_restarts", max_restarts}, {"block_size", block_size}};
+}
+
 }  // namespace granet::apps

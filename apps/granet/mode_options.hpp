@@ -3,6 +3,7 @@
 #include <string>
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include "granet/network/vibration_network.hpp"
 #include "granet/solvers/vibration_modes.hpp"
@@ -25,6 +26,8 @@ struct ModeCommandOptions {
   void declare(CLI::App& command);
   network::VibrationOptions vibration(bool mass_weighted) const;
   solvers::ModesOptions modes() const;
+  /// The settings a result was computed with, for its JSON report.
+  nlohmann::json settings_json() const;
 };
 
 }  // namespace granet::apps

@@ -16,6 +16,7 @@
 #include "json_output.hpp"
 #include "mode_options.hpp"
 #include "packing_options.hpp"
+#include "provenance.hpp"
 #include "state_checks.hpp"
 
 namespace granet::apps {
@@ -218,6 +219,8 @@ void run_modes(ModesCommandOptions& options, const MpiSession& mpi) {
   if (options.json) {
     nlohmann::json out = to_json(a, dos);
     out["checks"] = checks_json(checked.checks);
+    out["source"] = provenance_json(options.packing, read);
+    out["settings"] = options.common.settings_json();
     std::cout << out.dump(2) << std::endl;
   } else {
     print_report(options.packing.path, a, dos);

@@ -13,6 +13,7 @@
 #include "granet/solvers/moduli.hpp"
 #include "json_output.hpp"
 #include "packing_options.hpp"
+#include "provenance.hpp"
 #include "state_checks.hpp"
 
 namespace granet::apps {
@@ -128,6 +129,14 @@ void print_report(const std::string& path, const Analysis& a) {
   std::printf("  physical checks: %s\n", failed.empty() ? "all passed" : ("FAILED: " + failed + " (see the warnings)").c_str());
 }
 
+/// The contact law and the solver settings a result was computed with.
+nlohmann::json law_json(const ModuliCommandOptions& options) {
+  nlohmann::json law = {{"name", options.law}, {"solver", options.moduli.method},
+                        {"solver_parameters", options.moduli.parameter_file}};
+  if (options.linear_normal_stiffness) law["K_N"] = *options.linear_normal_stiffness;
+  return law;
+}
+
 /// `warn`: print the failed physical checks (rank 0).
 Analysis analyse(const std::string& path, const ReadResult& read, ModuliCommandOptions& options, bool warn) {
   CheckedNetwork checked = checked_network(path, read, options.packing.strict, warn);
@@ -152,7 +161,8 @@ void run_moduli_all_states(ModuliCommandOptions& options, const MpiSession& mpi)
   const std::size_t n = options.packing.count_states();
   nlohmann::json rows = nlohmann::json::array();
   if (mpi.is_root() && !options.json)
-    std::printf("index,label,sigma11,phi,z_star,K0,C11,C22,C12,C23,C44,C55,B,E1,E2,nu12,nu23,residual\n");
+    std::printf("index,label,sigma11,phi,z_star,K0,C11,C22,C12,C23,C44,C55,B,E1,E2,nu12,nu23,residual,"
+                "ti_deviation,VP1,VS1,VP2,VS2,C11_voigt,C22_voigt,C44_voigt,C55_voigt,B_voigt,S_P,S_P_reuss,checks\n");
   for (std::size_t k = 0; k < n; ++k) {
     PackingOptions one = options.packing;
     one.state = static_cast<long>(k);
@@ -164,14 +174,23 @@ void run_moduli_all_states(ModuliCommandOptions& options, const MpiSession& mpi)
       nlohmann::json row = to_json(a);
       row["index"] = k;
       row["label"] = label;
+      row["source"] = provenance_json(one, read);
+      row["contact_law"] = law_json(options);
       rows.push_back(row);
     } else {
       const auto& t = a.ti;
       const auto& d = a.derived;
-      std::printf("%zu,\"%s\",%.10g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.6g,%.6g,%.3g\n", k,
-                  label.c_str(), a.state.stress(0, 0), a.state.solid_fraction, a.state.backbone_coordination,
+      const auto& v = a.report.voigt;
+      std::string failed;
+      for (const auto& check : a.checks)
+        if (!check.passed) failed += (failed.empty() ? "" : "+") + check.name;
+      std::printf("%zu,\"%s\",%.10g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.6g,%.6g,%.3g,"
+                  "%.4g,%.6g,%.6g,%.6g,%.6g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%s\n",
+                  k, label.c_str(), a.state.stress(0, 0), a.state.solid_fraction, a.state.backbone_coordination,
                   a.state.k0, t.c11, t.c22, t.c12, t.c23, t.c44, t.c55, d.bulk, d.young1, d.young2, d.poisson12,
-                  d.poisson23, a.report.solve.residual);
+                  d.poisson23, a.report.solve.residual, t.deviation, d.vp1, d.vs1, d.vp2, d.vs2, v(0, 0),
+                  0.5 * (v(1, 1) + v(2, 2)), v(3, 3), 0.5 * (v(4, 4) + v(5, 5)), a.voigt_bulk,
+                  d.proportional_compliance, a.direct.reuss_compliance, failed.empty() ? "passed" : failed.c_str());
     }
   }
   if (mpi.is_root() && options.json) std::cout << rows.dump(2) << std::endl;
@@ -184,9 +203,15 @@ void run_moduli(ModuliCommandOptions& options, const MpiSession& mpi) {
   if (!mpi.is_root()) return;
   for (const std::string& note : read.notes) std::cerr << "note: " << options.packing.path << ": " << note << '\n';
   if (options.json) {
-    std::cout << to_json(a).dump(2) << std::endl;
+    nlohmann::json out = to_json(a);
+    out["source"] = provenance_json(options.packing, read);
+    out["contact_law"] = law_json(options);
+    std::cout << out.dump(2) << std::endl;
   } else {
     print_report(options.packing.path, a);
+    std::printf("  source: %s; contact law %s; solver %s%s\n", provenance_line(options.packing, read).c_str(),
+                options.law.c_str(), options.moduli.method.c_str(),
+                options.moduli.parameter_file.empty() ? "" : (" with " + options.moduli.parameter_file).c_str());
   }
 }
 

@@ -137,10 +137,18 @@ void run_relax(RelaxCommandOptions& o, const MpiSession& mpi) {
     std::printf("  imposed: %s\n", engine->control().describe().c_str());
     std::printf("  phi %.5f  z %.4f  z* %.4f  x0 %.4f  P %.6g Pa  K0 %.4f\n", summary.solid_fraction, summary.coordination,
                 summary.backbone_coordination, summary.rattler_fraction, summary.pressure, summary.k0);
-    std::printf("  force imbalance %.2e (< %.0e)  torque %.2e (< %.0e)  stress error %.2e (< %.0e)  kinetic %.2e (< %.0e)\n",
-                result.report.force_imbalance, relaxation.criteria.force, result.report.torque_imbalance,
-                relaxation.criteria.torque, result.report.stress_error, relaxation.criteria.stress,
-                result.report.kinetic_ratio, relaxation.criteria.kinetic);
+    // Each value beside its criterion, and "NOT met" where it failed.
+    auto against = [](double value, double limit, bool met) {
+      char text[64];
+      std::snprintf(text, sizeof text, met ? "%.2e (< %.0e)" : "%.2e (NOT met: limit %.0e)", value, limit);
+      return std::string(text);
+    };
+    const auto& e = result.report;
+    std::printf("  force imbalance %s  torque %s  stress error %s  kinetic %s\n",
+                against(e.force_imbalance, relaxation.criteria.force, e.force_met).c_str(),
+                against(e.torque_imbalance, relaxation.criteria.torque, e.torque_met).c_str(),
+                against(e.stress_error, relaxation.criteria.stress, e.stress_met).c_str(),
+                against(e.kinetic_ratio, relaxation.criteria.kinetic, e.kinetic_met).c_str());
   }
   if (!result.converged) {
     std::cerr << "granet: relax: the criteria were not met within " << relaxation.max_steps

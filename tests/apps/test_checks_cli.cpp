@@ -127,3 +127,38 @@ TEST(ChecksCli, CoincidentGrainsAreBadInputNamingThem) {
 
 }  // namespace
 }  // namespace granet
+
+namespace granet {
+namespace {
+
+TEST(ReportsCli, SayWhatProducedThem) {
+  const std::string text = testing::scratch_path("source-sc.txt");
+  write_plain_text(text, testing::simple_cubic(4, 1e-3, 1e-3));
+  CommandResult r = run(granet_command("moduli --json --E 5e9 " + text));
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["source"]["file"], text);
+  EXPECT_EQ(j["source"]["format"], "text");
+  EXPECT_EQ(j["source"]["material"]["E"]["source"], "option");
+  EXPECT_EQ(j["source"]["material"]["E"]["value"].get<double>(), 5e9);
+  EXPECT_EQ(j["source"]["material"]["nu"]["source"], "default");
+  EXPECT_FALSE(j["source"]["granet_version"].get<std::string>().empty());
+  EXPECT_EQ(j["contact_law"]["name"], "hertz");
+  EXPECT_EQ(j["contact_law"]["solver"], "direct");
+  // A relaxation cut short: its report says which criteria were not met, and its state carries
+  // its material, read back as coming from the file.
+  const std::string start = testing::scratch_path("source-start.txt"), out = testing::scratch_path("source-cut.h5");
+  write_plain_text(start, testing::perturbed_fcc(3, 1e-3, 1.5e-4, 1e-3, 1e-3, 4));
+  r = run(granet_command("relax " + start + " --pressure 1e5 --max-steps 400 --quiet --out " + out));
+  EXPECT_EQ(r.exit_code, 5);
+  EXPECT_NE(r.out.find("NOT met: limit"), std::string::npos) << r.out;
+  r = run(granet_command("floppy --json " + out));
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["source"]["material"]["mu"]["source"], "file");
+  EXPECT_EQ(j["source"]["format"], "granet");
+  EXPECT_EQ(j["settings"]["springs"], "backbone");
+}
+
+}  // namespace
+}  // namespace granet
