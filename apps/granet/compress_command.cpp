@@ -64,6 +64,32 @@ void run_compress(CompressCommandOptions& o, const MpiSession& mpi) {
   bool all_converged = true;
   if (!o.json) std::printf("%-9s %-12s %9s %7s %6s %6s %6s %6s %7s %7s %6s %8s %s\n", "branch", "sigma1 Pa", "eps11",
                            "phi", "z", "z*", "x0", "K0", "c2", "f2", "slip", "seconds", "equilibrium");
+  {
+    // The series starts with the state the path starts from (its record kept), so that its
+    // tables and the moduli along the path include the starting point.
+    PackingState start;
+    start.packing = read.packing;
+    start.label = "start";
+    start.run_numbers = read.run_numbers;
+    if (!read.equilibrium.empty()) start.run_texts["equilibrium"] = read.equilibrium;
+    start.run_texts["source"] = o.packing.path;
+    const network::ContactNetwork net = network::build_contact_network(start.packing);
+    const network::StateSummary summary = network::summarize(start.packing, net);
+    describe(start, summary);
+    series.push_back(start);
+    write_granet_hdf5(o.out, series);
+    const bool met = read.equilibrium != "not met";
+    rows.push_back({{"index", 0}, {"branch", "start"}, {"loading", nullptr}, {"sigma1", summary.stress(0, 0)},
+                    {"eps11", 0.0}, {"eps22", 0.0}, {"eps33", 0.0}, {"phi", summary.solid_fraction},
+                    {"z", summary.coordination}, {"z_star", summary.backbone_coordination},
+                    {"x0", summary.rattler_fraction}, {"K0", summary.k0}, {"c2", summary.c2}, {"f2", summary.f2},
+                    {"steps", 0}, {"seconds", 0.0}, {"converged", met}});
+    if (!o.json)
+      std::printf("%-9s %-12.5g %9.2e %7.4f %6.3f %6.3f %6.3f %6.3f %7.4f %7.4f %6s %8.1f %s\n", "start",
+                  summary.stress(0, 0), 0.0, summary.solid_fraction, summary.coordination,
+                  summary.backbone_coordination, summary.rattler_fraction, summary.k0, summary.c2, summary.f2, "-",
+                  0.0, read.equilibrium.empty() ? "unknown" : read.equilibrium.c_str());
+  }
   dynamics::oedometric_path(
       read.packing, o.path,
       [&](double sigma1, const dynamics::Engine& e, const dynamics::EquilibriumReport& r) {
@@ -83,7 +109,8 @@ void run_compress(CompressCommandOptions& o, const MpiSession& mpi) {
         // The series is rewritten (atomically) after every level: a killed path keeps its states.
         write_granet_hdf5(o.out, series);
         all_converged = all_converged && s.converged;
-        const nlohmann::json row = {{"index", series.size() - 1}, {"loading", s.loading}, {"sigma1", s.sigma1},
+        const nlohmann::json row = {{"index", series.size() - 1}, {"branch", s.loading ? "loading" : "unloading"},
+                                    {"loading", s.loading}, {"sigma1", s.sigma1},
                                     {"eps11", state.strain(0, 0)}, {"eps22", state.strain(1, 1)}, {"eps33", state.strain(2, 2)},
                                     {"phi", summary.solid_fraction}, {"z", summary.coordination},
                                     {"z_star", summary.backbone_coordination}, {"x0", summary.rattler_fraction},

@@ -108,6 +108,7 @@ void run_floppy(FloppyCommandOptions& options, const MpiSession& mpi) {
     std::cout << out.dump(2) << std::endl;
   } else {
     print_report(options.packing.path, read.packing, a.floppy);
+    std::printf("  source: %s\n", provenance_line(options.packing, read).c_str());
   }
 }
 

@@ -224,6 +224,7 @@ void run_modes(ModesCommandOptions& options, const MpiSession& mpi) {
     std::cout << out.dump(2) << std::endl;
   } else {
     print_report(options.packing.path, a, dos);
+    std::printf("  source: %s\n", provenance_line(options.packing, read).c_str());
   }
 }
 

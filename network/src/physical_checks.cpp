@@ -47,9 +47,14 @@ std::vector<PhysicalCheck> check_physics(const Packing& packing, const ContactNe
   if (std::isfinite(record.force_criterion)) limits.force_imbalance = record.force_criterion;
   if (std::isfinite(record.torque_criterion)) limits.torque_imbalance = record.torque_criterion;
   std::vector<PhysicalCheck> checks;
+  // Phi counts whole sphere volumes: spheres overlapping by <h> pack up to 0.7405 / (1 - <h>/<D>)^3
+  // (a crystal compressed uniformly), so a compressed near-crystal is no failure.
+  // The allowance stops at the largest mean overlap Hertz allows: beyond it mean_overlap fails.
+  const double overlap = network.backbone.empty() ? 0.0 : std::clamp(summary.mean_overlap, 0.0, limits.mean_overlap);
+  const double densest = limits.solid_fraction / std::pow(1.0 - overlap, 3);
   // Diameters twice too large (a radius column holding diameters) multiply Phi by 8.
-  const bool doubled = summary.solid_fraction / 8.0 > 0.3 && summary.solid_fraction / 8.0 <= limits.solid_fraction;
-  checks.push_back(below("solid_fraction", summary.solid_fraction, limits.solid_fraction,
+  const bool doubled = summary.solid_fraction / 8.0 > 0.3 && summary.solid_fraction / 8.0 <= densest;
+  checks.push_back(below("solid_fraction", summary.solid_fraction, densest,
                          doubled ? "no sphere packing is denser than 0.7405; Phi / 8 would be plausible: are the "
                                    "diameters twice too large (a radius column holding diameters)?"
                                  : "no sphere packing is denser than 0.7405: check the diameters and the cell"));

@@ -28,13 +28,15 @@ TEST(PrepareCli, MakesAStateAndTheCompressionPathTabulates) {
   const CommandResult c = run(granet_command("compress --quiet --json " + state + " --sigma1 1e4,4e4 --unload --out " + path));
   ASSERT_EQ(c.exit_code, 0) << c.out;
   const auto cycle = nlohmann::json::parse(c.out);
-  ASSERT_EQ(cycle["states"].size(), 3u);
+  ASSERT_EQ(cycle["states"].size(), 4u);  // the starting state, then the three levels
+  EXPECT_EQ(cycle["states"][0]["branch"], "start");
   for (const auto& row : cycle["states"]) {
     EXPECT_EQ(row["eps22"].get<double>(), 0.0);
     EXPECT_EQ(row["eps33"].get<double>(), 0.0);
     EXPECT_TRUE(row["converged"].get<bool>());
   }
-  EXPECT_EQ(count_granet_hdf5_states(path), 3u);
+  EXPECT_EQ(count_granet_hdf5_states(path), 4u);
+  EXPECT_EQ(read_granet_hdf5_state(path, 0).label, "start");
 
   const CommandResult table = run(granet_command("info --all-states " + path));
   ASSERT_EQ(table.exit_code, 0);
@@ -44,12 +46,12 @@ TEST(PrepareCli, MakesAStateAndTheCompressionPathTabulates) {
   EXPECT_EQ(header.rfind("index,label,sigma11", 0), 0u) << header;
   int rows = 0;
   while (std::getline(lines, line)) ++rows;
-  EXPECT_EQ(rows, 3);
+  EXPECT_EQ(rows, 4);
   const CommandResult moduli = run(granet_command("moduli --all-states --json " + path));
   ASSERT_EQ(moduli.exit_code, 0);
   const auto all = nlohmann::json::parse(moduli.out);
-  ASSERT_EQ(all.size(), 3u);
-  EXPECT_GT(all[1]["moduli"]["C11"].get<double>(), all[0]["moduli"]["C11"].get<double>()) << "stiffer under load";
+  ASSERT_EQ(all.size(), 4u);
+  EXPECT_GT(all[2]["moduli"]["C11"].get<double>(), all[1]["moduli"]["C11"].get<double>()) << "stiffer under load";
 }
 
 TEST(PrepareCli, BadRequestsAreClearErrors) {

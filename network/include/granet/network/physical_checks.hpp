@@ -14,7 +14,9 @@
 namespace granet::network {
 
 struct CheckLimits {
-  double solid_fraction = 0.7405;  ///< the densest sphere packing, pi / sqrt(18)
+  /// The densest sphere packing, pi / sqrt(18); the check allows 0.7405 / (1 - <h>/<D>)^3 for
+  /// spheres overlapping by <h> on average.
+  double solid_fraction = 0.7405;
   double max_overlap = 0.05;       ///< largest h / <D>: Hertz is meant for a few percent at most
   double mean_overlap = 0.01;      ///< <h> / <D> over the backbone
   double force_imbalance = 1e-4;   ///< the DEM's default criteria, unless the state has its own
