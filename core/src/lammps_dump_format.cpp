@@ -132,6 +132,7 @@ Packing parse_frame(const TextLines& text, std::size_t begin, std::size_t end) {
   const bool has_velocity = complete(c.velocity), has_omega = complete(c.omega), has_force = complete(c.force);
   const Eigen::Vector3d lengths = packing.cell.h().diagonal(), lo = packing.cell.origin();
   std::size_t line = k + 1;
+  detail::IdLines ids;
   for (std::int64_t a = 0; a < n_atoms; ++a, ++line) {
     GRANET_REQUIRE(line < end, text.where(k, "ATOMS") + ": expected " + std::to_string(n_atoms) + " atom lines, found " +
                                    std::to_string(a) + " (file truncated?)");
@@ -140,6 +141,7 @@ Packing parse_frame(const TextLines& text, std::size_t begin, std::size_t end) {
                                             " columns, found " + std::to_string(f.size()));
     auto value = [&](int col, const char* name) { return parse_double(f[col], text.where(line, name)); };
     const std::int64_t grain_id = parse_integer(f[c.id], text.where(line, "id"));
+    ids.add(grain_id, text, line);
     Eigen::Vector3d r(value(c.position[0], "x"), value(c.position[1], "y"), value(c.position[2], "z"));
     if (c.scaled) r = lo + r.cwiseProduct(lengths);
     const double diameter = c.radius >= 0 ? 2.0 * value(c.radius, "radius") : value(c.diameter, "diameter");

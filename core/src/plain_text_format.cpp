@@ -19,6 +19,7 @@ Packing read_plain_text(const std::string& path) {
   const detail::TextLines text(path);
   Packing packing;
   bool have_cell = false;
+  detail::IdLines ids;
   for (std::size_t k = 0; k < text.size(); ++k) {
     if (is_blank_or_comment(text.line(k))) continue;
     const auto fields = split_fields(text.line(k));
@@ -39,6 +40,7 @@ Packing read_plain_text(const std::string& path) {
     GRANET_REQUIRE(fields.size() == 5, text.where(k) + ": expected 5 fields 'id x y z diameter', found " +
                                            std::to_string(fields.size()));
     const std::int64_t grain_id = parse_integer(fields[0], text.where(k, "id"));
+    ids.add(grain_id, text, k);
     const Eigen::Vector3d centre(parse_double(fields[1], text.where(k, "x")),
                                  parse_double(fields[2], text.where(k, "y")),
                                  parse_double(fields[3], text.where(k, "z")));

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "granet/core/error.hpp"
@@ -26,6 +27,20 @@ public:
 private:
   std::string path_;
   std::vector<std::string> lines_;
+};
+
+/// Grain ids seen so far with the line of each: a repeated id is an error naming both lines.
+class IdLines {
+public:
+  /// Throws InputError "file:line: id: duplicate id N (first on line M)" for a repeated id.
+  void add(std::int64_t id, const TextLines& text, std::size_t index) {
+    const auto [it, inserted] = first_.emplace(id, index);
+    GRANET_REQUIRE(inserted, text.where(index, "id") + ": duplicate id " + std::to_string(id) + " (first on line " +
+                                 std::to_string(it->second + 1) + ")");
+  }
+
+private:
+  std::unordered_map<std::int64_t, std::size_t> first_;
 };
 
 /// Whitespace-separated fields of a line.

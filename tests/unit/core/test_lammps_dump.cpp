@@ -93,7 +93,7 @@ TEST(LammpsDump, BadInputNamesFileLineAndField) {
   expect_input_error([&] { read_lammps_dump(text_file("rad.dump", frame(0, "id x y z radius", "1 1 1 1 -1\n2 4 1 1 1\n"))); },
                      {"rad.dump:10: radius", "positive"});
   expect_input_error([&] { read_packing(text_file("dupid.dump", frame(0, "id x y z radius", "1 1 1 1 1\n1 4 1 1 1\n"))); },
-                     {"dupid.dump", "duplicate id"});
+                     {"dupid.dump:11: id", "duplicate id 1 (first on line 10)"});
   expect_input_error(
       [&] { read_lammps_dump(text_file("wall.dump", frame(0, "id x y z radius", atoms, 2, "ITEM: BOX BOUNDS pp pp fm\n0 10\n0 10\n0 10\n"))); },
       {"wall.dump:5: BOX BOUNDS", "'fm'", "not periodic"});

@@ -63,7 +63,7 @@ TEST(PlainText, BadInputNamesFileLineAndField) {
   expect_input_error([] { read_plain_text(text_file("word.txt", "5 5 5\n1 1 abc 1 1\n")); }, {":2: y", "not a number"});
   expect_input_error([] { read_plain_text(text_file("diam.txt", "5 5 5\n1 1 1 1 0\n")); }, {":2: diameter", "positive"});
   expect_input_error([] { read_plain_text(text_file("id.txt", "5 5 5\n1.5 1 1 1 1\n")); }, {":2: id", "not an integer"});
-  expect_input_error([] { read_packing(text_file("dup.txt", "5 5 5\n1 1 1 1 1\n1 3 3 3 1\n")); }, {"dup.txt", "grain 1", "duplicate id"});
+  expect_input_error([] { read_packing(text_file("dup.txt", "5 5 5\n1 1 1 1 1\n1 3 3 3 1\n")); }, {"dup.txt:3: id", "duplicate id 1 (first on line 2)"});
   expect_input_error([] { read_packing(testing::scratch_path("does-not-exist.txt")); }, {"does-not-exist.txt", "no such file"});
 }
 
