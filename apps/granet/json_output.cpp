@@ -22,7 +22,7 @@ nlohmann::json rows_of(const Matrix& matrix) {
 }  // namespace
 
 nlohmann::json to_json(const Eigen::Matrix3d& matrix) { return rows_of(matrix); }
-nlohmann::json to_json(const Eigen::Matrix<double, 6, 6>& matrix) { return rows_of(matrix); }
+nlohmann::json to_json(const Matrix6& matrix) { return rows_of(matrix); }
 
 nlohmann::json to_json(const network::StateSummary& s) {
   return {

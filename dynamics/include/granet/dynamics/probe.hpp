@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 
+#include "granet/core/matrix6.hpp"
 #include "granet/core/packing.hpp"
 #include "granet/dynamics/relaxation.hpp"
 
@@ -22,7 +23,7 @@ struct ProbeOptions {
 };
 
 struct ProbeResult {
-  Eigen::Matrix<double, 6, 6> moduli = Eigen::Matrix<double, 6, 6>::Zero();  ///< C [Pa], Voigt
+  Matrix6 moduli = Matrix6::Zero();  ///< C [Pa], Voigt
   std::size_t sliding_contacts = 0;  ///< largest number sliding at the end of one probe
   bool converged = true;             ///< every relaxation met its criteria
   std::int64_t steps = 0;

@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 
+#include "granet/core/matrix6.hpp"
 #include "granet/core/packing.hpp"
 #include "granet/network/contact_network.hpp"
 #include "granet/network/contact_stiffness.hpp"
@@ -22,8 +23,8 @@ struct ModuliOptions {
 };
 
 struct ModuliReport {
-  Eigen::Matrix<double, 6, 6> moduli = Eigen::Matrix<double, 6, 6>::Zero();  ///< C [Pa]
-  Eigen::Matrix<double, 6, 6> voigt = Eigen::Matrix<double, 6, 6>::Zero();      ///< k / Omega
+  Matrix6 moduli = Matrix6::Zero();  ///< C [Pa]
+  Matrix6 voigt = Matrix6::Zero();   ///< k / Omega
   double symmetry_error = 0.0;
   SolveReport solve;
   int ranks = 1;
