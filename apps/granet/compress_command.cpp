@@ -1,9 +1,12 @@
 #include "compress_command.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <sstream>
+#include <string>
 
 #include "exit_status.hpp"
 #include "granet/core/error.hpp"
@@ -52,6 +55,47 @@ void describe(PackingState& state, const network::StateSummary& s) {
   for (int a = 0; a < 3; ++a) state.run_numbers["sigma_measured_" + std::to_string(a + 1)] = s.stress(a, a);
 }
 
+/// One row of the path's table and JSON: the starting state or a level.
+struct PathRow {
+  std::string branch;  ///< start, loading or unloading
+  double sigma1;       ///< the level's imposed sigma11; NaN: the state's measured one (the start) [Pa]
+  Eigen::Matrix3d strain;
+  double slip;         ///< fraction of contacts near Coulomb's limit; NaN for the start
+  std::int64_t steps;
+  double seconds;
+  bool converged;
+  std::string equilibrium;  ///< as printed: met, NOT met, or the start's record
+};
+
+nlohmann::json row_json(std::size_t index, const PathRow& r, const network::StateSummary& s) {
+  return {{"index", index},
+          {"branch", r.branch},
+          {"loading", r.branch == "start" ? nlohmann::json(nullptr) : nlohmann::json(r.branch == "loading")},
+          {"sigma1", r.sigma1},
+          {"eps11", r.strain(0, 0)},
+          {"eps22", r.strain(1, 1)},
+          {"eps33", r.strain(2, 2)},
+          {"phi", s.solid_fraction},
+          {"z", s.coordination},
+          {"z_star", s.backbone_coordination},
+          {"x0", s.rattler_fraction},
+          {"K0", s.k0},
+          {"c2", s.c2},
+          {"f2", s.f2},
+          {"near_coulomb_fraction", to_json(r.slip)},
+          {"steps", r.steps},
+          {"seconds", r.seconds},
+          {"converged", r.converged}};
+}
+
+void print_row(const PathRow& r, const network::StateSummary& s) {
+  char slip[16] = "-";
+  if (std::isfinite(r.slip)) std::snprintf(slip, sizeof slip, "%.3f", r.slip);
+  std::printf("%-9s %-12.5g %9.2e %7.4f %6.3f %6.3f %6.3f %6.3f %7.4f %7.4f %6s %8.1f %s\n", r.branch.c_str(), r.sigma1,
+              r.strain(0, 0), s.solid_fraction, s.coordination, s.backbone_coordination, s.rattler_fraction, s.k0,
+              s.c2, s.f2, slip, r.seconds, r.equilibrium.c_str());
+}
+
 void run_compress(CompressCommandOptions& o, const MpiSession& mpi) {
   if (!mpi.is_root()) return;  // the DEM is serial
   GRANET_REQUIRE(o.sigma1.empty() || o.decades.empty(), "compress: give --sigma1 or --decades, not both");
@@ -64,6 +108,19 @@ void run_compress(CompressCommandOptions& o, const MpiSession& mpi) {
   bool all_converged = true;
   if (!o.json) std::printf("%-9s %-12s %9s %7s %6s %6s %6s %6s %7s %7s %6s %8s %s\n", "branch", "sigma1 Pa", "eps11",
                            "phi", "z", "z*", "x0", "K0", "c2", "f2", "slip", "seconds", "equilibrium");
+  // Every stored state: its summary into its run/ record, the series rewritten (atomically, so
+  // a killed path keeps its states), and a row of the table and the JSON.
+  auto store = [&](PackingState state, PathRow row) {
+    const network::ContactNetwork net = network::build_contact_network(state.packing);
+    const network::StateSummary summary = network::summarize(state.packing, net);
+    if (!std::isfinite(row.sigma1)) row.sigma1 = summary.stress(0, 0);  // the start: as measured
+    describe(state, summary);
+    series.push_back(std::move(state));
+    write_granet_hdf5(o.out, series);
+    rows.push_back(row_json(series.size() - 1, row, summary));
+    if (!o.json) print_row(row, summary);
+    std::fflush(stdout);
+  };
   {
     // The series starts with the state the path starts from (its record kept), so that its
     // tables and the moduli along the path include the starting point.
@@ -73,22 +130,9 @@ void run_compress(CompressCommandOptions& o, const MpiSession& mpi) {
     start.run_numbers = read.run_numbers;
     if (!read.equilibrium.empty()) start.run_texts["equilibrium"] = read.equilibrium;
     start.run_texts["source"] = o.packing.path;
-    const network::ContactNetwork net = network::build_contact_network(start.packing);
-    const network::StateSummary summary = network::summarize(start.packing, net);
-    describe(start, summary);
-    series.push_back(start);
-    write_granet_hdf5(o.out, series);
-    const bool met = read.equilibrium != "not met";
-    rows.push_back({{"index", 0}, {"branch", "start"}, {"loading", nullptr}, {"sigma1", summary.stress(0, 0)},
-                    {"eps11", 0.0}, {"eps22", 0.0}, {"eps33", 0.0}, {"phi", summary.solid_fraction},
-                    {"z", summary.coordination}, {"z_star", summary.backbone_coordination},
-                    {"x0", summary.rattler_fraction}, {"K0", summary.k0}, {"c2", summary.c2}, {"f2", summary.f2},
-                    {"steps", 0}, {"seconds", 0.0}, {"converged", met}});
-    if (!o.json)
-      std::printf("%-9s %-12.5g %9.2e %7.4f %6.3f %6.3f %6.3f %6.3f %7.4f %7.4f %6s %8.1f %s\n", "start",
-                  summary.stress(0, 0), 0.0, summary.solid_fraction, summary.coordination,
-                  summary.backbone_coordination, summary.rattler_fraction, summary.k0, summary.c2, summary.f2, "-",
-                  0.0, read.equilibrium.empty() ? "unknown" : read.equilibrium.c_str());
+    const double measured = std::numeric_limits<double>::quiet_NaN();
+    store(start, {"start", measured, Eigen::Matrix3d::Zero(), measured, 0, 0.0,
+                  read.equilibrium != "not met", read.equilibrium.empty() ? "unknown" : read.equilibrium});
   }
   dynamics::oedometric_path(
       read.packing, o.path,
@@ -101,29 +145,9 @@ void run_compress(CompressCommandOptions& o, const MpiSession& mpi) {
       },
       [&](const dynamics::PathState& s) {
         progress.finish();
-        PackingState state = s.state;
-        const network::ContactNetwork net = network::build_contact_network(state.packing);
-        const network::StateSummary summary = network::summarize(state.packing, net);
-        describe(state, summary);
-        series.push_back(state);
-        // The series is rewritten (atomically) after every level: a killed path keeps its states.
-        write_granet_hdf5(o.out, series);
         all_converged = all_converged && s.converged;
-        const nlohmann::json row = {{"index", series.size() - 1}, {"branch", s.loading ? "loading" : "unloading"},
-                                    {"loading", s.loading}, {"sigma1", s.sigma1},
-                                    {"eps11", state.strain(0, 0)}, {"eps22", state.strain(1, 1)}, {"eps33", state.strain(2, 2)},
-                                    {"phi", summary.solid_fraction}, {"z", summary.coordination},
-                                    {"z_star", summary.backbone_coordination}, {"x0", summary.rattler_fraction},
-                                    {"K0", summary.k0}, {"c2", summary.c2}, {"f2", summary.f2},
-                                    {"near_coulomb_fraction", s.near_coulomb_fraction}, {"steps", s.steps},
-                                    {"seconds", s.seconds}, {"converged", s.converged}};
-        rows.push_back(row);
-        if (!o.json)
-          std::printf("%-9s %-12.5g %9.2e %7.4f %6.3f %6.3f %6.3f %6.3f %7.4f %7.4f %6.3f %8.1f %s\n",
-                      s.loading ? "loading" : "unloading", s.sigma1, state.strain(0, 0), summary.solid_fraction,
-                      summary.coordination, summary.backbone_coordination, summary.rattler_fraction, summary.k0,
-                      summary.c2, summary.f2, s.near_coulomb_fraction, s.seconds, s.converged ? "met" : "NOT met");
-        std::fflush(stdout);
+        store(s.state, {s.loading ? "loading" : "unloading", s.sigma1, s.state.strain, s.near_coulomb_fraction,
+                        s.steps, s.seconds, s.converged, s.converged ? "met" : "NOT met"});
       });
   if (o.json) std::cout << nlohmann::json{{"out", o.out}, {"converged", all_converged}, {"states", rows}}.dump(2) << std::endl;
   if (!all_converged) command_exit_status() = exit_not_converged;

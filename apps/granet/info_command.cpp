@@ -66,18 +66,7 @@ void print_table(const std::string& path, const ReadResult& read, const network:
   if (s.n_stale_stored_contacts > 0) {
     line("stored contacts no longer touching", std::to_string(s.n_stale_stored_contacts) + " (ignored)");
   }
-  std::string failed;
-  for (const auto& check : checks)
-    if (!check.passed) failed += (failed.empty() ? "" : ", ") + check.name;
-  line("physical checks", failed.empty() ? "all passed" : "FAILED: " + failed + " (see the warnings)");
-}
-
-/// The failed checks' names joined by '+', or "passed": one CSV field.
-std::string checks_field(const std::vector<network::PhysicalCheck>& checks) {
-  std::string failed;
-  for (const auto& check : checks)
-    if (!check.passed) failed += (failed.empty() ? "" : "+") + check.name;
-  return failed.empty() ? "passed" : failed;
+  line("physical checks", checks_line(checks));
 }
 
 /// --all-states: one row per state of the series.

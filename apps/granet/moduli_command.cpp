@@ -123,10 +123,7 @@ void print_report(const std::string& path, const Analysis& a) {
   std::printf("  solver %s on %d rank(s): residual %.2e, symmetry error %.2e, %.3f s (assembly %.3f s)\n",
               r.solve.name.c_str(), r.ranks, r.solve.residual, r.symmetry_error, r.total_seconds, r.assembly_seconds);
   std::printf("  zero modes handled: 3 translations (grounded), %zu two-coordinated grains\n", r.n_two_coordinated);
-  std::string failed;
-  for (const auto& check : a.checks)
-    if (!check.passed) failed += (failed.empty() ? "" : ", ") + check.name;
-  std::printf("  physical checks: %s\n", failed.empty() ? "all passed" : ("FAILED: " + failed + " (see the warnings)").c_str());
+  std::printf("  physical checks: %s\n", checks_line(a.checks).c_str());
 }
 
 /// The contact law and the solver settings a result was computed with.
@@ -181,16 +178,13 @@ void run_moduli_all_states(ModuliCommandOptions& options, const MpiSession& mpi)
       const auto& t = a.ti;
       const auto& d = a.derived;
       const auto& v = a.report.voigt;
-      std::string failed;
-      for (const auto& check : a.checks)
-        if (!check.passed) failed += (failed.empty() ? "" : "+") + check.name;
       std::printf("%zu,\"%s\",%.10g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.6g,%.6g,%.3g,"
                   "%.4g,%.6g,%.6g,%.6g,%.6g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%s\n",
                   k, label.c_str(), a.state.stress(0, 0), a.state.solid_fraction, a.state.backbone_coordination,
                   a.state.k0, t.c11, t.c22, t.c12, t.c23, t.c44, t.c55, d.bulk, d.young1, d.young2, d.poisson12,
                   d.poisson23, a.report.solve.residual, t.deviation, d.vp1, d.vs1, d.vp2, d.vs2, v(0, 0),
                   0.5 * (v(1, 1) + v(2, 2)), v(3, 3), 0.5 * (v(4, 4) + v(5, 5)), a.voigt_bulk,
-                  d.proportional_compliance, a.direct.reuss_compliance, failed.empty() ? "passed" : failed.c_str());
+                  d.proportional_compliance, a.direct.reuss_compliance, checks_field(a.checks).c_str());
     }
   }
   if (mpi.is_root() && options.json) std::cout << rows.dump(2) << std::endl;

@@ -17,7 +17,25 @@ std::string describe(const network::PhysicalCheck& check) {
   return check.name + numbers + ": " + check.advice;
 }
 
+/// The names of the failed checks joined by `separator`; empty when all passed.
+std::string failed_names(const std::vector<network::PhysicalCheck>& checks, const char* separator) {
+  std::string failed;
+  for (const auto& check : checks)
+    if (!check.passed) failed += (failed.empty() ? "" : separator) + check.name;
+  return failed;
+}
+
 }  // namespace
+
+std::string checks_line(const std::vector<network::PhysicalCheck>& checks) {
+  const std::string failed = failed_names(checks, ", ");
+  return failed.empty() ? "all passed" : "FAILED: " + failed + " (see the warnings)";
+}
+
+std::string checks_field(const std::vector<network::PhysicalCheck>& checks) {
+  const std::string failed = failed_names(checks, "+");
+  return failed.empty() ? "passed" : failed;
+}
 
 CheckedNetwork checked_network(const std::string& path, const ReadResult& read, bool strict, bool warn) {
   CheckedNetwork out;

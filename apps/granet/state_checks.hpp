@@ -24,6 +24,11 @@ struct CheckedNetwork {
 /// print the failed checks on stderr. `strict`: throw InputError if any failed.
 CheckedNetwork checked_network(const std::string& path, const ReadResult& read, bool strict, bool warn);
 
+/// For a report line: "all passed", or "FAILED: name, name (see the warnings)".
+std::string checks_line(const std::vector<network::PhysicalCheck>& checks);
+/// For a CSV field: "passed", or the failed names joined by '+'.
+std::string checks_field(const std::vector<network::PhysicalCheck>& checks);
+
 /// {"passed": bool, "failed": [names], "list": [{name, passed, value, limit, advice}]}.
 nlohmann::json checks_json(const std::vector<network::PhysicalCheck>& checks);
 

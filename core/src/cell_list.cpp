@@ -72,7 +72,11 @@ std::vector<NearPair> find_near_pairs(const Cell& cell, const std::vector<Eigen:
   GRANET_REQUIRE(smallest_width > 2.0 * reach,
                  std::string(what) + ": the cell's smallest width (" + std::to_string(smallest_width) +
                      " m) must exceed twice the largest diameter" + (margin > 0.0 ? " plus the skin" : "") + " (" +
-                     std::to_string(2.0 * reach) + " m) for contacts to be unique under the minimum-image convention");
+                     std::to_string(2.0 * reach) + " m) for contacts to be unique under the minimum-image convention" +
+                     // A file whose radius column holds diameters doubles every diameter.
+                     (smallest_width > 2.0 * (largest + margin)
+                          ? "; it would for diameters half as large: does the radius column hold diameters?"
+                          : ""));
   const Bins bins = bin_grains(cell, position, reach);
   pairs.reserve(8 * n);
   std::vector<std::size_t> around;

@@ -39,16 +39,6 @@ std::vector<Contact> find_contacts(const Packing& packing) {
   std::vector<double> radius(packing.n_grains());
   for (std::size_t k = 0; k < radius.size(); ++k) radius[k] = 0.5 * packing.diameter[k];
   std::vector<Contact> contacts;
-  if (radius.empty()) return contacts;
-  const double largest = 2.0 * *std::max_element(radius.begin(), radius.end());
-  const double width = packing.cell.widths().minCoeff();
-  // A file whose radius column holds diameters doubles every diameter: then the cell is too
-  // narrow for the diameters read, but wide enough for half of them.
-  GRANET_REQUIRE(width > 2.0 * largest,
-                 "cell: its smallest width (" + std::to_string(width) + " m) must exceed twice the largest diameter (" +
-                     std::to_string(2.0 * largest) + " m) for contacts to be unique under the minimum-image convention" +
-                     (width > largest ? "; it would for diameters half as large: does the radius column hold diameters?"
-                                      : ""));
   for (const NearPair& pair : find_near_pairs(packing.cell, packing.position, radius, 0.0, "cell")) {
     const double distance = pair.branch.norm();
     const double overlap = radius[pair.i] + radius[pair.j] - distance;
