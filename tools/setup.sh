@@ -8,7 +8,11 @@ build=${GRANET_BUILD_DIR:-$root/build}
 packages=(build-essential cmake git ccache pkg-config
   trilinos-all-dev libptscotch-dev libscotch-dev
   libeigen3-dev libhdf5-openmpi-dev hdf5-tools libopenmpi-dev openmpi-bin
-  libsuitesparse-dev libgtest-dev libcli11-dev nlohmann-json3-dev libopenblas0-pthread)
+  libsuitesparse-dev libgtest-dev libcli11-dev nlohmann-json3-dev libopenblas0-pthread
+  libmumps-dev
+  python3-dev pybind11-dev python3-numpy python3-matplotlib python3-pytest python3-mpi4py
+  lammps liblammps-dev python3-lammps
+  clang libclang-rt-14-dev afl++)
 missing=()
 for package in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" || missing+=("$package")
