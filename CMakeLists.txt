@@ -29,6 +29,8 @@ set(HDF5_PREFER_PARALLEL ON)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.9 REQUIRED)
+include(granetTrilinos)
+include(granetCholmod)
 
 # Common warning flags for our own targets only.
 add_library(granet_warnings INTERFACE)
@@ -60,4 +62,5 @@ write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/granetConfigVersio
   COMPATIBILITY SameMajorVersion)
 install(FILES "${CMAKE_CURRENT_BINARY_DIR}/granetConfig.cmake"
               "${CMAKE_CURRENT_BINARY_DIR}/granetConfigVersion.cmake"
+              cmake/granetTrilinos.cmake cmake/granetCholmod.cmake
         DESTINATION "${GRANET_CMAKE_DIR}")

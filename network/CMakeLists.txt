@@ -2,7 +2,6 @@
 # its stiffness matrices. Only the assembly (dof_maps.cpp, block_assembler.cpp,
 # elastic_system.cpp, vibration_system.cpp, matrix_export.cpp) includes Tpetra; the public
 # headers use Tpetra's forward declarations (tpetra_types.hpp).
-include(granetTrilinos)
 granet_add_module(NAME network
   SOURCES
     src/contact_network.cpp

@@ -1,9 +1,6 @@
 # granet::solvers — moduli by the Schur complement, linear solvers (CHOLMOD, Amesos2, Belos with
 # Ifpack2 or MueLu), estimates, eigenmodes and the mode file. Trilinos appears only in the .cpp files and in
 # linear_solver.hpp / schur_complement.hpp (forward declarations and ParameterList).
-include(granetTrilinos)
-find_path(CHOLMOD_INCLUDE_DIR suitesparse/cholmod.h REQUIRED)
-find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 find_package(LAPACK REQUIRED)
 granet_add_module(NAME solvers
   SOURCES
@@ -32,5 +29,4 @@ granet_add_module(NAME solvers
     src/network_modes.cpp
     src/mode_file.cpp
   PUBLIC_DEPS granet::network MPI::MPI_CXX
-  PRIVATE_DEPS granet::trilinos ${CHOLMOD_LIBRARY} ${LAPACK_LIBRARIES} $<BUILD_INTERFACE:granet_core_hdf5>)
-target_include_directories(granet_solvers PRIVATE ${CHOLMOD_INCLUDE_DIR})
+  PRIVATE_DEPS granet::trilinos granet::cholmod LAPACK::LAPACK $<BUILD_INTERFACE:granet_core_hdf5>)
