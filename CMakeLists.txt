@@ -14,6 +14,7 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(GNUInstallDirs)
 include(granetModule)
 include(CMakePackageConfigHelpers)
+include(granetSanitizers)
 
 option(GRANET_BUILD_TESTS "Build the test suite" ON)
 # Shared libraries keep HDF5, MPI and (later) Trilinos private to granet: a program that links
@@ -50,6 +51,9 @@ endif()
 if(GRANET_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(GRANET_BUILD_TESTS OR GRANET_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 # ---- Installed CMake package: find_package(granet) ----

@@ -6,6 +6,13 @@
 #include "granet/core/error.hpp"
 
 namespace granet {
+namespace {
+
+/// How far from the cell a grain may lie before validation calls it a mistake (fractional
+/// coordinates; far below the int range of the image counts of Cell::wrap).
+constexpr double max_cells_away = 1e6;
+
+}  // namespace
 
 void Packing::add_grain(std::int64_t grain_id, const Eigen::Vector3d& centre, double grain_diameter) {
   id.push_back(grain_id);
@@ -33,6 +40,10 @@ void Packing::validate(const std::string& source) const {
   for (std::size_t k = 0; k < n; ++k) {
     const std::string grain = source + ": grain " + std::to_string(id[k]);
     GRANET_REQUIRE(position[k].allFinite(), grain + ": position is not finite");
+    // Wrapping counts whole cells in an int; a grain this far out is a unit or cell mistake.
+    const double cells_away = cell.to_fractional(position[k]).cwiseAbs().maxCoeff();
+    GRANET_REQUIRE(cells_away < max_cells_away, grain + ": position lies " + std::to_string(cells_away) +
+                                                    " cell lengths from the cell (wrong units, or the wrong cell?)");
     GRANET_REQUIRE(std::isfinite(diameter[k]) && diameter[k] > 0.0,
                    grain + ": diameter must be positive and finite");
     GRANET_REQUIRE(velocity[k].allFinite() && angular_velocity[k].allFinite(),

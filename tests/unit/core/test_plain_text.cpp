@@ -50,6 +50,19 @@ TEST(PlainText, WrapsGrainsOutsideTheCellWithANote) {
   EXPECT_NE(r.notes[0].find("2 grain(s)"), std::string::npos);
 }
 
+// Found while fuzzing (inputs crafted for the fuzz target, fuzz/corpus/plain_text/far_outside_*):
+// the wrap counted the cells in an int, which overflowed; such a grain is a unit or cell
+// mistake, reported as one.
+TEST(PlainText, AGrainMillionsOfCellsAwayIsAnInputError) {
+  expect_input_error([] { read_packing(text_file("far.txt", "1 1 1\n7 3e9 0 0 0.1\n")); },
+                     {"far.txt", "grain 7", "cell lengths from the cell"});
+  expect_input_error([] { read_packing(text_file("tiny.txt", "1e-300 1 1\n7 1e300 0 0 1\n")); },
+                     {"tiny.txt", "grain 7", "cell lengths from the cell"});
+  // Far, but within reach: wrapped as usual.
+  const ReadResult r = read_packing(text_file("near.txt", "1 1 1\n7 1000.5 0 0 0.1\n"));
+  EXPECT_NEAR(r.packing.position[0][0], 0.5, 1e-9);
+}
+
 TEST(PlainText, BadInputNamesFileLineAndField) {
   expect_input_error([] { read_plain_text(text_file("empty.txt", "")); }, {"empty.txt", "empty file"});
   expect_input_error([] { read_plain_text(text_file("comments.txt", "# only\n\n")); }, {"empty file"});
