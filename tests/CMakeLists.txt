@@ -81,3 +81,8 @@ granet_add_gtest(NAME integration_tests NP 1 MAIN granet_gtest_trilinos_main
 
 add_subdirectory(apps)
 add_subdirectory(downstream)
+add_subdirectory(regression)
+
+add_test(NAME tests_declare_their_processors
+  COMMAND ${CMAKE_COMMAND} -DCTEST=${CMAKE_CTEST_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_processors.cmake)

@@ -10,4 +10,5 @@ target_compile_definitions(cli_tests PRIVATE
   GRANET_EXAMPLE_PACKING="${PROJECT_SOURCE_DIR}/data/examples/perturbed_fcc_500.txt")
 add_dependencies(cli_tests granet)
 add_test(NAME cli_tests COMMAND cli_tests)
-set_tests_properties(cli_tests PROPERTIES ENVIRONMENT "${GRANET_MPI_TEST_ENV}" TIMEOUT 300)
+# Some tests start granet under mpiexec -np 2: two processes for ctest -j to count.
+set_tests_properties(cli_tests PROPERTIES ENVIRONMENT "${GRANET_MPI_TEST_ENV}" TIMEOUT 300 PROCESSORS 2 LABELS np2)
