@@ -30,3 +30,23 @@ function(granet_add_gtest)
       LABELS "np${np}")
   endforeach()
 endfunction()
+
+# granet_add_cli_test(NAME <name> SOURCES ... [LIBS ...] [MAIN <library with main>] [DEFINITIONS ...])
+#   A GoogleTest binary that runs the granet executable as a user would (cli_runner.hpp), on
+#   1 rank and under mpiexec -np 2, registered as the test <name> with PROCESSORS 2. It must
+#   not initialise MPI itself: a singleton MPI process cannot launch mpiexec.
+function(granet_add_cli_test)
+  cmake_parse_arguments(T "" "NAME;MAIN" "SOURCES;LIBS;DEFINITIONS" ${ARGN})
+  if(NOT T_MAIN)
+    set(T_MAIN GTest::gtest_main)
+  endif()
+  add_executable(${T_NAME} ${T_SOURCES})
+  target_link_libraries(${T_NAME} PRIVATE ${T_MAIN} ${T_LIBS} granet_warnings)
+  target_include_directories(${T_NAME} PRIVATE ${PROJECT_SOURCE_DIR}/tests/apps)
+  target_compile_definitions(${T_NAME} PRIVATE GRANET_EXECUTABLE="$<TARGET_FILE:granet>"
+    GRANET_MPIEXEC="${MPIEXEC_EXECUTABLE}" ${T_DEFINITIONS})
+  add_dependencies(${T_NAME} granet)
+  add_test(NAME ${T_NAME} COMMAND ${T_NAME})
+  set_tests_properties(${T_NAME} PROPERTIES ENVIRONMENT "${GRANET_MPI_TEST_ENV}" TIMEOUT 300 PROCESSORS 2
+    LABELS np2)
+endfunction()
