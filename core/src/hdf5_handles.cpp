@@ -1,5 +1,7 @@
 #include "hdf5_handles.hpp"
 
+#include <limits>
+
 namespace granet::detail {
 
 Hid& Hid::operator=(Hid&& other) noexcept {
@@ -84,8 +86,24 @@ std::vector<T> read_dataset(const H5Location& at, const std::string& name, hid_t
   for (std::size_t k = 0; matches && k < dims.size(); ++k) matches = dims[k] == 0 || dims[k] == actual[k];
   GRANET_REQUIRE(matches, where + ": expected shape " + shape(dims) + ", found " + shape(actual));
   dims = actual;
+  // A corrupt header (or a dataset never written) may declare far more values than the file
+  // holds: checked before allocating, and the count itself without overflow. Compressed data
+  // is smaller than its values; HDF5 checks it as it decompresses.
+  const hsize_t element = H5Tget_size(type.get());
+  GRANET_REQUIRE(element > 0, where + ": unreadable data type (corrupt file?)");
   hsize_t total = 1;
-  for (hsize_t d : actual) total *= d;
+  for (hsize_t d : actual) {
+    GRANET_REQUIRE(d == 0 || total <= std::numeric_limits<hsize_t>::max() / element / d,
+                   where + ": declares more values than can be addressed (corrupt file?)");
+    total *= d;
+  }
+  Hid creation(H5Dget_create_plist(dataset.get()));
+  if (total > 0 && H5Pget_nfilters(creation.get()) == 0) {
+    const hsize_t stored = H5Dget_storage_size(dataset.get());
+    GRANET_REQUIRE(total * element <= stored, where + ": declares " + std::to_string(total) + " values of " +
+                                                  std::to_string(element) + " bytes but holds " + std::to_string(stored) +
+                                                  " bytes (truncated or corrupt file?)");
+  }
   std::vector<T> values(total);
   if (total > 0) {
     GRANET_REQUIRE(H5Dread(dataset.get(), memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) >= 0,

@@ -51,7 +51,11 @@ ModeFile read_mode_file(const std::string& path) {
   m.problem = hdf5::read_string_attribute(group.get(), "problem", at.where("problem"));
   m.method = hdf5::read_string_attribute(group.get(), "method", at.where("method"));
   m.springs = hdf5::read_string_attribute(group.get(), "springs", at.where("springs"));
-  m.dofs_per_grain = static_cast<int>(hdf5::read_int_attribute(group.get(), "dofs_per_grain", at.where("dofs_per_grain")));
+  const long long dofs = hdf5::read_int_attribute(group.get(), "dofs_per_grain", at.where("dofs_per_grain"));
+  // Checked before it shapes the read: 0 would let "vectors" have any third extent.
+  GRANET_REQUIRE(dofs == 3 || dofs == 6,
+                 at.where("dofs_per_grain") + ": must be 3 or 6, found " + std::to_string(dofs));
+  m.dofs_per_grain = static_cast<int>(dofs);
   std::vector<hsize_t> grains{0}, modes{0};
   const auto ids = hdf5::read_int64s(at, "grain_id", grains);
   m.grain_id.assign(ids.begin(), ids.end());
@@ -62,6 +66,13 @@ ModeFile read_mode_file(const std::string& path) {
   m.rotational_share = hdf5::read_doubles(at, "rotational_share", same);
   std::vector<hsize_t> shape{modes[0], grains[0], static_cast<hsize_t>(m.dofs_per_grain)};
   m.vectors = hdf5::read_doubles(at, "vectors", shape);
+  // An extent of 0 in a shape means "any": a file without modes or grains must have empty
+  // arrays throughout, checked here.
+  const std::size_t n = m.n_modes();
+  GRANET_REQUIRE(m.omega.size() == n && m.participation.size() == n && m.rotational_share.size() == n &&
+                     m.vectors.size() == n * m.grain_id.size() * static_cast<std::size_t>(dofs),
+                 path + ": /modes: array sizes do not match " + std::to_string(n) + " modes of " +
+                     std::to_string(m.grain_id.size()) + " grains");
   return m;
 }
 

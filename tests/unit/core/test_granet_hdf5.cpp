@@ -156,6 +156,35 @@ TEST(GranetHdf5, BadFilesNameTheObject) {
                      {"text.h5", "not an HDF5 file"});
 }
 
+/// Replaces a dataset by one of the given shape whose values were never written: its header
+/// declares them, the file holds none.
+void declare_unwritten(hid_t file, const char* path, hid_t type, std::vector<hsize_t> dims) {
+  H5Ldelete(file, path, H5P_DEFAULT);
+  const hid_t space = H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr);
+  H5Dclose(H5Dcreate2(file, path, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+  H5Sclose(space);
+}
+
+// Found while fuzzing the granet HDF5 reader (an input crafted for its fuzz target,
+// fuzz/corpus/granet_hdf5/huge_declared_ids.h5): a
+// header declaring 10^12 ids made the reader allocate 8 TB before reading any.
+TEST(GranetHdf5, ValuesDeclaredButNotInTheFileAreAnErrorNotAnAllocation) {
+  expect_input_error(
+      [] {
+        read_granet_hdf5(corrupted("huge.h5", [](hid_t f) {
+          declare_unwritten(f, "/states/000000/grains/id", H5T_STD_I64LE, {1000000000000ULL});
+        }));
+      },
+      {"huge.h5: /states/000000/grains/id", "declares 1000000000000 values of 8 bytes but holds 0 bytes"});
+  expect_input_error(
+      [] {
+        read_granet_hdf5(corrupted("unwritten.h5", [](hid_t f) {
+          declare_unwritten(f, "/states/000000/grains/position", H5T_IEEE_F64LE, {27, 3});
+        }));
+      },
+      {"unwritten.h5: /states/000000/grains/position", "declares 81 values"});
+}
+
 TEST(GranetHdf5, TruncatedFileIsAnErrorNotACrash) {
   const std::string path = testing::scratch_path("truncated.h5");
   write_granet_hdf5(path, testing::simple_cubic(6, 1e-3, 1e-4));
