@@ -126,8 +126,9 @@ std::vector<PackingState> read_granet_hdf5(const std::string& path) {
   const H5Location root{file.get(), path, "/"};
   Hid states_group = detail::open_group(root, "states");
   const H5Location at{states_group.get(), path, "/states"};
+  // No reserve: n_states comes from the file, and a corrupt count must meet the missing
+  // state's error, not a length_error from reserving 10^18 states.
   std::vector<PackingState> states;
-  states.reserve(n_states);
   for (std::size_t k = 0; k < n_states; ++k) states.push_back(read_state(at, k));
   return states;
 }

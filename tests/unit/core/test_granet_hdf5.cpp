@@ -166,8 +166,8 @@ void declare_unwritten(hid_t file, const char* path, hid_t type, std::vector<hsi
 }
 
 // Found while fuzzing the granet HDF5 reader (an input crafted for its fuzz target,
-// fuzz/corpus/granet_hdf5/huge_declared_ids.h5): a
-// header declaring 10^12 ids made the reader allocate 8 TB before reading any.
+// fuzz/corpus/granet_hdf5/huge_declared_ids.h5): a header declaring 10^12 ids made the reader
+// allocate 8 TB before reading any.
 TEST(GranetHdf5, ValuesDeclaredButNotInTheFileAreAnErrorNotAnAllocation) {
   expect_input_error(
       [] {
@@ -183,6 +183,14 @@ TEST(GranetHdf5, ValuesDeclaredButNotInTheFileAreAnErrorNotAnAllocation) {
         }));
       },
       {"unwritten.h5: /states/000000/grains/position", "declares 81 values"});
+}
+
+// Found by fuzzing the granet HDF5 reader (fuzz/corpus/granet_hdf5/huge_n_states.h5): reading
+// the series reserved n_states states before finding them, a length_error for a corrupt count.
+TEST(GranetHdf5, ACorruptStateCountMeetsTheMissingState) {
+  expect_input_error(
+      [] { read_granet_hdf5(corrupted("nstates.h5", [](hid_t f) { set_int_attribute(f, "n_states", 1000000000000000000LL); })); },
+      {"nstates.h5: /states/000001", "missing group"});
 }
 
 TEST(GranetHdf5, TruncatedFileIsAnErrorNotACrash) {
