@@ -24,6 +24,10 @@ options=()
 [ -f "$root/fuzz/$target.dict" ] && options+=("-dict=$root/fuzz/$target.dict")
 # Sizes: the text seeds are a few hundred bytes, the HDF5 seeds tens of kilobytes.
 # A single input taking more than 10 s is a hang; more than 2 GB of memory, a finding too.
+# An absurd allocation fails as it would without ASan (malloc returns NULL, which HDF5
+# handles); HDF5's own leaks on corrupt files are suppressed (tools/lsan.supp), ours are not.
+export ASAN_OPTIONS="allocator_may_return_null=1:${ASAN_OPTIONS:-}"
+export LSAN_OPTIONS="suppressions=$root/tools/lsan.supp:${LSAN_OPTIONS:-}"
 cd "$findings"
 "$build/fuzz/${target}_fuzz" "$corpus" "$root/fuzz/corpus/$target" "${options[@]}" \
   -fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1 \
