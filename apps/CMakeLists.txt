@@ -1,7 +1,8 @@
-# The `granet` command line: thin drivers over the libraries.
-add_executable(granet
-  granet/main.cpp
+# The `granet` command line: thin drivers over the libraries. The commands are a static library
+# of their own so that the Python module (python/) runs the same code with the same options.
+add_library(granet_apps STATIC
   granet/mpi_session.cpp
+  granet/root_result.cpp
   granet/packing_options.cpp
   granet/json_output.cpp
   granet/state_checks.cpp
@@ -17,6 +18,9 @@ add_executable(granet
   granet/mode_options.cpp
   granet/modes_command.cpp
   granet/floppy_command.cpp)
-target_link_libraries(granet PRIVATE granet::dynamics granet::network granet::solvers CLI11::CLI11 nlohmann_json::nlohmann_json
-  MPI::MPI_CXX granet_warnings)
+target_include_directories(granet_apps PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/granet)
+target_link_libraries(granet_apps PUBLIC granet::dynamics granet::network granet::solvers CLI11::CLI11
+  nlohmann_json::nlohmann_json MPI::MPI_CXX PRIVATE granet_warnings)
+add_executable(granet granet/main.cpp)
+target_link_libraries(granet PRIVATE granet_apps granet_warnings)
 install(TARGETS granet EXPORT granetTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

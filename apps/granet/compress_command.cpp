@@ -14,9 +14,11 @@
 #include "granet/dynamics/compression.hpp"
 #include "granet/network/contact_network.hpp"
 #include "granet/network/state_summary.hpp"
+#include "command_arguments.hpp"
 #include "json_output.hpp"
 #include "packing_options.hpp"
 #include "progress_line.hpp"
+#include "root_result.hpp"
 
 namespace granet::apps {
 namespace {
@@ -96,17 +98,20 @@ void print_row(const PathRow& r, const network::StateSummary& s) {
               s.c2, s.f2, slip, r.seconds, r.equilibrium.c_str());
 }
 
-void run_compress(CompressCommandOptions& o, const MpiSession& mpi) {
-  if (!mpi.is_root()) return;  // the DEM is serial
+/// The report's JSON on rank 0 (null elsewhere); printed (as JSON or a table, row by row) if `print`.
+nlohmann::json run_compress(CompressCommandOptions& o, bool root, const ReadResult* in_memory, bool print) {
+  if (!root) return nullptr;  // the DEM is serial
   GRANET_REQUIRE(o.sigma1.empty() || o.decades.empty(), "compress: give --sigma1 or --decades, not both");
   o.path.levels = !o.sigma1.empty() ? o.sigma1 : !o.decades.empty() ? parse_decades(o.decades) : dynamics::seed_levels();
-  const ReadResult read = read_packing(o.packing.path, o.packing.read_options());
-  for (const std::string& note : read.notes) std::cerr << "note: " << o.packing.path << ": " << note << '\n';
+  const ReadResult read = o.packing.read(in_memory);
+  if (print)
+    for (const std::string& note : read.notes) std::cerr << "note: " << o.packing.path << ": " << note << '\n';
   ProgressLine progress(!o.quiet);
   std::vector<PackingState> series;
   nlohmann::json rows = nlohmann::json::array();
   bool all_converged = true;
-  if (!o.json) std::printf("%-9s %-12s %9s %7s %6s %6s %6s %6s %7s %7s %6s %8s %s\n", "branch", "sigma1 Pa", "eps11",
+  const bool table = print && !o.json;
+  if (table) std::printf("%-9s %-12s %9s %7s %6s %6s %6s %6s %7s %7s %6s %8s %s\n", "branch", "sigma1 Pa", "eps11",
                            "phi", "z", "z*", "x0", "K0", "c2", "f2", "slip", "seconds", "equilibrium");
   // Every stored state: its summary into its run/ record, the series rewritten (atomically, so
   // a killed path keeps its states), and a row of the table and the JSON.
@@ -118,7 +123,7 @@ void run_compress(CompressCommandOptions& o, const MpiSession& mpi) {
     series.push_back(std::move(state));
     write_granet_hdf5(o.out, series);
     rows.push_back(row_json(series.size() - 1, row, summary));
-    if (!o.json) print_row(row, summary);
+    if (table) print_row(row, summary);
     std::fflush(stdout);
   };
   {
@@ -149,8 +154,30 @@ void run_compress(CompressCommandOptions& o, const MpiSession& mpi) {
         store(s.state, {s.loading ? "loading" : "unloading", s.sigma1, s.state.strain, s.near_coulomb_fraction,
                         s.steps, s.seconds, s.converged, s.converged ? "met" : "NOT met"});
       });
-  if (o.json) std::cout << nlohmann::json{{"out", o.out}, {"converged", all_converged}, {"states", rows}}.dump(2) << std::endl;
+  const nlohmann::json out = {{"out", o.out}, {"converged", all_converged}, {"states", rows}};
+  if (print && o.json) std::cout << out.dump(2) << std::endl;
   if (!all_converged) command_exit_status() = exit_not_converged;
+  return out;
+}
+
+void declare_compress_options(CLI::App& command, CompressCommandOptions& o) {
+  o.packing.declare(command);
+  command.add_option("--sigma1", o.sigma1, "Comma-separated sigma1 levels of the loading branch [Pa]")->delimiter(',');
+  command.add_option("--decades", o.decades, "a:b:n = levels from 10^a to 10^b Pa, n per decade");
+  command.add_flag("--unload", o.path.unload, "Then unload through the same levels");
+  command.add_option("--out", o.out, "Output granet HDF5 series")->required();
+  command.add_option("--inertia", o.path.inertia, "Inertia number capping the strain rate")->capture_default_str();
+  command.add_option("--stabilization", o.path.stabilization_steps, "Steps at fixed stress before storing a state")
+      ->capture_default_str();
+  command.add_option("--force-tol", o.path.criteria.force, "Equilibrium: max |net force| / <F_N>")->capture_default_str();
+  // --global-damping: the former name, kept as an alias.
+  command.add_option("--local-damping,--global-damping", o.path.parameters.local_damping,
+                     "Cundall's local damping fraction")
+      ->capture_default_str();
+  command.add_option("--max-steps", o.path.max_steps_per_level, "Give up a level after this many steps")
+      ->capture_default_str();
+  command.add_flag("--json", o.json, "Print one JSON object with a row per state");
+  command.add_flag("--quiet", o.quiet, "No progress on stderr");
 }
 
 }  // namespace
@@ -158,24 +185,14 @@ void run_compress(CompressCommandOptions& o, const MpiSession& mpi) {
 void register_compress_command(CLI::App& app, const MpiSession& mpi) {
   auto o = std::make_shared<CompressCommandOptions>();
   CLI::App* command = app.add_subcommand("compress", "Oedometric loading path: one equilibrated state per sigma1 level");
-  o->packing.declare(*command);
-  command->add_option("--sigma1", o->sigma1, "Comma-separated sigma1 levels of the loading branch [Pa]")->delimiter(',');
-  command->add_option("--decades", o->decades, "a:b:n = levels from 10^a to 10^b Pa, n per decade");
-  command->add_flag("--unload", o->path.unload, "Then unload through the same levels");
-  command->add_option("--out", o->out, "Output granet HDF5 series")->required();
-  command->add_option("--inertia", o->path.inertia, "Inertia number capping the strain rate")->capture_default_str();
-  command->add_option("--stabilization", o->path.stabilization_steps, "Steps at fixed stress before storing a state")
-      ->capture_default_str();
-  command->add_option("--force-tol", o->path.criteria.force, "Equilibrium: max |net force| / <F_N>")->capture_default_str();
-  // --global-damping: the former name, kept as an alias.
-  command->add_option("--local-damping,--global-damping", o->path.parameters.local_damping,
-                      "Cundall's local damping fraction")
-      ->capture_default_str();
-  command->add_option("--max-steps", o->path.max_steps_per_level, "Give up a level after this many steps")
-      ->capture_default_str();
-  command->add_flag("--json", o->json, "Print one JSON object with a row per state");
-  command->add_flag("--quiet", o->quiet, "No progress on stderr");
-  command->callback([o, &mpi] { run_compress(*o, mpi); });
+  declare_compress_options(*command, *o);
+  command->callback([o, &mpi] { run_compress(*o, mpi.is_root(), nullptr, true); });
+}
+
+nlohmann::json compress_json(const std::vector<std::string>& args, const ReadResult* in_memory) {
+  CompressCommandOptions options;
+  parse_command_arguments("compress", args, options, declare_compress_options);
+  return run_compress(options, is_root_rank(), in_memory, false);
 }
 
 }  // namespace granet::apps

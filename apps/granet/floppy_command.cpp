@@ -6,10 +6,12 @@
 
 #include "granet/network/contact_network.hpp"
 #include "granet/solvers/network_modes.hpp"
+#include "command_arguments.hpp"
 #include "json_output.hpp"
 #include "mode_options.hpp"
 #include "packing_options.hpp"
 #include "provenance.hpp"
+#include "root_result.hpp"
 #include "state_checks.hpp"
 
 namespace granet::apps {
@@ -90,26 +92,36 @@ void print_report(const std::string& path, const Packing& packing, const solvers
   std::printf("  method %s\n", f.method.c_str());
 }
 
-void run_floppy(FloppyCommandOptions& options, const MpiSession& mpi) {
-  const ReadResult read = read_packing(options.packing.path, options.packing.read_options());
-  const CheckedNetwork checked = checked_network(options.packing.path, read, options.packing.strict, mpi.is_root());
+/// The report's JSON on rank 0 (null elsewhere); printed (as JSON or a report) if `print`.
+nlohmann::json run_floppy(FloppyCommandOptions& options, bool root, const ReadResult* in_memory, bool print) {
+  const ReadResult read = options.packing.read(in_memory);
+  const CheckedNetwork checked = checked_network(options.packing.path, read, options.packing.strict, root && print);
   const network::ContactNetwork& net = checked.network;
   solvers::ModesOptions modes = options.common.modes();
   modes.nev = 1;  // the kernel is confirmed once the search reaches one non-zero mode
   const solvers::NetworkModes a =
       solvers::analyse_network_modes(MPI_COMM_WORLD, read.packing, net, options.common.vibration(true), modes);
-  if (!mpi.is_root()) return;
-  for (const std::string& note : read.notes) std::cerr << "note: " << options.packing.path << ": " << note << '\n';
-  if (options.json) {
-    nlohmann::json out = to_json(read.packing, a.floppy);
-    out["checks"] = checks_json(checked.checks);
-    out["source"] = provenance_json(options.packing, read);
-    out["settings"] = options.common.settings_json();
+  if (!root) return nullptr;
+  if (print)
+    for (const std::string& note : read.notes) std::cerr << "note: " << options.packing.path << ": " << note << '\n';
+  nlohmann::json out = to_json(read.packing, a.floppy);
+  out["checks"] = checks_json(checked.checks);
+  out["source"] = provenance_json(options.packing, read);
+  out["settings"] = options.common.settings_json();
+  if (print && options.json) {
     std::cout << out.dump(2) << std::endl;
-  } else {
+  } else if (print) {
     print_report(options.packing.path, read.packing, a.floppy);
     std::printf("  source: %s\n", provenance_line(options.packing, read).c_str());
   }
+  return out;
+}
+
+void declare_floppy_options(CLI::App& command, FloppyCommandOptions& options) {
+  options.packing.declare(command);
+  options.packing.declare_strict(command);
+  options.common.declare(command);
+  command.add_flag("--json", options.json, "Print one JSON object instead of a report");
 }
 
 }  // namespace
@@ -117,11 +129,14 @@ void run_floppy(FloppyCommandOptions& options, const MpiSession& mpi) {
 void register_floppy_command(CLI::App& app, const MpiSession& mpi) {
   auto options = std::make_shared<FloppyCommandOptions>();
   CLI::App* command = app.add_subcommand("floppy", "Floppy modes: zero modes by kind, mechanisms, hyperstaticity");
-  options->packing.declare(*command);
-  options->packing.declare_strict(*command);
-  options->common.declare(*command);
-  command->add_flag("--json", options->json, "Print one JSON object instead of a report");
-  command->callback([options, &mpi] { run_floppy(*options, mpi); });
+  declare_floppy_options(*command, *options);
+  command->callback([options, &mpi] { run_floppy(*options, mpi.is_root(), nullptr, true); });
+}
+
+nlohmann::json floppy_json(const std::vector<std::string>& args, const ReadResult* in_memory) {
+  FloppyCommandOptions options;
+  parse_command_arguments("floppy", args, options, declare_floppy_options);
+  return run_floppy(options, is_root_rank(), in_memory, false);
 }
 
 }  // namespace granet::apps

@@ -8,9 +8,11 @@
 
 #include "granet/network/contact_network.hpp"
 #include "granet/network/state_summary.hpp"
+#include "command_arguments.hpp"
 #include "json_output.hpp"
 #include "packing_options.hpp"
 #include "provenance.hpp"
+#include "root_result.hpp"
 #include "state_checks.hpp"
 
 namespace granet::apps {
@@ -69,48 +71,46 @@ void print_table(const std::string& path, const ReadResult& read, const network:
   line("physical checks", checks_line(checks));
 }
 
-/// --all-states: one row per state of the series.
-void run_info_all_states(const InfoOptions& options, const MpiSession& mpi) {
+/// --all-states: one row per state of the series (the rows on rank 0; the CSV table if `print`).
+nlohmann::json run_info_all_states(const InfoOptions& options, bool root, bool print) {
   const std::size_t n = options.packing.count_states();
   nlohmann::json rows = nlohmann::json::array();
-  if (mpi.is_root() && !options.json)
+  if (root && print && !options.json)
     std::printf("index,label,sigma11,sigma22,sigma33,P,phi,z,z_star,x0,K0,c2,f2,force_imbalance,checks\n");
   for (std::size_t k = 0; k < n; ++k) {
     PackingOptions one = options.packing;
     one.state = static_cast<long>(k);
     const ReadResult read = read_packing(one.path, one.read_options());
     const CheckedNetwork checked =
-        checked_network(one.path + " state " + std::to_string(k), read, options.packing.strict, mpi.is_root());
+        checked_network(one.path + " state " + std::to_string(k), read, options.packing.strict, root && print);
     const network::StateSummary& s = checked.summary;
-    if (!mpi.is_root()) continue;
+    if (!root) continue;
     const std::string& label = read.label;
-    if (options.json) {
-      nlohmann::json row = to_json(s);
-      row["index"] = k;
-      row["label"] = label;
-      row["checks"] = checks_json(checked.checks);
-      rows.push_back(row);
-    } else {
+    nlohmann::json row = to_json(s);
+    row["index"] = k;
+    row["label"] = label;
+    row["checks"] = checks_json(checked.checks);
+    rows.push_back(row);
+    if (print && !options.json) {
       std::printf("%zu,\"%s\",%.10g,%.10g,%.10g,%.10g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.4g,%s\n", k, label.c_str(),
                   s.stress(0, 0), s.stress(1, 1), s.stress(2, 2), s.pressure, s.solid_fraction, s.coordination,
                   s.backbone_coordination, s.rattler_fraction, s.k0, s.c2, s.f2, s.force_imbalance,
                   checks_field(checked.checks).c_str());
     }
   }
-  if (mpi.is_root() && options.json) std::cout << rows.dump(2) << std::endl;
+  if (root && print && options.json) std::cout << rows.dump(2) << std::endl;
+  return root ? rows : nlohmann::json();
 }
 
-void run_info(const InfoOptions& options, const MpiSession& mpi) {
-  if (options.packing.all_states) return run_info_all_states(options, mpi);
+/// The report's JSON on rank 0 (null elsewhere); printed (as JSON or a table) if `print`.
+nlohmann::json run_info(const InfoOptions& options, bool root, const ReadResult* in_memory, bool print) {
+  if (options.packing.all_states && !in_memory) return run_info_all_states(options, root, print);
   // Every rank reads and analyses the (small) state; rank 0 alone prints.
-  const ReadResult read = read_packing(options.packing.path, options.packing.read_options());
-  const CheckedNetwork checked = checked_network(options.packing.path, read, options.packing.strict, mpi.is_root());
-  if (!mpi.is_root()) return;
-  for (const std::string& note : read.notes) std::cerr << "note: " << options.packing.path << ": " << note << '\n';
-  if (!options.json) {
-    print_table(options.packing.path, read, checked.summary, checked.checks);
-    return;
-  }
+  const ReadResult read = options.packing.read(in_memory);
+  const CheckedNetwork checked = checked_network(options.packing.path, read, options.packing.strict, root && print);
+  if (!root) return nullptr;
+  if (print)
+    for (const std::string& note : read.notes) std::cerr << "note: " << options.packing.path << ": " << note << '\n';
   nlohmann::json out = to_json(checked.summary);
   out["checks"] = checks_json(checked.checks);
   out["source"] = provenance_json(options.packing, read);
@@ -120,7 +120,16 @@ void run_info(const InfoOptions& options, const MpiSession& mpi) {
   const Material& m = read.packing.material;
   out["material"] = {{"E", m.youngs_modulus}, {"nu", m.poisson_ratio}, {"mu", m.friction}, {"density", m.density}};
   out["notes"] = read.notes;
-  std::cout << out.dump(2) << std::endl;
+  if (print && options.json) std::cout << out.dump(2) << std::endl;
+  if (print && !options.json) print_table(options.packing.path, read, checked.summary, checked.checks);
+  return out;
+}
+
+void declare_info_options(CLI::App& command, InfoOptions& options) {
+  options.packing.declare(command);
+  options.packing.declare_all_states(command);
+  options.packing.declare_strict(command);
+  command.add_flag("--json", options.json, "Print one JSON object instead of a table");
 }
 
 }  // namespace
@@ -128,11 +137,14 @@ void run_info(const InfoOptions& options, const MpiSession& mpi) {
 void register_info_command(CLI::App& app, const MpiSession& mpi) {
   auto options = std::make_shared<InfoOptions>();
   CLI::App* command = app.add_subcommand("info", "Describe a packing: density, coordination, stress, fabric, equilibrium");
-  options->packing.declare(*command);
-  options->packing.declare_all_states(*command);
-  options->packing.declare_strict(*command);
-  command->add_flag("--json", options->json, "Print one JSON object instead of a table");
-  command->callback([options, &mpi] { run_info(*options, mpi); });
+  declare_info_options(*command, *options);
+  command->callback([options, &mpi] { run_info(*options, mpi.is_root(), nullptr, true); });
+}
+
+nlohmann::json info_json(const std::vector<std::string>& args, const ReadResult* in_memory) {
+  InfoOptions options;
+  parse_command_arguments("info", args, options, declare_info_options);
+  return run_info(options, is_root_rank(), in_memory, false);
 }
 
 }  // namespace granet::apps

@@ -13,10 +13,12 @@
 #include "granet/network/contact_network.hpp"
 #include "granet/solvers/mode_file.hpp"
 #include "granet/solvers/network_modes.hpp"
+#include "command_arguments.hpp"
 #include "json_output.hpp"
 #include "mode_options.hpp"
 #include "packing_options.hpp"
 #include "provenance.hpp"
+#include "root_result.hpp"
 #include "state_checks.hpp"
 
 namespace granet::apps {
@@ -194,9 +196,10 @@ void write_modes(const std::string& path, const Packing& packing, const solvers:
   solvers::write_mode_file(path, file);
 }
 
-void run_modes(ModesCommandOptions& options, const MpiSession& mpi) {
-  const ReadResult read = read_packing(options.packing.path, options.packing.read_options());
-  const CheckedNetwork checked = checked_network(options.packing.path, read, options.packing.strict, mpi.is_root());
+/// The report's JSON on rank 0 (null elsewhere); printed (as JSON or a report) if `print`.
+nlohmann::json run_modes(ModesCommandOptions& options, bool root, const ReadResult* in_memory, bool print) {
+  const ReadResult read = options.packing.read(in_memory);
+  const CheckedNetwork checked = checked_network(options.packing.path, read, options.packing.strict, root && print);
   const network::ContactNetwork& net = checked.network;
   solvers::ModesOptions modes = options.common.modes();
   modes.nev = options.nev;
@@ -212,20 +215,48 @@ void run_modes(ModesCommandOptions& options, const MpiSession& mpi) {
   }
   std::optional<DensityOfStates> dos;
   if (options.dos_bins > 0) dos = density_of_states(a, options);
-  if (!mpi.is_root()) return;
-  for (const std::string& note : read.notes) std::cerr << "note: " << options.packing.path << ": " << note << '\n';
+  if (!root) return nullptr;
+  if (print)
+    for (const std::string& note : read.notes) std::cerr << "note: " << options.packing.path << ": " << note << '\n';
   if (!options.csv_path.empty()) write_csv(options.csv_path, a.spectrum);
   if (!options.modes_path.empty()) write_modes(options.modes_path, read.packing, a);
-  if (options.json) {
-    nlohmann::json out = to_json(a, dos);
-    out["checks"] = checks_json(checked.checks);
-    out["source"] = provenance_json(options.packing, read);
-    out["settings"] = options.common.settings_json();
+  nlohmann::json out = to_json(a, dos);
+  out["checks"] = checks_json(checked.checks);
+  out["source"] = provenance_json(options.packing, read);
+  out["settings"] = options.common.settings_json();
+  if (print && options.json) {
     std::cout << out.dump(2) << std::endl;
-  } else {
+  } else if (print) {
     print_report(options.packing.path, a, dos);
     std::printf("  source: %s\n", provenance_line(options.packing, read).c_str());
   }
+  return out;
+}
+
+void declare_modes_options(CLI::App& command, ModesCommandOptions& options) {
+  options.packing.declare(command);
+  options.packing.declare_strict(command);
+  options.common.declare(command);
+  command.add_option("--nev", options.nev, "The lowest K non-zero modes (the dense path computes all)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str()
+      ->each([&options](const std::string&) { options.nev_given = true; });
+  command.add_option("--window", options.window, "Only modes with omega in wmin:wmax [rad/s]");
+  auto* mass = command.add_flag("--mass", "K~ v = omega^2 M v (the default)");
+  auto* stiffness = command.add_flag("--stiffness", options.stiffness, "The plain stiffness spectrum K~ v = lambda v");
+  mass->excludes(stiffness);
+  command.add_option("--dos", options.dos_bins, "Density of states as a histogram of this many bins")->check(CLI::PositiveNumber);
+  command.add_option("--dos-method", options.dos_method,
+                     "exact (the whole spectrum, dense path), kpm (kernel polynomial estimate) or auto")
+      ->check(CLI::IsMember({"auto", "exact", "kpm"}))
+      ->capture_default_str();
+  command.add_option("--dos-max", options.dos_max, "Upper edge of the histogram [rad/s] (default: the largest frequency, or sqrt(||A||))")
+      ->check(CLI::PositiveNumber);
+  command.add_option("--kpm-moments", options.kpm_moments, "Chebyshev moments of the KPM estimate")->capture_default_str();
+  command.add_option("--kpm-vectors", options.kpm_vectors, "Random vectors of the KPM estimate")->capture_default_str();
+  command.add_option("--csv", options.csv_path, "Write omega, participation, rotational share per mode to this CSV file");
+  command.add_option("--modes", options.modes_path, "Store the eigenvectors in this HDF5 file (docs/modes.md)");
+  command.add_flag("--json", options.json, "Print one JSON object instead of a report");
 }
 
 }  // namespace
@@ -233,30 +264,14 @@ void run_modes(ModesCommandOptions& options, const MpiSession& mpi) {
 void register_modes_command(CLI::App& app, const MpiSession& mpi) {
   auto options = std::make_shared<ModesCommandOptions>();
   CLI::App* command = app.add_subcommand("modes", "Eigenmodes of the contact network: frequencies, participation, density of states");
-  options->packing.declare(*command);
-  options->packing.declare_strict(*command);
-  options->common.declare(*command);
-  command->add_option("--nev", options->nev, "The lowest K non-zero modes (the dense path computes all)")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str()
-      ->each([options](const std::string&) { options->nev_given = true; });
-  command->add_option("--window", options->window, "Only modes with omega in wmin:wmax [rad/s]");
-  auto* mass = command->add_flag("--mass", "K~ v = omega^2 M v (the default)");
-  auto* stiffness = command->add_flag("--stiffness", options->stiffness, "The plain stiffness spectrum K~ v = lambda v");
-  mass->excludes(stiffness);
-  command->add_option("--dos", options->dos_bins, "Density of states as a histogram of this many bins")->check(CLI::PositiveNumber);
-  command->add_option("--dos-method", options->dos_method,
-                      "exact (the whole spectrum, dense path), kpm (kernel polynomial estimate) or auto")
-      ->check(CLI::IsMember({"auto", "exact", "kpm"}))
-      ->capture_default_str();
-  command->add_option("--dos-max", options->dos_max, "Upper edge of the histogram [rad/s] (default: the largest frequency, or sqrt(||A||))")
-      ->check(CLI::PositiveNumber);
-  command->add_option("--kpm-moments", options->kpm_moments, "Chebyshev moments of the KPM estimate")->capture_default_str();
-  command->add_option("--kpm-vectors", options->kpm_vectors, "Random vectors of the KPM estimate")->capture_default_str();
-  command->add_option("--csv", options->csv_path, "Write omega, participation, rotational share per mode to this CSV file");
-  command->add_option("--modes", options->modes_path, "Store the eigenvectors in this HDF5 file (docs/modes.md)");
-  command->add_flag("--json", options->json, "Print one JSON object instead of a report");
-  command->callback([options, &mpi] { run_modes(*options, mpi); });
+  declare_modes_options(*command, *options);
+  command->callback([options, &mpi] { run_modes(*options, mpi.is_root(), nullptr, true); });
+}
+
+nlohmann::json modes_json(const std::vector<std::string>& args, const ReadResult* in_memory) {
+  ModesCommandOptions options;
+  parse_command_arguments("modes", args, options, declare_modes_options);
+  return run_modes(options, is_root_rank(), in_memory, false);
 }
 
 }  // namespace granet::apps

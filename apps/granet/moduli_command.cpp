@@ -11,9 +11,11 @@
 #include "granet/solvers/elastic_analysis.hpp"
 #include "granet/solvers/estimates.hpp"
 #include "granet/solvers/moduli.hpp"
+#include "command_arguments.hpp"
 #include "json_output.hpp"
 #include "packing_options.hpp"
 #include "provenance.hpp"
+#include "root_result.hpp"
 #include "state_checks.hpp"
 
 namespace granet::apps {
@@ -153,28 +155,28 @@ Analysis analyse(const std::string& path, const ReadResult& read, ModuliCommandO
   return a;
 }
 
-/// --all-states: the moduli of every state of the series, one row each (collective).
-void run_moduli_all_states(ModuliCommandOptions& options, const MpiSession& mpi) {
+/// --all-states: the moduli of every state of the series, one row each (collective; the rows
+/// on rank 0, printed if `print`).
+nlohmann::json run_moduli_all_states(ModuliCommandOptions& options, bool root, bool print) {
   const std::size_t n = options.packing.count_states();
   nlohmann::json rows = nlohmann::json::array();
-  if (mpi.is_root() && !options.json)
+  if (root && print && !options.json)
     std::printf("index,label,sigma11,phi,z_star,K0,C11,C22,C12,C23,C44,C55,B,E1,E2,nu12,nu23,residual,"
                 "ti_deviation,VP1,VS1,VP2,VS2,C11_voigt,C22_voigt,C44_voigt,C55_voigt,B_voigt,S_P,S_P_reuss,checks\n");
   for (std::size_t k = 0; k < n; ++k) {
     PackingOptions one = options.packing;
     one.state = static_cast<long>(k);
     const ReadResult read = read_packing(one.path, one.read_options());
-    const Analysis a = analyse(one.path + " state " + std::to_string(k), read, options, mpi.is_root());
-    if (!mpi.is_root()) continue;
+    const Analysis a = analyse(one.path + " state " + std::to_string(k), read, options, root && print);
+    if (!root) continue;
     const std::string& label = read.label;
-    if (options.json) {
-      nlohmann::json row = to_json(a);
-      row["index"] = k;
-      row["label"] = label;
-      row["source"] = provenance_json(one, read);
-      row["contact_law"] = law_json(options);
-      rows.push_back(row);
-    } else {
+    nlohmann::json row = to_json(a);
+    row["index"] = k;
+    row["label"] = label;
+    row["source"] = provenance_json(one, read);
+    row["contact_law"] = law_json(options);
+    rows.push_back(row);
+    if (print && !options.json) {
       const auto& t = a.ti;
       const auto& d = a.derived;
       const auto& v = a.report.voigt;
@@ -187,26 +189,49 @@ void run_moduli_all_states(ModuliCommandOptions& options, const MpiSession& mpi)
                   d.proportional_compliance, a.direct.reuss_compliance, checks_field(a.checks).c_str());
     }
   }
-  if (mpi.is_root() && options.json) std::cout << rows.dump(2) << std::endl;
+  if (root && print && options.json) std::cout << rows.dump(2) << std::endl;
+  return root ? rows : nlohmann::json();
 }
 
-void run_moduli(ModuliCommandOptions& options, const MpiSession& mpi) {
-  if (options.packing.all_states) return run_moduli_all_states(options, mpi);
-  const ReadResult read = read_packing(options.packing.path, options.packing.read_options());
-  const Analysis a = analyse(options.packing.path, read, options, mpi.is_root());
-  if (!mpi.is_root()) return;
-  for (const std::string& note : read.notes) std::cerr << "note: " << options.packing.path << ": " << note << '\n';
-  if (options.json) {
-    nlohmann::json out = to_json(a);
-    out["source"] = provenance_json(options.packing, read);
-    out["contact_law"] = law_json(options);
+/// The report's JSON on rank 0 (null elsewhere); printed (as JSON or a report) if `print`.
+nlohmann::json run_moduli(ModuliCommandOptions& options, bool root, const ReadResult* in_memory, bool print) {
+  if (options.packing.all_states && !in_memory) return run_moduli_all_states(options, root, print);
+  const ReadResult read = options.packing.read(in_memory);
+  const Analysis a = analyse(options.packing.path, read, options, root && print);
+  if (!root) return nullptr;
+  if (print)
+    for (const std::string& note : read.notes) std::cerr << "note: " << options.packing.path << ": " << note << '\n';
+  nlohmann::json out = to_json(a);
+  out["source"] = provenance_json(options.packing, read);
+  out["contact_law"] = law_json(options);
+  if (print && options.json) {
     std::cout << out.dump(2) << std::endl;
-  } else {
+  } else if (print) {
     print_report(options.packing.path, a);
     std::printf("  source: %s; contact law %s; solver %s%s\n", provenance_line(options.packing, read).c_str(),
                 options.law.c_str(), options.moduli.method.c_str(),
                 options.moduli.parameter_file.empty() ? "" : (" with " + options.moduli.parameter_file).c_str());
   }
+  return out;
+}
+
+void declare_moduli_options(CLI::App& command, ModuliCommandOptions& options) {
+  options.packing.declare(command);
+  options.packing.declare_all_states(command);
+  options.packing.declare_strict(command);
+  command.add_option("--law", options.law, "Contact law: hertz (eqs. 2-3) or linear (one K_N for all)")
+      ->check(CLI::IsMember({"hertz", "linear"}))
+      ->capture_default_str();
+  command.add_option("--kn", options.linear_normal_stiffness,
+                     "K_N of the linear law [N/m] (default: backbone mean of the Hertz K_N)");
+  command.add_option("--solver", options.moduli.method, "direct (CHOLMOD on rank 0) or iterative (Belos)")
+      ->check(CLI::IsMember({"direct", "iterative"}))
+      ->capture_default_str();
+  command.add_option("--solver-params", options.moduli.parameter_file,
+                     "Teuchos XML ParameterList merged over the defaults (docs/solvers.md)");
+  command.add_option("--export-matrices", options.moduli.export_directory,
+                     "Write G, Kloc and K (MatrixMarket) and dofs.txt into this directory");
+  command.add_flag("--json", options.json, "Print one JSON object instead of a report");
 }
 
 }  // namespace
@@ -214,23 +239,14 @@ void run_moduli(ModuliCommandOptions& options, const MpiSession& mpi) {
 void register_moduli_command(CLI::App& app, const MpiSession& mpi) {
   auto options = std::make_shared<ModuliCommandOptions>();
   CLI::App* command = app.add_subcommand("moduli", "Elastic moduli by the stiffness-matrix method (seed eq. 10)");
-  options->packing.declare(*command);
-  options->packing.declare_all_states(*command);
-  options->packing.declare_strict(*command);
-  command->add_option("--law", options->law, "Contact law: hertz (eqs. 2-3) or linear (one K_N for all)")
-      ->check(CLI::IsMember({"hertz", "linear"}))
-      ->capture_default_str();
-  command->add_option("--kn", options->linear_normal_stiffness,
-                      "K_N of the linear law [N/m] (default: backbone mean of the Hertz K_N)");
-  command->add_option("--solver", options->moduli.method, "direct (CHOLMOD on rank 0) or iterative (Belos)")
-      ->check(CLI::IsMember({"direct", "iterative"}))
-      ->capture_default_str();
-  command->add_option("--solver-params", options->moduli.parameter_file,
-                      "Teuchos XML ParameterList merged over the defaults (docs/solvers.md)");
-  command->add_option("--export-matrices", options->moduli.export_directory,
-                      "Write G, Kloc and K (MatrixMarket) and dofs.txt into this directory");
-  command->add_flag("--json", options->json, "Print one JSON object instead of a report");
-  command->callback([options, &mpi] { run_moduli(*options, mpi); });
+  declare_moduli_options(*command, *options);
+  command->callback([options, &mpi] { run_moduli(*options, mpi.is_root(), nullptr, true); });
+}
+
+nlohmann::json moduli_json(const std::vector<std::string>& args, const ReadResult* in_memory) {
+  ModuliCommandOptions options;
+  parse_command_arguments("moduli", args, options, declare_moduli_options);
+  return run_moduli(options, is_root_rank(), in_memory, false);
 }
 
 }  // namespace granet::apps

@@ -6,7 +6,7 @@
 
 namespace granet::apps {
 
-MpiSession::MpiSession(int* argc, char*** argv) {
+void prefer_singleton_transport() {
   // A process started without mpiexec is an MPI singleton. Telling Open MPI that it needs no
   // daemon and no network transport takes MPI_Init from 0.35 s to 0.04 s on this machine.
   // Only what the user has not set is set; other MPI implementations ignore these variables.
@@ -16,6 +16,10 @@ MpiSession::MpiSession(int* argc, char*** argv) {
     setenv("OMPI_MCA_pml", "ob1", 0);
     setenv("OMPI_MCA_btl", "self", 0);
   }
+}
+
+MpiSession::MpiSession(int* argc, char*** argv) {
+  prefer_singleton_transport();
   MPI_Init(argc, argv);
   MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
   MPI_Comm_size(MPI_COMM_WORLD, &size_);

@@ -3,6 +3,10 @@
 // through rank 0 only.
 namespace granet::apps {
 
+/// Before MPI_Init in a process not started by mpiexec: a singleton needs no daemon and no
+/// network transport (sets only what the user has not set).
+void prefer_singleton_transport();
+
 class MpiSession {
 public:
   MpiSession(int* argc, char*** argv);

@@ -48,4 +48,13 @@ ReadOptions PackingOptions::read_options() const {
   return options;
 }
 
+ReadResult PackingOptions::read(const ReadResult* in_memory) const {
+  if (!in_memory) return read_packing(path, read_options());
+  GRANET_REQUIRE(!all_states, path + ": --all-states needs a granet HDF5 series, not a packing in memory");
+  ReadResult read = *in_memory;
+  material.apply(read.packing.material);
+  read.packing.material.validate();
+  return read;
+}
+
 }  // namespace granet::apps

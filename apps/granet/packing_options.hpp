@@ -26,6 +26,9 @@ struct PackingOptions {
   /// With --all-states: the number of states of the file (a granet HDF5 series, else an error).
   std::size_t count_states() const;
   ReadOptions read_options() const;
+  /// The packing the command works on: `in_memory` (a packing given by a caller such as the
+  /// Python module, the material options applied over its material) if given, else the file.
+  ReadResult read(const ReadResult* in_memory = nullptr) const;
 };
 
 }  // namespace granet::apps

@@ -10,8 +10,10 @@
 #include "granet/dynamics/preparation.hpp"
 #include "granet/network/contact_network.hpp"
 #include "granet/network/state_summary.hpp"
+#include "command_arguments.hpp"
 #include "json_output.hpp"
 #include "progress_line.hpp"
+#include "root_result.hpp"
 
 namespace granet::apps {
 namespace {
@@ -24,8 +26,9 @@ struct PrepareCommandOptions {
   bool quiet = false;
 };
 
-void run_prepare(PrepareCommandOptions& o, const MpiSession& mpi) {
-  if (!mpi.is_root()) return;  // the DEM is serial
+/// The report's JSON on rank 0 (null elsewhere); printed (as JSON or a table) if `print`.
+nlohmann::json run_prepare(PrepareCommandOptions& o, bool root, bool print) {
+  if (!root) return nullptr;  // the DEM is serial
   GRANET_REQUIRE(o.preparation.n >= 10, "prepare: --n must be at least 10");
   o.material.apply(o.preparation.material);
   o.preparation.material.validate();
@@ -51,16 +54,15 @@ void run_prepare(PrepareCommandOptions& o, const MpiSession& mpi) {
     stages.push_back({{"name", s.name}, {"description", s.description}, {"friction", s.friction}, {"steps", s.steps},
                       {"seconds", s.seconds}, {"converged", s.converged}, {"phi", s.solid_fraction}});
   }
-  if (o.json) {
-    const nlohmann::json out = {{"state", o.preparation.state}, {"n", o.preparation.n}, {"seed", o.preparation.seed},
-                                {"converged", result.converged}, {"phi", to_json(summary.solid_fraction)},
-                                {"z", to_json(summary.coordination)}, {"z_star", to_json(summary.backbone_coordination)},
-                                {"x0", to_json(summary.rattler_fraction)}, {"K0", to_json(summary.k0)},
-                                {"c2", to_json(summary.c2)}, {"f2", to_json(summary.f2)}, {"P", to_json(summary.pressure)},
-                                {"sigma", to_json(summary.stress)}, {"force_imbalance", to_json(summary.force_imbalance)},
-                                {"stages", stages}, {"seconds", seconds}, {"out", o.out}};
-    std::cout << out.dump(2) << std::endl;
-  } else {
+  const nlohmann::json out = {{"state", o.preparation.state}, {"n", o.preparation.n}, {"seed", o.preparation.seed},
+                              {"converged", result.converged}, {"phi", to_json(summary.solid_fraction)},
+                              {"z", to_json(summary.coordination)}, {"z_star", to_json(summary.backbone_coordination)},
+                              {"x0", to_json(summary.rattler_fraction)}, {"K0", to_json(summary.k0)},
+                              {"c2", to_json(summary.c2)}, {"f2", to_json(summary.f2)}, {"P", to_json(summary.pressure)},
+                              {"sigma", to_json(summary.stress)}, {"force_imbalance", to_json(summary.force_imbalance)},
+                              {"stages", stages}, {"seconds", seconds}, {"out", o.out}};
+  if (print && o.json) std::cout << out.dump(2) << std::endl;
+  if (print && !o.json) {
     std::printf("%s: %s, %zu grains, seed %llu, %s in %.1f s\n", o.out.c_str(), o.preparation.state.c_str(),
                 o.preparation.n, static_cast<unsigned long long>(o.preparation.seed),
                 result.converged ? "equilibrium" : "NOT in equilibrium", seconds);
@@ -72,47 +74,58 @@ void run_prepare(PrepareCommandOptions& o, const MpiSession& mpi) {
                 summary.f2, summary.stress(0, 0));
   }
   if (!result.converged) command_exit_status() = exit_not_converged;
+  return out;
+}
+
+void declare_prepare_options(CLI::App& command, PrepareCommandOptions& o) {
+  auto& p = o.preparation;
+  command.add_option("--state", p.state, "DHi, DHo, DLi, DLo, LLi or LLo")
+      ->required()
+      ->check(CLI::IsMember(dynamics::preparation_states()));
+  command.add_option("--n", p.n, "Number of grains")->capture_default_str();
+  command.add_option("--seed", p.seed, "Seed of the random gas (and of the agitation)")->capture_default_str();
+  command.add_option("--out", o.out, "Output granet HDF5 file")->required();
+  command.add_option("--sigma1", p.sigma1, "Stress of the final state [Pa]")->capture_default_str();
+  command.add_option("--inertia", p.inertia, "Inertia number capping the assembly's strain rate")->capture_default_str();
+  command.add_option("--dilation", p.dilation, "DL: dilation of the frictionless dense state")->capture_default_str();
+  command.add_option("--agitation", p.agitation, "DL: rms grain velocity, in <D> x the strain-rate cap")
+      ->capture_default_str();
+  command.add_option("--d1", p.smallest_diameter, "Smallest diameter D1 [m] (diameters in [D1, 1.2 D1])")
+      ->capture_default_str();
+  command.add_option("--gas-fraction", p.gas_solid_fraction, "Solid fraction of the initial gas")->capture_default_str();
+  // --global-damping: the former name, kept as an alias.
+  command.add_option("--local-damping,--global-damping", p.parameters.local_damping,
+                     "Cundall's local damping of frictionless stages")
+      ->capture_default_str();
+  command.add_option("--settling-damping", p.settling_damping, "Cundall damping of frictionless stages once jammed")
+      ->capture_default_str();
+  command.add_option("--frictional-damping", p.frictional_damping, "Cundall damping of stages with friction")
+      ->capture_default_str();
+  command.add_option("--dt-fraction", p.parameters.time_step_fraction, "Time step as a fraction of min sqrt(m*/K_N)")
+      ->capture_default_str();
+  command.add_option("--force-tol", p.criteria.force, "Equilibrium: max |net force| / <F_N>")->capture_default_str();
+  command.add_option("--max-steps", p.max_steps_per_stage, "Give up a stage after this many steps")->capture_default_str();
+  command.add_option("--E", o.material.youngs_modulus, "Young's modulus of the grains [Pa] (default 70e9)");
+  command.add_option("--nu", o.material.poisson_ratio, "Poisson's ratio (default 0.3)");
+  command.add_option("--mu", o.material.friction, "Friction coefficient of the final state (default 0.3)");
+  command.add_option("--density", o.material.density, "Grain density [kg/m^3] (default 2500)");
+  command.add_flag("--json", o.json, "Print one JSON object");
+  command.add_flag("--quiet", o.quiet, "No progress on stderr");
 }
 
 }  // namespace
 
 void register_prepare_command(CLI::App& app, const MpiSession& mpi) {
   auto o = std::make_shared<PrepareCommandOptions>();
-  auto& p = o->preparation;
   CLI::App* command = app.add_subcommand("prepare", "Make one of the seed's initial states from a granular gas (DEM)");
-  command->add_option("--state", p.state, "DHi, DHo, DLi, DLo, LLi or LLo")
-      ->required()
-      ->check(CLI::IsMember(dynamics::preparation_states()));
-  command->add_option("--n", p.n, "Number of grains")->capture_default_str();
-  command->add_option("--seed", p.seed, "Seed of the random gas (and of the agitation)")->capture_default_str();
-  command->add_option("--out", o->out, "Output granet HDF5 file")->required();
-  command->add_option("--sigma1", p.sigma1, "Stress of the final state [Pa]")->capture_default_str();
-  command->add_option("--inertia", p.inertia, "Inertia number capping the assembly's strain rate")->capture_default_str();
-  command->add_option("--dilation", p.dilation, "DL: dilation of the frictionless dense state")->capture_default_str();
-  command->add_option("--agitation", p.agitation, "DL: rms grain velocity, in <D> x the strain-rate cap")
-      ->capture_default_str();
-  command->add_option("--d1", p.smallest_diameter, "Smallest diameter D1 [m] (diameters in [D1, 1.2 D1])")
-      ->capture_default_str();
-  command->add_option("--gas-fraction", p.gas_solid_fraction, "Solid fraction of the initial gas")->capture_default_str();
-  // --global-damping: the former name, kept as an alias.
-  command->add_option("--local-damping,--global-damping", p.parameters.local_damping,
-                      "Cundall's local damping of frictionless stages")
-      ->capture_default_str();
-  command->add_option("--settling-damping", p.settling_damping, "Cundall damping of frictionless stages once jammed")
-      ->capture_default_str();
-  command->add_option("--frictional-damping", p.frictional_damping, "Cundall damping of stages with friction")
-      ->capture_default_str();
-  command->add_option("--dt-fraction", p.parameters.time_step_fraction, "Time step as a fraction of min sqrt(m*/K_N)")
-      ->capture_default_str();
-  command->add_option("--force-tol", p.criteria.force, "Equilibrium: max |net force| / <F_N>")->capture_default_str();
-  command->add_option("--max-steps", p.max_steps_per_stage, "Give up a stage after this many steps")->capture_default_str();
-  command->add_option("--E", o->material.youngs_modulus, "Young's modulus of the grains [Pa] (default 70e9)");
-  command->add_option("--nu", o->material.poisson_ratio, "Poisson's ratio (default 0.3)");
-  command->add_option("--mu", o->material.friction, "Friction coefficient of the final state (default 0.3)");
-  command->add_option("--density", o->material.density, "Grain density [kg/m^3] (default 2500)");
-  command->add_flag("--json", o->json, "Print one JSON object");
-  command->add_flag("--quiet", o->quiet, "No progress on stderr");
-  command->callback([o, &mpi] { run_prepare(*o, mpi); });
+  declare_prepare_options(*command, *o);
+  command->callback([o, &mpi] { run_prepare(*o, mpi.is_root(), true); });
+}
+
+nlohmann::json prepare_json(const std::vector<std::string>& args) {
+  PrepareCommandOptions options;
+  parse_command_arguments("prepare", args, options, declare_prepare_options);
+  return run_prepare(options, is_root_rank(), false);
 }
 
 }  // namespace granet::apps

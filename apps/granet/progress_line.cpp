@@ -6,6 +6,11 @@
 
 namespace granet::apps {
 
+ProgressSink& progress_sink() {
+  static ProgressSink sink;
+  return sink;
+}
+
 ProgressLine::ProgressLine(bool enabled, double interval_seconds)
     : enabled_(enabled), terminal_(isatty(STDERR_FILENO) != 0), interval_(interval_seconds),
       start_(std::chrono::steady_clock::now()), last_(start_) {}
@@ -20,6 +25,13 @@ void ProgressLine::update(const std::string& text) {
   if (!enabled_) return;
   const auto now = std::chrono::steady_clock::now();
   const double since = std::chrono::duration<double>(now - last_).count();
+  if (const ProgressSink& sink = progress_sink(); sink.emit) {
+    if (since < sink.interval_seconds && shown_) return;
+    last_ = now;
+    shown_ = true;
+    sink.emit(text);
+    return;
+  }
   if (terminal_) {
     if (since < 0.2 && shown_) return;
     std::fprintf(stderr, "\r\033[K%s", text.c_str());
@@ -33,7 +45,7 @@ void ProgressLine::update(const std::string& text) {
 }
 
 void ProgressLine::finish() {
-  if (enabled_ && terminal_ && shown_) std::fprintf(stderr, "\n");
+  if (enabled_ && terminal_ && shown_ && !progress_sink().emit) std::fprintf(stderr, "\n");
   shown_ = false;
 }
 

@@ -2,9 +2,19 @@
 // Progress of long runs on stderr: one rewritten line on a terminal, plain lines every few
 // seconds otherwise (logs, CI).
 #include <chrono>
+#include <functional>
 #include <string>
 
 namespace granet::apps {
+
+/// Where progress goes instead of stderr when `emit` is set (the Python module: a callback or
+/// `logging`): each due line, at most every `interval_seconds`.
+struct ProgressSink {
+  std::function<void(const std::string&)> emit;
+  double interval_seconds = 1.0;
+};
+/// The process's sink; unset by default.
+ProgressSink& progress_sink();
 
 class ProgressLine {
 public:

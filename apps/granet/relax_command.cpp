@@ -16,9 +16,11 @@
 #include "granet/dynamics/run_record.hpp"
 #include "granet/network/contact_network.hpp"
 #include "granet/network/state_summary.hpp"
+#include "command_arguments.hpp"
 #include "json_output.hpp"
 #include "packing_options.hpp"
 #include "progress_line.hpp"
+#include "root_result.hpp"
 
 namespace granet::apps {
 namespace {
@@ -55,13 +57,14 @@ std::string progress_text(const dynamics::Engine& e, const dynamics::Equilibrium
   return text;
 }
 
-void run_relax(RelaxCommandOptions& o, const MpiSession& mpi) {
+/// The report's JSON on rank 0 (null elsewhere); printed (as JSON or a table) if `print`.
+nlohmann::json run_relax(RelaxCommandOptions& o, bool root, const ReadResult* in_memory, bool print) {
   GRANET_REQUIRE(!o.out.empty(), "relax: --out FILE.h5 is required");
   dynamics::CheckpointSchedule& checkpoint = o.checkpoint;
   if (checkpoint.path.empty() && (checkpoint.every_steps > 0 || checkpoint.every_minutes > 0.0 || o.resume))
     checkpoint.path = o.out + ".checkpoint.h5";
   // The engine is serial: rank 0 runs it; the other ranks have nothing to do.
-  if (!mpi.is_root()) return;
+  if (!root) return nullptr;
   dynamics::RelaxationOptions relaxation = o.engine.relaxation;
   dynamics::RelaxationProgress progress_state;
   std::unique_ptr<dynamics::Engine> engine;
@@ -74,8 +77,9 @@ void run_relax(RelaxCommandOptions& o, const MpiSession& mpi) {
     source = checkpoint.path;
   } else {
     GRANET_REQUIRE(!o.packing.path.empty(), "relax: a PACKING file is required (or --resume)");
-    const ReadResult read = read_packing(o.packing.path, o.packing.read_options());
-    for (const std::string& note : read.notes) std::cerr << "note: " << o.packing.path << ": " << note << '\n';
+    const ReadResult read = o.packing.read(in_memory);
+    if (print)
+      for (const std::string& note : read.notes) std::cerr << "note: " << o.packing.path << ": " << note << '\n';
     engine = std::make_unique<dynamics::Engine>(read.packing, o.engine.parameters, o.imposed.control());
   }
 
@@ -105,33 +109,32 @@ void run_relax(RelaxCommandOptions& o, const MpiSession& mpi) {
 
   const network::ContactNetwork net = network::build_contact_network(state.packing);
   const network::StateSummary summary = network::summarize(state.packing, net);
-  if (o.json) {
-    nlohmann::json out = {
-        {"converged", result.converged},
-        {"steps", engine->step_count()},
-        {"seconds", result.seconds},
-        {"phi", to_json(summary.solid_fraction)},
-        {"z", to_json(summary.coordination)},
-        {"z_star", to_json(summary.backbone_coordination)},
-        {"x0", to_json(summary.rattler_fraction)},
-        {"P", to_json(summary.pressure)},
-        {"K0", to_json(summary.k0)},
-        {"sigma", to_json(summary.stress)},
-        {"force_imbalance", to_json(result.report.force_imbalance)},
-        {"torque_imbalance", to_json(result.report.torque_imbalance)},
-        {"stress_error", to_json(result.report.stress_error)},
-        {"kinetic_ratio", to_json(result.report.kinetic_ratio)},
-        {"criteria",
-         {{"force", relaxation.criteria.force},
-          {"torque", relaxation.criteria.torque},
-          {"stress", relaxation.criteria.stress},
-          {"kinetic", relaxation.criteria.kinetic}}},
-        {"control", engine->control().describe()},
-        {"time_step", engine->time_step()},
-        {"out", o.out},
-    };
-    std::cout << out.dump(2) << std::endl;
-  } else {
+  nlohmann::json out = {
+      {"converged", result.converged},
+      {"steps", engine->step_count()},
+      {"seconds", result.seconds},
+      {"phi", to_json(summary.solid_fraction)},
+      {"z", to_json(summary.coordination)},
+      {"z_star", to_json(summary.backbone_coordination)},
+      {"x0", to_json(summary.rattler_fraction)},
+      {"P", to_json(summary.pressure)},
+      {"K0", to_json(summary.k0)},
+      {"sigma", to_json(summary.stress)},
+      {"force_imbalance", to_json(result.report.force_imbalance)},
+      {"torque_imbalance", to_json(result.report.torque_imbalance)},
+      {"stress_error", to_json(result.report.stress_error)},
+      {"kinetic_ratio", to_json(result.report.kinetic_ratio)},
+      {"criteria",
+       {{"force", relaxation.criteria.force},
+        {"torque", relaxation.criteria.torque},
+        {"stress", relaxation.criteria.stress},
+        {"kinetic", relaxation.criteria.kinetic}}},
+      {"control", engine->control().describe()},
+      {"time_step", engine->time_step()},
+      {"out", o.out},
+  };
+  if (print && o.json) std::cout << out.dump(2) << std::endl;
+  if (print && !o.json) {
     std::printf("%s: %s after %lld steps (%.2f s)\n", o.out.c_str(), result.converged ? "equilibrium" : "NOT in equilibrium",
                 static_cast<long long>(engine->step_count()), result.seconds);
     std::printf("  imposed: %s\n", engine->control().describe().c_str());
@@ -151,10 +154,26 @@ void run_relax(RelaxCommandOptions& o, const MpiSession& mpi) {
                 against(e.kinetic_ratio, relaxation.criteria.kinetic, e.kinetic_met).c_str());
   }
   if (!result.converged) {
-    std::cerr << "granet: relax: the criteria were not met within " << relaxation.max_steps
+    if (print)
+      std::cerr << "granet: relax: the criteria were not met within " << relaxation.max_steps
               << " steps; the state was written, marked 'not met'\n";
     command_exit_status() = exit_not_converged;
   }
+  return out;
+}
+
+void declare_relax_options(CLI::App& command, RelaxCommandOptions& o) {
+  o.packing.declare(command);
+  command.get_option("packing")->required(false);
+  o.imposed.declare(command);
+  o.engine.declare(command);
+  command.add_option("--out", o.out, "Output granet HDF5 file for the equilibrated state")->required();
+  command.add_option("--checkpoint", o.checkpoint.path, "Checkpoint file (default: OUT.checkpoint.h5)");
+  command.add_option("--checkpoint-every", o.checkpoint.every_steps, "Checkpoint every this many steps (0: off), written at the next neighbour rebuild");
+  command.add_option("--checkpoint-minutes", o.checkpoint.every_minutes, "Checkpoint every this many minutes (0: off)");
+  command.add_flag("--resume", o.resume, "Continue from the checkpoint file (bitwise as if never stopped)");
+  command.add_flag("--json", o.json, "Print one JSON object");
+  command.add_flag("--quiet", o.quiet, "No progress on stderr");
 }
 
 }  // namespace
@@ -162,18 +181,14 @@ void run_relax(RelaxCommandOptions& o, const MpiSession& mpi) {
 void register_relax_command(CLI::App& app, const MpiSession& mpi) {
   auto o = std::make_shared<RelaxCommandOptions>();
   CLI::App* command = app.add_subcommand("relax", "Take a packing to static equilibrium under an imposed stress (DEM)");
-  o->packing.declare(*command);
-  command->get_option("packing")->required(false);
-  o->imposed.declare(*command);
-  o->engine.declare(*command);
-  command->add_option("--out", o->out, "Output granet HDF5 file for the equilibrated state")->required();
-  command->add_option("--checkpoint", o->checkpoint.path, "Checkpoint file (default: OUT.checkpoint.h5)");
-  command->add_option("--checkpoint-every", o->checkpoint.every_steps, "Checkpoint every this many steps (0: off), written at the next neighbour rebuild");
-  command->add_option("--checkpoint-minutes", o->checkpoint.every_minutes, "Checkpoint every this many minutes (0: off)");
-  command->add_flag("--resume", o->resume, "Continue from the checkpoint file (bitwise as if never stopped)");
-  command->add_flag("--json", o->json, "Print one JSON object");
-  command->add_flag("--quiet", o->quiet, "No progress on stderr");
-  command->callback([o, &mpi] { run_relax(*o, mpi); });
+  declare_relax_options(*command, *o);
+  command->callback([o, &mpi] { run_relax(*o, mpi.is_root(), nullptr, true); });
+}
+
+nlohmann::json relax_json(const std::vector<std::string>& args, const ReadResult* in_memory) {
+  RelaxCommandOptions options;
+  parse_command_arguments("relax", args, options, declare_relax_options);
+  return run_relax(options, is_root_rank(), in_memory, false);
 }
 
 }  // namespace granet::apps
