@@ -80,4 +80,7 @@ granet_add_gtest(NAME integration_tests NP 1 MAIN granet_gtest_trilinos_main
   LIBS granet::dynamics granet::solvers)
 
 add_subdirectory(apps)
+if(GRANET_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 add_subdirectory(downstream)
