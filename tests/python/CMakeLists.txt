@@ -10,6 +10,6 @@ set(GRANET_PYTEST ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider --rootd
 
 add_test(NAME python_tests COMMAND ${GRANET_PYTEST} ${CMAKE_CURRENT_SOURCE_DIR})
 add_test(NAME python_mpi_np2 COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 --oversubscribe
-  ${GRANET_PYTEST} ${CMAKE_CURRENT_SOURCE_DIR}/test_mpi.py)
+  ${GRANET_PYTEST} ${CMAKE_CURRENT_SOURCE_DIR}/test_mpi.py ${CMAKE_CURRENT_SOURCE_DIR}/test_lammps.py)
 set_tests_properties(python_tests python_mpi_np2 PROPERTIES ENVIRONMENT "${GRANET_PYTEST_ENV}" TIMEOUT 300)
 set_tests_properties(python_mpi_np2 PROPERTIES PROCESSORS 2)
