@@ -58,6 +58,7 @@ def main():
     parser.add_argument("--cells", type=int, default=3, help="FCC cells per side (4 grains each)")
     parser.add_argument("--steps", type=int, default=5000)
     parser.add_argument("--dump", help="also write the state as a LAMMPS dump (every digit), for `granet moduli`")
+    parser.add_argument("--restart", help="also write a LAMMPS restart file of the state")
     args = parser.parse_args()
     lmp = lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
     try:
@@ -66,6 +67,8 @@ def main():
         if args.dump:
             lmp.command(f"write_dump all custom {args.dump} id type x y z radius vx vy vz omegax omegay omegaz "
                         "modify format float %.17g")
+        if args.restart:
+            lmp.command(f"write_restart {args.restart}")
     finally:
         lmp.close()
     result = granet.moduli(packing)

@@ -1,5 +1,7 @@
 """The module gives the command line's numbers: each command on the same packing, read from the
 same file or given as arrays, returns the object `granet COMMAND --json` prints."""
+import logging
+
 import numpy as np
 import pytest
 
@@ -69,3 +71,22 @@ def test_relax_runs_the_dem_as_the_command_line_does(fcc108, tmp_path):
     assert lines and all(line.startswith("step ") for line in lines)  # progress through the callback
     again = granet.read(tmp_path / "module.h5")
     assert len(again) == 108 and granet.info(again)["P"] == pytest.approx(module["P"], rel=1e-12)
+
+
+def test_prepare_compress_and_a_series_give_the_command_lines_reports(tmp_path, caplog):
+    with caplog.at_level(logging.INFO, logger="granet"):
+        module = granet.prepare(state="LLi", n=20, seed=4, inertia=3e-2, out=tmp_path / "m.h5")
+    assert any(r.name == "granet" and r.getMessage().startswith("LLi ") for r in caplog.records)  # progress: logging
+    cli = granet_cli("prepare", "--json", "--quiet", "--state", "LLi", "--n", "20", "--seed", "4", "--inertia", "3e-2",
+                     "--out", tmp_path / "c.h5")
+    assert_same_report({k: v for k, v in module.items() if k != "out"}, {k: v for k, v in cli.items() if k != "out"})
+
+    module = granet.compress(tmp_path / "m.h5", sigma1=[2e4, 4e4], out=tmp_path / "mp.h5", progress=False)
+    cli = granet_cli("compress", tmp_path / "c.h5", "--json", "--quiet", "--sigma1", "2e4,4e4", "--out", tmp_path / "cp.h5")
+    assert_same_report(module["states"], cli["states"])
+    assert [s["branch"] for s in module["states"]] == ["start", "loading", "loading"]
+
+    module = granet.moduli(tmp_path / "mp.h5", all_states=True)
+    cli = granet_cli("moduli", tmp_path / "cp.h5", "--json", "--all-states")
+    assert isinstance(module, list) and len(module) == 3
+    assert_same_report([without_source(m) for m in module], [without_source(c) for c in cli])
