@@ -4,7 +4,6 @@
 #include <cstdio>
 #include <iostream>
 #include <limits>
-#include <memory>
 #include <sstream>
 #include <string>
 
@@ -14,11 +13,10 @@
 #include "granet/dynamics/compression.hpp"
 #include "granet/network/contact_network.hpp"
 #include "granet/network/state_summary.hpp"
-#include "command_arguments.hpp"
+#include "command_forms.hpp"
 #include "json_output.hpp"
 #include "packing_options.hpp"
 #include "progress_line.hpp"
-#include "root_result.hpp"
 
 namespace granet::apps {
 namespace {
@@ -183,16 +181,12 @@ void declare_compress_options(CLI::App& command, CompressCommandOptions& o) {
 }  // namespace
 
 void register_compress_command(CLI::App& app, const MpiSession& mpi) {
-  auto o = std::make_shared<CompressCommandOptions>();
-  CLI::App* command = app.add_subcommand("compress", "Oedometric loading path: one equilibrated state per sigma1 level");
-  declare_compress_options(*command, *o);
-  command->callback([o, &mpi] { run_compress(*o, mpi.is_root(), nullptr, true); });
+  register_command(app, mpi, "compress", "Oedometric loading path: one equilibrated state per sigma1 level",
+                   declare_compress_options, run_compress);
 }
 
 nlohmann::json compress_json(const std::vector<std::string>& args, const ReadResult* in_memory) {
-  CompressCommandOptions options;
-  parse_command_arguments("compress", args, options, declare_compress_options);
-  return run_compress(options, is_root_rank(), in_memory, false);
+  return command_json("compress", args, in_memory, declare_compress_options, run_compress);
 }
 
 }  // namespace granet::apps

@@ -2,16 +2,14 @@
 
 #include <cstdio>
 #include <iostream>
-#include <memory>
 
 #include "granet/network/contact_network.hpp"
 #include "granet/solvers/network_modes.hpp"
-#include "command_arguments.hpp"
+#include "command_forms.hpp"
 #include "json_output.hpp"
 #include "mode_options.hpp"
 #include "packing_options.hpp"
 #include "provenance.hpp"
-#include "root_result.hpp"
 #include "state_checks.hpp"
 
 namespace granet::apps {
@@ -127,16 +125,12 @@ void declare_floppy_options(CLI::App& command, FloppyCommandOptions& options) {
 }  // namespace
 
 void register_floppy_command(CLI::App& app, const MpiSession& mpi) {
-  auto options = std::make_shared<FloppyCommandOptions>();
-  CLI::App* command = app.add_subcommand("floppy", "Floppy modes: zero modes by kind, mechanisms, hyperstaticity");
-  declare_floppy_options(*command, *options);
-  command->callback([options, &mpi] { run_floppy(*options, mpi.is_root(), nullptr, true); });
+  register_command(app, mpi, "floppy", "Floppy modes: zero modes by kind, mechanisms, hyperstaticity",
+                   declare_floppy_options, run_floppy);
 }
 
 nlohmann::json floppy_json(const std::vector<std::string>& args, const ReadResult* in_memory) {
-  FloppyCommandOptions options;
-  parse_command_arguments("floppy", args, options, declare_floppy_options);
-  return run_floppy(options, is_root_rank(), in_memory, false);
+  return command_json("floppy", args, in_memory, declare_floppy_options, run_floppy);
 }
 
 }  // namespace granet::apps

@@ -3,16 +3,14 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
-#include <memory>
 #include <string>
 
 #include "granet/network/contact_network.hpp"
 #include "granet/network/state_summary.hpp"
-#include "command_arguments.hpp"
+#include "command_forms.hpp"
 #include "json_output.hpp"
 #include "packing_options.hpp"
 #include "provenance.hpp"
-#include "root_result.hpp"
 #include "state_checks.hpp"
 
 namespace granet::apps {
@@ -103,7 +101,7 @@ nlohmann::json run_info_all_states(const InfoOptions& options, bool root, bool p
 }
 
 /// The report's JSON on rank 0 (null elsewhere); printed (as JSON or a table) if `print`.
-nlohmann::json run_info(const InfoOptions& options, bool root, const ReadResult* in_memory, bool print) {
+nlohmann::json run_info(InfoOptions& options, bool root, const ReadResult* in_memory, bool print) {
   if (options.packing.all_states && !in_memory) return run_info_all_states(options, root, print);
   // Every rank reads and analyses the (small) state; rank 0 alone prints.
   const ReadResult read = options.packing.read(in_memory);
@@ -135,16 +133,12 @@ void declare_info_options(CLI::App& command, InfoOptions& options) {
 }  // namespace
 
 void register_info_command(CLI::App& app, const MpiSession& mpi) {
-  auto options = std::make_shared<InfoOptions>();
-  CLI::App* command = app.add_subcommand("info", "Describe a packing: density, coordination, stress, fabric, equilibrium");
-  declare_info_options(*command, *options);
-  command->callback([options, &mpi] { run_info(*options, mpi.is_root(), nullptr, true); });
+  register_command(app, mpi, "info", "Describe a packing: density, coordination, stress, fabric, equilibrium",
+                   declare_info_options, run_info);
 }
 
 nlohmann::json info_json(const std::vector<std::string>& args, const ReadResult* in_memory) {
-  InfoOptions options;
-  parse_command_arguments("info", args, options, declare_info_options);
-  return run_info(options, is_root_rank(), in_memory, false);
+  return command_json("info", args, in_memory, declare_info_options, run_info);
 }
 
 }  // namespace granet::apps

@@ -5,7 +5,6 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
-#include <memory>
 #include <optional>
 
 #include "granet/core/error.hpp"
@@ -13,12 +12,11 @@
 #include "granet/network/contact_network.hpp"
 #include "granet/solvers/mode_file.hpp"
 #include "granet/solvers/network_modes.hpp"
-#include "command_arguments.hpp"
+#include "command_forms.hpp"
 #include "json_output.hpp"
 #include "mode_options.hpp"
 #include "packing_options.hpp"
 #include "provenance.hpp"
-#include "root_result.hpp"
 #include "state_checks.hpp"
 
 namespace granet::apps {
@@ -262,16 +260,12 @@ void declare_modes_options(CLI::App& command, ModesCommandOptions& options) {
 }  // namespace
 
 void register_modes_command(CLI::App& app, const MpiSession& mpi) {
-  auto options = std::make_shared<ModesCommandOptions>();
-  CLI::App* command = app.add_subcommand("modes", "Eigenmodes of the contact network: frequencies, participation, density of states");
-  declare_modes_options(*command, *options);
-  command->callback([options, &mpi] { run_modes(*options, mpi.is_root(), nullptr, true); });
+  register_command(app, mpi, "modes", "Eigenmodes of the contact network: frequencies, participation, density of states",
+                   declare_modes_options, run_modes);
 }
 
 nlohmann::json modes_json(const std::vector<std::string>& args, const ReadResult* in_memory) {
-  ModesCommandOptions options;
-  parse_command_arguments("modes", args, options, declare_modes_options);
-  return run_modes(options, is_root_rank(), in_memory, false);
+  return command_json("modes", args, in_memory, declare_modes_options, run_modes);
 }
 
 }  // namespace granet::apps

@@ -3,7 +3,6 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
-#include <memory>
 
 #include "granet/network/contact_network.hpp"
 #include "granet/network/state_summary.hpp"
@@ -11,11 +10,10 @@
 #include "granet/solvers/elastic_analysis.hpp"
 #include "granet/solvers/estimates.hpp"
 #include "granet/solvers/moduli.hpp"
-#include "command_arguments.hpp"
+#include "command_forms.hpp"
 #include "json_output.hpp"
 #include "packing_options.hpp"
 #include "provenance.hpp"
-#include "root_result.hpp"
 #include "state_checks.hpp"
 
 namespace granet::apps {
@@ -237,16 +235,12 @@ void declare_moduli_options(CLI::App& command, ModuliCommandOptions& options) {
 }  // namespace
 
 void register_moduli_command(CLI::App& app, const MpiSession& mpi) {
-  auto options = std::make_shared<ModuliCommandOptions>();
-  CLI::App* command = app.add_subcommand("moduli", "Elastic moduli by the stiffness-matrix method (seed eq. 10)");
-  declare_moduli_options(*command, *options);
-  command->callback([options, &mpi] { run_moduli(*options, mpi.is_root(), nullptr, true); });
+  register_command(app, mpi, "moduli", "Elastic moduli by the stiffness-matrix method (seed eq. 10)",
+                   declare_moduli_options, run_moduli);
 }
 
 nlohmann::json moduli_json(const std::vector<std::string>& args, const ReadResult* in_memory) {
-  ModuliCommandOptions options;
-  parse_command_arguments("moduli", args, options, declare_moduli_options);
-  return run_moduli(options, is_root_rank(), in_memory, false);
+  return command_json("moduli", args, in_memory, declare_moduli_options, run_moduli);
 }
 
 }  // namespace granet::apps

@@ -2,7 +2,6 @@
 
 #include <cstdio>
 #include <iostream>
-#include <memory>
 
 #include "exit_status.hpp"
 #include "granet/core/error.hpp"
@@ -10,10 +9,9 @@
 #include "granet/dynamics/preparation.hpp"
 #include "granet/network/contact_network.hpp"
 #include "granet/network/state_summary.hpp"
-#include "command_arguments.hpp"
+#include "command_forms.hpp"
 #include "json_output.hpp"
 #include "progress_line.hpp"
-#include "root_result.hpp"
 
 namespace granet::apps {
 namespace {
@@ -27,7 +25,7 @@ struct PrepareCommandOptions {
 };
 
 /// The report's JSON on rank 0 (null elsewhere); printed (as JSON or a table) if `print`.
-nlohmann::json run_prepare(PrepareCommandOptions& o, bool root, bool print) {
+nlohmann::json run_prepare(PrepareCommandOptions& o, bool root, const ReadResult* /*prepare reads no packing*/, bool print) {
   if (!root) return nullptr;  // the DEM is serial
   GRANET_REQUIRE(o.preparation.n >= 10, "prepare: --n must be at least 10");
   o.material.apply(o.preparation.material);
@@ -116,16 +114,12 @@ void declare_prepare_options(CLI::App& command, PrepareCommandOptions& o) {
 }  // namespace
 
 void register_prepare_command(CLI::App& app, const MpiSession& mpi) {
-  auto o = std::make_shared<PrepareCommandOptions>();
-  CLI::App* command = app.add_subcommand("prepare", "Make one of the seed's initial states from a granular gas (DEM)");
-  declare_prepare_options(*command, *o);
-  command->callback([o, &mpi] { run_prepare(*o, mpi.is_root(), true); });
+  register_command(app, mpi, "prepare", "Make one of the seed's initial states from a granular gas (DEM)",
+                   declare_prepare_options, run_prepare);
 }
 
 nlohmann::json prepare_json(const std::vector<std::string>& args) {
-  PrepareCommandOptions options;
-  parse_command_arguments("prepare", args, options, declare_prepare_options);
-  return run_prepare(options, is_root_rank(), false);
+  return command_json("prepare", args, nullptr, declare_prepare_options, run_prepare);
 }
 
 }  // namespace granet::apps

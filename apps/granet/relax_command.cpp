@@ -16,11 +16,10 @@
 #include "granet/dynamics/run_record.hpp"
 #include "granet/network/contact_network.hpp"
 #include "granet/network/state_summary.hpp"
-#include "command_arguments.hpp"
+#include "command_forms.hpp"
 #include "json_output.hpp"
 #include "packing_options.hpp"
 #include "progress_line.hpp"
-#include "root_result.hpp"
 
 namespace granet::apps {
 namespace {
@@ -156,7 +155,7 @@ nlohmann::json run_relax(RelaxCommandOptions& o, bool root, const ReadResult* in
   if (!result.converged) {
     if (print)
       std::cerr << "granet: relax: the criteria were not met within " << relaxation.max_steps
-              << " steps; the state was written, marked 'not met'\n";
+                << " steps; the state was written, marked 'not met'\n";
     command_exit_status() = exit_not_converged;
   }
   return out;
@@ -179,16 +178,12 @@ void declare_relax_options(CLI::App& command, RelaxCommandOptions& o) {
 }  // namespace
 
 void register_relax_command(CLI::App& app, const MpiSession& mpi) {
-  auto o = std::make_shared<RelaxCommandOptions>();
-  CLI::App* command = app.add_subcommand("relax", "Take a packing to static equilibrium under an imposed stress (DEM)");
-  declare_relax_options(*command, *o);
-  command->callback([o, &mpi] { run_relax(*o, mpi.is_root(), nullptr, true); });
+  register_command(app, mpi, "relax", "Take a packing to static equilibrium under an imposed stress (DEM)",
+                   declare_relax_options, run_relax);
 }
 
 nlohmann::json relax_json(const std::vector<std::string>& args, const ReadResult* in_memory) {
-  RelaxCommandOptions options;
-  parse_command_arguments("relax", args, options, declare_relax_options);
-  return run_relax(options, is_root_rank(), in_memory, false);
+  return command_json("relax", args, in_memory, declare_relax_options, run_relax);
 }
 
 }  // namespace granet::apps
