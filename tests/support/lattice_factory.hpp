@@ -57,8 +57,7 @@ inline Packing pair(double diameter, double relative_overlap, const Eigen::Vecto
   return p;
 }
 
-/// A path for a scratch file in this process's scratch folder (so unique per MPI rank),
-/// which is removed when the process exits.
+/// A path for a scratch file in the test's working directory, unique per MPI rank.
 std::string scratch_path(const std::string& name);
 
 }  // namespace granet::testing
