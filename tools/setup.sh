@@ -29,8 +29,13 @@ fi
 # base directory makes its hits independent of where the clone lives.
 export CCACHE_BASEDIR="$root"
 export CCACHE_MAXSIZE=${CCACHE_MAXSIZE:-5G}
+# Extra configure options, applied to a new or an existing build directory (.ci/run sets them:
+# GRANET_CMAKE_ARGS="-DGRANET_WARNINGS_AS_ERRORS=ON").
+read -r -a extra <<< "${GRANET_CMAKE_ARGS:-}"
 if [ ! -f "$build/CMakeCache.txt" ]; then
   cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER_LAUNCHER=ccache \
-        -DCMAKE_C_COMPILER_LAUNCHER=ccache
+        -DCMAKE_C_COMPILER_LAUNCHER=ccache "${extra[@]}"
+elif [ ${#extra[@]} -gt 0 ]; then
+  cmake "$build" "${extra[@]}"
 fi
 cmake --build "$build" --parallel "$(nproc)"
