@@ -2,6 +2,9 @@
 add_executable(granet
   granet/main.cpp
   granet/mpi_session.cpp
+  granet/writable_outputs.cpp
+  granet/option_checks.cpp
+  granet/run_outcome.cpp
   granet/packing_options.cpp
   granet/json_output.cpp
   granet/state_checks.cpp

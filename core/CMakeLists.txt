@@ -17,6 +17,7 @@ granet_add_module(NAME core
     src/granet_hdf5_format.cpp
     src/granet_hdf5_groups.cpp
     src/packing_reader.cpp
+    src/test_failure.cpp
   PUBLIC_DEPS Eigen3::Eigen
   PRIVATE_DEPS HDF5::HDF5 MPI::MPI_CXX)  # Debian's HDF5 is the parallel build: its headers include mpi.h
 target_include_directories(granet_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>)

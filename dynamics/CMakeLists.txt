@@ -7,6 +7,7 @@ granet_add_module(NAME dynamics
     src/force_loop.cpp
     src/cell_controller.cpp
     src/verlet_step.cpp
+    src/blow_up_check.cpp
     src/equilibrium.cpp
     src/engine_state.cpp
     src/relaxation.cpp

@@ -31,6 +31,7 @@ granet_add_module(NAME solvers
     src/floppy_modes.cpp
     src/network_modes.cpp
     src/mode_file.cpp
+    src/rank_agreement.cpp
   PUBLIC_DEPS granet::network MPI::MPI_CXX
   PRIVATE_DEPS granet::trilinos ${CHOLMOD_LIBRARY} ${LAPACK_LIBRARIES} $<BUILD_INTERFACE:granet_core_hdf5>)
 target_include_directories(granet_solvers PRIVATE ${CHOLMOD_INCLUDE_DIR})

@@ -28,6 +28,7 @@ granet_add_gtest(NAME dynamics_tests NP 1 2
           unit/dynamics/test_cell_control.cpp
           unit/dynamics/test_checkpoint.cpp
           unit/dynamics/test_run_record.cpp
+          unit/dynamics/test_blow_up.cpp
   LIBS granet::dynamics)
 
 # The protocols are serial DEM runs of seconds each: one rank, the two families of states in
@@ -59,6 +60,7 @@ granet_add_gtest(NAME solver_tests NP 1 2 MAIN granet_gtest_trilinos_main
           unit/solvers/test_moduli.cpp
           unit/solvers/test_elastic_analysis.cpp
           unit/solvers/test_estimates.cpp
+          unit/solvers/test_rank_agreement.cpp
   LIBS granet::solvers granet::trilinos)
 
 # The estimates on small DEM states made in the test (seconds of DEM): one rank for the DEM,

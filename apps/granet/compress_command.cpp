@@ -17,6 +17,7 @@
 #include "json_output.hpp"
 #include "packing_options.hpp"
 #include "progress_line.hpp"
+#include "writable_outputs.hpp"
 
 namespace granet::apps {
 namespace {
@@ -98,6 +99,7 @@ void print_row(const PathRow& r, const network::StateSummary& s) {
 
 void run_compress(CompressCommandOptions& o, const MpiSession& mpi) {
   if (!mpi.is_root()) return;  // the DEM is serial
+  require_writable_outputs({{"--out", o.out}});
   GRANET_REQUIRE(o.sigma1.empty() || o.decades.empty(), "compress: give --sigma1 or --decades, not both");
   o.path.levels = !o.sigma1.empty() ? o.sigma1 : !o.decades.empty() ? parse_decades(o.decades) : dynamics::seed_levels();
   const ReadResult read = read_packing(o.packing.path, o.packing.read_options());

@@ -91,7 +91,7 @@ void print_report(const std::string& path, const Packing& packing, const solvers
 }
 
 void run_floppy(FloppyCommandOptions& options, const MpiSession& mpi) {
-  const ReadResult read = read_packing(options.packing.path, options.packing.read_options());
+  const ReadResult read = mpi.agreed([&] { return read_packing(options.packing.path, options.packing.read_options()); });
   const CheckedNetwork checked = checked_network(options.packing.path, read, options.packing.strict, mpi.is_root());
   const network::ContactNetwork& net = checked.network;
   solvers::ModesOptions modes = options.common.modes();

@@ -71,14 +71,14 @@ void print_table(const std::string& path, const ReadResult& read, const network:
 
 /// --all-states: one row per state of the series.
 void run_info_all_states(const InfoOptions& options, const MpiSession& mpi) {
-  const std::size_t n = options.packing.count_states();
+  const std::size_t n = mpi.agreed([&] { return options.packing.count_states(); });
   nlohmann::json rows = nlohmann::json::array();
   if (mpi.is_root() && !options.json)
     std::printf("index,label,sigma11,sigma22,sigma33,P,phi,z,z_star,x0,K0,c2,f2,force_imbalance,checks\n");
   for (std::size_t k = 0; k < n; ++k) {
     PackingOptions one = options.packing;
     one.state = static_cast<long>(k);
-    const ReadResult read = read_packing(one.path, one.read_options());
+    const ReadResult read = mpi.agreed([&] { return read_packing(one.path, one.read_options()); });
     const CheckedNetwork checked =
         checked_network(one.path + " state " + std::to_string(k), read, options.packing.strict, mpi.is_root());
     const network::StateSummary& s = checked.summary;
@@ -103,7 +103,7 @@ void run_info_all_states(const InfoOptions& options, const MpiSession& mpi) {
 void run_info(const InfoOptions& options, const MpiSession& mpi) {
   if (options.packing.all_states) return run_info_all_states(options, mpi);
   // Every rank reads and analyses the (small) state; rank 0 alone prints.
-  const ReadResult read = read_packing(options.packing.path, options.packing.read_options());
+  const ReadResult read = mpi.agreed([&] { return read_packing(options.packing.path, options.packing.read_options()); });
   const CheckedNetwork checked = checked_network(options.packing.path, read, options.packing.strict, mpi.is_root());
   if (!mpi.is_root()) return;
   for (const std::string& note : read.notes) std::cerr << "note: " << options.packing.path << ": " << note << '\n';

@@ -1,12 +1,11 @@
-// granet: elasticity of granular contact networks. The one place where errors are caught.
+// granet: elasticity of granular contact networks. The one place where errors are caught
+// (docs/errors.md).
 #include <CLI/CLI.hpp>
-#include <iostream>
 
 #include "granet/core/error.hpp"
 #include "granet/version.hpp"
 #include "granet/solvers/trilinos_session.hpp"
 #include "compress_command.hpp"
-#include "exit_status.hpp"
 #include "floppy_command.hpp"
 #include "info_command.hpp"
 #include "moduli_command.hpp"
@@ -15,6 +14,7 @@
 #include "prepare_command.hpp"
 #include "probe_command.hpp"
 #include "relax_command.hpp"
+#include "run_outcome.hpp"
 
 int main(int argc, char** argv) {
   granet::apps::MpiSession mpi(&argc, &argv);
@@ -30,21 +30,17 @@ int main(int argc, char** argv) {
   granet::apps::register_probe_command(app, mpi);
   granet::apps::register_prepare_command(app, mpi);
   granet::apps::register_compress_command(app, mpi);
+  // Every failure, on any rank, ends in finish_run: one status on all ranks, one message.
+  granet::solvers::Failure failure;
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    // Help and version requests exit 0 and are printed by rank 0 only.
-    if (mpi.is_root() || e.get_exit_code() != 0) return app.exit(e);
-    return e.get_exit_code();
-  } catch (const granet::InputError& e) {
-    if (mpi.is_root()) std::cerr << "granet: error: " << e.what() << '\n';
-    return granet::apps::exit_input;
-  } catch (const granet::NumericalError& e) {
-    if (mpi.is_root()) std::cerr << "granet: numerical error: " << e.what() << '\n';
-    return granet::apps::exit_numerical;
-  } catch (const std::exception& e) {
-    if (mpi.is_root()) std::cerr << "granet: internal error: " << e.what() << '\n';
-    return granet::apps::exit_internal;
+    // Help and version requests exit 0 and are printed by rank 0 only. Every other parse error
+    // is bad input (status 2, not CLI11's own codes), in one line.
+    if (e.get_exit_code() == 0) return mpi.is_root() ? app.exit(e) : 0;
+    failure = {granet::solvers::FailureKind::input, std::string(e.what()) + " (see --help)", 0};
+  } catch (...) {
+    failure = granet::solvers::describe_failure(std::current_exception(), mpi.rank());
   }
-  return granet::apps::command_exit_status();
+  return granet::apps::finish_run(mpi, failure);
 }

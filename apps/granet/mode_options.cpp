@@ -1,5 +1,7 @@
 #include "mode_options.hpp"
 
+#include "option_checks.hpp"
+
 namespace granet::apps {
 
 void ModeCommandOptions::declare(CLI::App& command) {
@@ -15,13 +17,13 @@ void ModeCommandOptions::declare(CLI::App& command) {
       ->check(CLI::IsMember({"auto", "dense", "lobpcg", "block-davidson", "krylov-schur"}))
       ->capture_default_str();
   command.add_option("--dense-limit", dense_limit, "auto: dense at or below this many unknowns")->capture_default_str();
-  command.add_option("--tolerance", tolerance, "Anasazi convergence tolerance")->check(CLI::PositiveNumber)->capture_default_str();
+  command.add_option("--tolerance", tolerance, "Anasazi convergence tolerance")->check(positive_number())->capture_default_str();
   command.add_option("--zero-threshold", zero_threshold, "A mode with lambda <= this x ||A|| is a zero mode")
-      ->check(CLI::PositiveNumber)
+      ->check(positive_number())
       ->capture_default_str();
-  command.add_option("--max-restarts", max_restarts, "Anasazi restarts before giving up")->check(CLI::PositiveNumber)->capture_default_str();
+  command.add_option("--max-restarts", max_restarts, "Anasazi restarts before giving up")->check(positive_integer())->capture_default_str();
   command.add_option("--block-size", block_size, "Anasazi block size (default: 1 Krylov-Schur, 4 Block Davidson, 10 LOBPCG)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_integer());
 }
 
 network::VibrationOptions ModeCommandOptions::vibration(bool mass_weighted) const {

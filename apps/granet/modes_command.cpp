@@ -15,9 +15,11 @@
 #include "granet/solvers/network_modes.hpp"
 #include "json_output.hpp"
 #include "mode_options.hpp"
+#include "option_checks.hpp"
 #include "packing_options.hpp"
 #include "provenance.hpp"
 #include "state_checks.hpp"
+#include "writable_outputs.hpp"
 
 namespace granet::apps {
 namespace {
@@ -160,14 +162,14 @@ void print_report(const std::string& path, const solvers::NetworkModes& a, const
 void write_csv(const std::string& path, const solvers::ModeSpectrum& s) {
   write_atomically(path, [&](const std::string& temporary) {
     std::ofstream out(temporary);
-    GRANET_REQUIRE(out, temporary + ": cannot open for writing");
+    GRANET_CHECK_IO(out, temporary + ": cannot open for writing");
     out << "mode,omega,eigenvalue,participation,rotational_share,residual\n" << std::setprecision(17);
     for (std::size_t k = 0; k < s.modes.size(); ++k) {
       const auto& m = s.modes[k];
       out << k + 1 << ',' << m.angular_frequency << ',' << m.eigenvalue << ',' << m.participation << ','
           << m.rotational_share << ',' << m.residual << '\n';
     }
-    GRANET_REQUIRE(out.flush(), temporary + ": write failed");
+    GRANET_CHECK_IO(out.flush(), temporary + ": write failed");
   });
 }
 
@@ -195,7 +197,11 @@ void write_modes(const std::string& path, const Packing& packing, const solvers:
 }
 
 void run_modes(ModesCommandOptions& options, const MpiSession& mpi) {
-  const ReadResult read = read_packing(options.packing.path, options.packing.read_options());
+  // Rank 0 writes the outputs, at the end.
+  mpi.run_agreed([&] {
+    if (mpi.is_root()) require_writable_outputs({{"--modes", options.modes_path}, {"--csv", options.csv_path}});
+  });
+  const ReadResult read = mpi.agreed([&] { return read_packing(options.packing.path, options.packing.read_options()); });
   const CheckedNetwork checked = checked_network(options.packing.path, read, options.packing.strict, mpi.is_root());
   const network::ContactNetwork& net = checked.network;
   solvers::ModesOptions modes = options.common.modes();
@@ -237,22 +243,26 @@ void register_modes_command(CLI::App& app, const MpiSession& mpi) {
   options->packing.declare_strict(*command);
   options->common.declare(*command);
   command->add_option("--nev", options->nev, "The lowest K non-zero modes (the dense path computes all)")
-      ->check(CLI::PositiveNumber)
+      ->check(positive_integer())
       ->capture_default_str()
       ->each([options](const std::string&) { options->nev_given = true; });
   command->add_option("--window", options->window, "Only modes with omega in wmin:wmax [rad/s]");
   auto* mass = command->add_flag("--mass", "K~ v = omega^2 M v (the default)");
   auto* stiffness = command->add_flag("--stiffness", options->stiffness, "The plain stiffness spectrum K~ v = lambda v");
   mass->excludes(stiffness);
-  command->add_option("--dos", options->dos_bins, "Density of states as a histogram of this many bins")->check(CLI::PositiveNumber);
+  command->add_option("--dos", options->dos_bins, "Density of states as a histogram of this many bins")->check(positive_integer());
   command->add_option("--dos-method", options->dos_method,
                       "exact (the whole spectrum, dense path), kpm (kernel polynomial estimate) or auto")
       ->check(CLI::IsMember({"auto", "exact", "kpm"}))
       ->capture_default_str();
   command->add_option("--dos-max", options->dos_max, "Upper edge of the histogram [rad/s] (default: the largest frequency, or sqrt(||A||))")
-      ->check(CLI::PositiveNumber);
-  command->add_option("--kpm-moments", options->kpm_moments, "Chebyshev moments of the KPM estimate")->capture_default_str();
-  command->add_option("--kpm-vectors", options->kpm_vectors, "Random vectors of the KPM estimate")->capture_default_str();
+      ->check(positive_number());
+  command->add_option("--kpm-moments", options->kpm_moments, "Chebyshev moments of the KPM estimate")
+      ->check(positive_integer())
+      ->capture_default_str();
+  command->add_option("--kpm-vectors", options->kpm_vectors, "Random vectors of the KPM estimate")
+      ->check(positive_integer())
+      ->capture_default_str();
   command->add_option("--csv", options->csv_path, "Write omega, participation, rotational share per mode to this CSV file");
   command->add_option("--modes", options->modes_path, "Store the eigenvectors in this HDF5 file (docs/modes.md)");
   command->add_flag("--json", options->json, "Print one JSON object instead of a report");

@@ -155,7 +155,7 @@ Analysis analyse(const std::string& path, const ReadResult& read, ModuliCommandO
 
 /// --all-states: the moduli of every state of the series, one row each (collective).
 void run_moduli_all_states(ModuliCommandOptions& options, const MpiSession& mpi) {
-  const std::size_t n = options.packing.count_states();
+  const std::size_t n = mpi.agreed([&] { return options.packing.count_states(); });
   nlohmann::json rows = nlohmann::json::array();
   if (mpi.is_root() && !options.json)
     std::printf("index,label,sigma11,phi,z_star,K0,C11,C22,C12,C23,C44,C55,B,E1,E2,nu12,nu23,residual,"
@@ -163,7 +163,7 @@ void run_moduli_all_states(ModuliCommandOptions& options, const MpiSession& mpi)
   for (std::size_t k = 0; k < n; ++k) {
     PackingOptions one = options.packing;
     one.state = static_cast<long>(k);
-    const ReadResult read = read_packing(one.path, one.read_options());
+    const ReadResult read = mpi.agreed([&] { return read_packing(one.path, one.read_options()); });
     const Analysis a = analyse(one.path + " state " + std::to_string(k), read, options, mpi.is_root());
     if (!mpi.is_root()) continue;
     const std::string& label = read.label;
@@ -192,7 +192,7 @@ void run_moduli_all_states(ModuliCommandOptions& options, const MpiSession& mpi)
 
 void run_moduli(ModuliCommandOptions& options, const MpiSession& mpi) {
   if (options.packing.all_states) return run_moduli_all_states(options, mpi);
-  const ReadResult read = read_packing(options.packing.path, options.packing.read_options());
+  const ReadResult read = mpi.agreed([&] { return read_packing(options.packing.path, options.packing.read_options()); });
   const Analysis a = analyse(options.packing.path, read, options, mpi.is_root());
   if (!mpi.is_root()) return;
   for (const std::string& note : read.notes) std::cerr << "note: " << options.packing.path << ": " << note << '\n';

@@ -4,6 +4,9 @@
 
 #include <cstdlib>
 
+#include "granet/core/test_failure.hpp"
+#include "granet/solvers/rank_agreement.hpp"
+
 namespace granet::apps {
 
 MpiSession::MpiSession(int* argc, char*** argv) {
@@ -19,8 +22,15 @@ MpiSession::MpiSession(int* argc, char*** argv) {
   MPI_Init(argc, argv);
   MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
   MPI_Comm_size(MPI_COMM_WORLD, &size_);
+  MPI_Comm_dup(MPI_COMM_WORLD, &agreement_comm_);
+  set_test_failure_rank(rank_);
 }
 
-MpiSession::~MpiSession() { MPI_Finalize(); }
+MpiSession::~MpiSession() {
+  MPI_Comm_free(&agreement_comm_);
+  MPI_Finalize();
+}
+
+void MpiSession::run_agreed(const std::function<void()>& step) const { solvers::agreed_step(agreement_comm_, step); }
 
 }  // namespace granet::apps

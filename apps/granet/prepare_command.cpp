@@ -12,6 +12,7 @@
 #include "granet/network/state_summary.hpp"
 #include "json_output.hpp"
 #include "progress_line.hpp"
+#include "writable_outputs.hpp"
 
 namespace granet::apps {
 namespace {
@@ -26,6 +27,7 @@ struct PrepareCommandOptions {
 
 void run_prepare(PrepareCommandOptions& o, const MpiSession& mpi) {
   if (!mpi.is_root()) return;  // the DEM is serial
+  require_writable_outputs({{"--out", o.out}});
   GRANET_REQUIRE(o.preparation.n >= 10, "prepare: --n must be at least 10");
   o.material.apply(o.preparation.material);
   o.preparation.material.validate();

@@ -19,6 +19,7 @@
 #include "json_output.hpp"
 #include "packing_options.hpp"
 #include "progress_line.hpp"
+#include "writable_outputs.hpp"
 
 namespace granet::apps {
 namespace {
@@ -62,6 +63,7 @@ void run_relax(RelaxCommandOptions& o, const MpiSession& mpi) {
     checkpoint.path = o.out + ".checkpoint.h5";
   // The engine is serial: rank 0 runs it; the other ranks have nothing to do.
   if (!mpi.is_root()) return;
+  require_writable_outputs({{"--out", o.out}, {"--checkpoint", checkpoint.path}});
   dynamics::RelaxationOptions relaxation = o.engine.relaxation;
   dynamics::RelaxationProgress progress_state;
   std::unique_ptr<dynamics::Engine> engine;

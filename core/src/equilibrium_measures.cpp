@@ -15,11 +15,11 @@ namespace granet {
 EquilibriumMeasures measure_equilibrium(const std::vector<ContactLoad>& contacts, const GrainMotion& grains) {
   EquilibriumMeasures out;
   const std::size_t n = grains.radius.size();
-  GRANET_REQUIRE(grains.mass.size() == n && grains.moment_of_inertia.size() == n && grains.velocity.size() == n &&
+  GRANET_ASSERT(grains.mass.size() == n && grains.moment_of_inertia.size() == n && grains.velocity.size() == n &&
                      grains.spin.size() == n,
                  "equilibrium measures: one radius, mass, moment of inertia, velocity and spin per grain");
   for (const ContactLoad& c : contacts)
-    GRANET_REQUIRE(c.i < n && c.j < n, "equilibrium measures: a contact names a grain beyond the " +
+    GRANET_ASSERT(c.i < n && c.j < n, "equilibrium measures: a contact names a grain beyond the " +
                                            std::to_string(n) + " grains");
   std::vector<std::pair<std::size_t, std::size_t>> edges;
   edges.reserve(contacts.size());

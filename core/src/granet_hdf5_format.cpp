@@ -81,8 +81,7 @@ void write_granet_hdf5(const std::string& path, const std::vector<PackingState>&
   GRANET_REQUIRE(!states.empty(), path + ": nothing to write (no states)");
   write_atomically(path, [&](const std::string& temporary) {
     detail::QuietHdf5Errors quiet;
-    Hid file(H5Fcreate(temporary.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT));
-    GRANET_REQUIRE(file.valid(), temporary + ": cannot create HDF5 file");
+    Hid file = detail::create_file_in_memory(temporary);
     detail::write_attribute(file.get(), "format", std::string("granet"));
     detail::write_attribute(file.get(), "schema_version", static_cast<long long>(granet_hdf5_schema_version));
     detail::write_attribute(file.get(), "granet_version", std::string(version_string));
@@ -91,7 +90,7 @@ void write_granet_hdf5(const std::string& path, const std::vector<PackingState>&
     Hid states_group = detail::create_group(root, "states");
     const H5Location at{states_group.get(), path, "/states"};
     for (std::size_t k = 0; k < states.size(); ++k) write_state(at, k, states[k]);
-    GRANET_REQUIRE(H5Fflush(file.get(), H5F_SCOPE_GLOBAL) >= 0, temporary + ": flush failed");
+    detail::write_file_image(file.get(), temporary);
   });
 }
 

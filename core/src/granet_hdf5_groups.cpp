@@ -234,10 +234,11 @@ void read_loading(const H5Location& state, PackingState& values) {
 // ---- run/ ------------------------------------------------------------------------------------
 
 void write_run(const H5Location& state, const PackingState& values) {
-  if (values.run_numbers.empty() && values.run_texts.empty()) return;
+  if (values.run_numbers.empty() && values.run_texts.empty() && values.run_integers.empty()) return;
   const Group g = create(state, "run");
   for (const auto& [name, value] : values.run_numbers) write_attribute(g.hid.get(), name, value);
   for (const auto& [name, value] : values.run_texts) write_attribute(g.hid.get(), name, value);
+  for (const auto& [name, value] : values.run_integers) write_attribute(g.hid.get(), name, value);
 }
 
 void read_run(const H5Location& state, PackingState& values) {
@@ -247,6 +248,8 @@ void read_run(const H5Location& state, PackingState& values) {
   for (const std::string& name : attribute_names(g.hid.get())) {
     if (is_string_attribute(g.hid.get(), name))
       values.run_texts[name] = read_string_attribute(g.hid.get(), name, where);
+    else if (is_unsigned_attribute(g.hid.get(), name))
+      values.run_integers[name] = read_unsigned_attribute(g.hid.get(), name, where);
     else
       values.run_numbers[name] = read_double_attribute(g.hid.get(), name, where);
   }

@@ -1,5 +1,9 @@
 #include "hdf5_handles.hpp"
 
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+
 namespace granet::detail {
 
 Hid& Hid::operator=(Hid&& other) noexcept {
@@ -33,6 +37,28 @@ QuietHdf5Errors::QuietHdf5Errors() {
 
 QuietHdf5Errors::~QuietHdf5Errors() { H5Eset_auto2(H5E_DEFAULT, function_, data_); }
 
+Hid create_file_in_memory(const std::string& name) {
+  Hid access(H5Pcreate(H5P_FILE_ACCESS));
+  GRANET_CHECK_IO(access.valid() && H5Pset_fapl_core(access.get(), std::size_t{1} << 20, 0) >= 0,
+                  name + ": cannot set up an HDF5 file in memory");
+  Hid file(H5Fcreate(name.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access.get()));
+  GRANET_CHECK_IO(file.valid(), name + ": cannot create HDF5 file");
+  return file;
+}
+
+void write_file_image(hid_t file, const std::string& path) {
+  GRANET_CHECK_IO(H5Fflush(file, H5F_SCOPE_GLOBAL) >= 0, path + ": flush failed");
+  const ssize_t size = H5Fget_file_image(file, nullptr, 0);
+  GRANET_CHECK_IO(size > 0, path + ": cannot take the HDF5 file image");
+  std::vector<char> image(static_cast<std::size_t>(size));
+  GRANET_CHECK_IO(H5Fget_file_image(file, image.data(), image.size()) == size, path + ": cannot take the HDF5 file image");
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  GRANET_CHECK_IO(out.good(), path + ": cannot open for writing: " + std::strerror(errno));
+  out.write(image.data(), size);
+  out.close();
+  GRANET_CHECK_IO(!out.fail(), path + ": write failed: " + std::strerror(errno));
+}
+
 bool has_link(const H5Location& at, const std::string& name) {
   return H5Lexists(at.id, name.c_str(), H5P_DEFAULT) > 0;
 }
@@ -46,7 +72,7 @@ Hid open_group(const H5Location& at, const std::string& name) {
 
 Hid create_group(const H5Location& at, const std::string& name) {
   Hid group(H5Gcreate2(at.id, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
-  GRANET_REQUIRE(group.valid(), at.where(name) + ": cannot create group");
+  GRANET_CHECK_IO(group.valid(), at.where(name) + ": cannot create group");
   return group;
 }
 
@@ -56,8 +82,8 @@ void write_dataset(const H5Location& at, const std::string& name, hid_t file_typ
                    const void* data, const std::vector<hsize_t>& dims) {
   Hid space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr));
   Hid dataset(H5Dcreate2(at.id, name.c_str(), file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
-  GRANET_REQUIRE(dataset.valid(), at.where(name) + ": cannot create dataset");
-  GRANET_REQUIRE(H5Dwrite(dataset.get(), memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) >= 0,
+  GRANET_CHECK_IO(dataset.valid(), at.where(name) + ": cannot create dataset");
+  GRANET_CHECK_IO(H5Dwrite(dataset.get(), memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) >= 0,
                  at.where(name) + ": write failed");
 }
 
@@ -98,7 +124,7 @@ template <class T>
 void write_scalar_attribute(hid_t object, const std::string& name, hid_t type, const T& value) {
   Hid space(H5Screate(H5S_SCALAR));
   Hid attribute(H5Acreate2(object, name.c_str(), type, space.get(), H5P_DEFAULT, H5P_DEFAULT));
-  GRANET_REQUIRE(attribute.valid() && H5Awrite(attribute.get(), type, &value) >= 0,
+  GRANET_CHECK_IO(attribute.valid() && H5Awrite(attribute.get(), type, &value) >= 0,
                  "cannot write HDF5 attribute '" + name + "'");
 }
 
@@ -134,7 +160,7 @@ void write_attribute(hid_t object, const std::string& name, const std::string& v
   H5Tset_strpad(type.get(), H5T_STR_NULLTERM);
   Hid space(H5Screate(H5S_SCALAR));
   Hid attribute(H5Acreate2(object, name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT));
-  GRANET_REQUIRE(attribute.valid() && H5Awrite(attribute.get(), type.get(), value.c_str()) >= 0,
+  GRANET_CHECK_IO(attribute.valid() && H5Awrite(attribute.get(), type.get(), value.c_str()) >= 0,
                  "cannot write HDF5 attribute '" + name + "'");
 }
 void write_attribute(hid_t object, const std::string& name, double value) {
@@ -142,6 +168,9 @@ void write_attribute(hid_t object, const std::string& name, double value) {
 }
 void write_attribute(hid_t object, const std::string& name, long long value) {
   write_scalar_attribute(object, name, H5T_NATIVE_LLONG, value);
+}
+void write_attribute(hid_t object, const std::string& name, std::uint64_t value) {
+  write_scalar_attribute(object, name, H5T_NATIVE_UINT64, value);
 }
 
 bool has_attribute(hid_t object, const std::string& name) { return H5Aexists(object, name.c_str()) > 0; }
@@ -161,6 +190,12 @@ bool is_string_attribute(hid_t object, const std::string& name) {
   Hid attribute(H5Aopen(object, name.c_str(), H5P_DEFAULT));
   Hid type(H5Aget_type(attribute.get()));
   return H5Tget_class(type.get()) == H5T_STRING;
+}
+
+bool is_unsigned_attribute(hid_t object, const std::string& name) {
+  Hid attribute(H5Aopen(object, name.c_str(), H5P_DEFAULT));
+  Hid type(H5Aget_type(attribute.get()));
+  return H5Tget_class(type.get()) == H5T_INTEGER && H5Tget_sign(type.get()) == H5T_SGN_NONE;
 }
 
 std::string read_string_attribute(hid_t object, const std::string& name, const std::string& where) {
@@ -196,6 +231,13 @@ long long read_int_attribute(hid_t object, const std::string& name, const std::s
   GRANET_REQUIRE(H5Tget_class(type.get()) == H5T_INTEGER, where + ": attribute '" + name + "' is not an integer");
   long long value = 0;
   GRANET_REQUIRE(H5Aread(attribute.get(), H5T_NATIVE_LLONG, &value) >= 0, where + ": cannot read attribute '" + name + "'");
+  return value;
+}
+
+std::uint64_t read_unsigned_attribute(hid_t object, const std::string& name, const std::string& where) {
+  Hid attribute = open_attribute(object, name, where);
+  std::uint64_t value = 0;
+  GRANET_REQUIRE(H5Aread(attribute.get(), H5T_NATIVE_UINT64, &value) >= 0, where + ": cannot read attribute '" + name + "'");
   return value;
 }
 

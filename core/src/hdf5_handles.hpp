@@ -3,6 +3,7 @@
 // Every failure becomes an InputError naming the file and the object path.
 #include <hdf5.h>
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,13 @@ public:
 private:
   hid_t id_ = -1;
 };
+
+/// A new HDF5 file held in memory (the core driver, no backing store). Written this way, a full
+/// disk fails in write_file_image, where granet sees it, and never inside HDF5, which cannot
+/// close a file whose writes failed and crashes when it tries again at exit.
+Hid create_file_in_memory(const std::string& name);
+/// The image of `file` (flushed) written to `path`; IoError naming `path` if that fails.
+void write_file_image(hid_t file, const std::string& path);
 
 /// An open group (or file root) with the file name kept for messages.
 struct H5Location {
@@ -65,13 +73,18 @@ std::vector<int> read_int32s(const H5Location& at, const std::string& name, std:
 void write_attribute(hid_t object, const std::string& name, const std::string& value);
 void write_attribute(hid_t object, const std::string& name, double value);
 void write_attribute(hid_t object, const std::string& name, long long value);
+/// Stored as H5T_STD_U64LE: every 64-bit value exactly (a double keeps 53 bits).
+void write_attribute(hid_t object, const std::string& name, std::uint64_t value);
 bool has_attribute(hid_t object, const std::string& name);
 /// Names of an object's attributes, in creation-independent (name) order.
 std::vector<std::string> attribute_names(hid_t object);
 /// Whether the attribute holds a string (else a number).
 bool is_string_attribute(hid_t object, const std::string& name);
+/// Whether the attribute holds an unsigned integer.
+bool is_unsigned_attribute(hid_t object, const std::string& name);
 std::string read_string_attribute(hid_t object, const std::string& name, const std::string& where);
 double read_double_attribute(hid_t object, const std::string& name, const std::string& where);
 long long read_int_attribute(hid_t object, const std::string& name, const std::string& where);
+std::uint64_t read_unsigned_attribute(hid_t object, const std::string& name, const std::string& where);
 
 }  // namespace granet::detail

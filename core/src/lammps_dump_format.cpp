@@ -179,7 +179,7 @@ void write_lammps_dump(const std::string& path, const Packing& packing, std::int
   GRANET_REQUIRE(packing.cell.is_orthogonal(), path + ": sheared cells cannot be written as LAMMPS dumps yet");
   write_atomically(path, [&](const std::string& temporary) {
     std::ofstream out(temporary);
-    GRANET_REQUIRE(out, temporary + ": cannot open for writing");
+    GRANET_CHECK_IO(out, temporary + ": cannot open for writing");
     out << std::setprecision(17);
     const Eigen::Vector3d lo = packing.cell.origin(), hi = lo + packing.cell.h().diagonal();
     out << "ITEM: TIMESTEP\n" << timestep << "\nITEM: NUMBER OF ATOMS\n" << packing.n_grains() << '\n';
@@ -200,7 +200,7 @@ void write_lammps_dump(const std::string& path, const Packing& packing, std::int
       out << '\n';
     }
     out.close();
-    GRANET_REQUIRE(out, temporary + ": write failed");
+    GRANET_CHECK_IO(out, temporary + ": write failed");
   });
 }
 

@@ -6,6 +6,7 @@
 
 #include "granet/core/error.hpp"
 #include "granet/core/packing_io.hpp"
+#include "granet/core/test_failure.hpp"
 
 namespace granet {
 
@@ -49,6 +50,7 @@ PackingFormat detect_format(const std::string& path) {
 }
 
 ReadResult read_packing(const std::string& path, const ReadOptions& options) {
+  inject_test_failure("read");
   GRANET_REQUIRE(std::filesystem::exists(path), path + ": no such file");
   GRANET_REQUIRE(!std::filesystem::is_directory(path), path + ": is a directory, not a packing file");
   ReadResult result;
@@ -82,11 +84,17 @@ void write_atomically(const std::string& path, const std::function<void(const st
   temporary += ".tmp." + std::to_string(static_cast<long>(::getpid()));
   try {
     write(temporary.string());
+    inject_test_failure("rename");
     std::filesystem::rename(temporary, target);
   } catch (const std::filesystem::filesystem_error& e) {
     std::error_code ignored;
     std::filesystem::remove(temporary, ignored);
-    throw InputError(path + ": cannot write: " + e.code().message());
+    throw IoError(path + ": cannot write: " + e.code().message());
+  } catch (const IoError& e) {
+    // The writer names the temporary file; the user knows the path they asked for.
+    std::error_code ignored;
+    std::filesystem::remove(temporary, ignored);
+    throw IoError(path + ": cannot write (" + e.what() + ")");
   } catch (...) {
     std::error_code ignored;
     std::filesystem::remove(temporary, ignored);

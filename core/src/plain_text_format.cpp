@@ -57,7 +57,7 @@ void write_plain_text(const std::string& path, const Packing& packing) {
   GRANET_REQUIRE(packing.cell.is_orthogonal(), path + ": the plain text format holds orthogonal cells only");
   write_atomically(path, [&](const std::string& temporary) {
     std::ofstream out(temporary);
-    GRANET_REQUIRE(out, temporary + ": cannot open for writing");
+    GRANET_CHECK_IO(out, temporary + ": cannot open for writing");
     out << std::setprecision(17);
     out << "# granet plain text packing: first line L1 L2 L3, then id x y z diameter (SI units)\n";
     const Eigen::Vector3d lengths = packing.cell.h().diagonal();
@@ -68,7 +68,7 @@ void write_plain_text(const std::string& path, const Packing& packing) {
       out << packing.id[k] << ' ' << r[0] << ' ' << r[1] << ' ' << r[2] << ' ' << packing.diameter[k] << '\n';
     }
     out.close();
-    GRANET_REQUIRE(out, temporary + ": write failed");
+    GRANET_CHECK_IO(out, temporary + ": write failed");
   });
 }
 

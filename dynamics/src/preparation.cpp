@@ -191,7 +191,7 @@ PreparationResult prepare(const PreparationOptions& o, const StageProgress& prog
     state.run_numbers["stage_" + std::to_string(k) + "_solid_fraction"] = s.solid_fraction;
   }
   state.run_texts["stages"] = stages.str();
-  state.run_numbers["seed"] = static_cast<double>(o.seed);
+  state.run_integers["seed"] = o.seed;  // exact: a double keeps 53 of its 64 bits
   state.run_numbers["sigma1"] = o.sigma1;
   state.run_numbers["inertia_number"] = o.inertia;
   state.run_numbers["frictional_damping"] = o.frictional_damping;

@@ -62,6 +62,7 @@ void Engine::step() {
 
 void Engine::finish_step() {
   compute_forces();
+  check_blow_up();
   kick(0.5 * dt_);
   time_ += dt_;
   ++step_;

@@ -9,11 +9,11 @@ namespace granet::network {
 DofLayout::DofLayout(std::size_t n_nodes, int dofs_per_node, int rank, int n_ranks,
                      const std::vector<ContactNodes>& contacts)
     : n_nodes_(n_nodes), dofs_per_node_(dofs_per_node), rank_(rank), n_ranks_(n_ranks) {
-  GRANET_REQUIRE(n_ranks > 0 && rank >= 0 && rank < n_ranks, "DofLayout: rank outside [0, n_ranks)");
-  GRANET_REQUIRE(dofs_per_node > 0, "DofLayout: dofs per node must be positive");
+  GRANET_ASSERT(n_ranks > 0 && rank >= 0 && rank < n_ranks, "DofLayout: rank outside [0, n_ranks)");
+  GRANET_ASSERT(dofs_per_node > 0, "DofLayout: dofs per node must be positive");
   owned_ = nodes_of_rank(rank);
   for (std::size_t c = 0; c < contacts.size(); ++c) {
-    GRANET_REQUIRE(contacts[c].i < n_nodes && contacts[c].j < n_nodes, "DofLayout: a contact names a node out of range");
+    GRANET_ASSERT(contacts[c].i < n_nodes && contacts[c].j < n_nodes, "DofLayout: a contact names a node out of range");
     if (!owned_.contains(std::min(contacts[c].i, contacts[c].j))) continue;
     owned_contacts_.push_back(c);
     for (const std::size_t node : {contacts[c].i, contacts[c].j})

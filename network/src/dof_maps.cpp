@@ -9,7 +9,7 @@ namespace granet::network {
 
 DofMaps build_dof_maps(const tpetra::CommPtr& comm, const DofLayout& layout) {
   using GO = tpetra::GlobalOrdinal;
-  GRANET_REQUIRE(layout.rank() == comm->getRank() && layout.n_ranks() == comm->getSize(),
+  GRANET_ASSERT(layout.rank() == comm->getRank() && layout.n_ranks() == comm->getSize(),
                  "DofLayout: built for another communicator");
   DofMaps maps;
   const auto n_dofs = static_cast<Tpetra::global_size_t>(layout.n_dofs());

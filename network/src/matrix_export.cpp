@@ -78,14 +78,18 @@ void write_matrices(const std::string& directory, const RigidityMatrices& matric
     ok = error ? 0 : 1;
   }
   Teuchos::broadcast(*comm, 0, &ok);
-  GRANET_REQUIRE(ok, directory + ": cannot create the output directory");
+  GRANET_CHECK_IO(ok, directory + ": cannot create the output directory");
   // Tpetra's writer writes in place; write to temporaries and rename, so each file is atomic.
   auto write = [&](const std::string& name, const Teuchos::RCP<tpetra::CrsMatrix>& matrix, const std::string& what) {
     const std::string path = directory + "/" + name;
     const std::string temporary = path + ".tmp";
     Writer::writeSparseFile(temporary, matrix, name, what, false);
-    comm->barrier();
-    if (comm->getRank() == 0) std::filesystem::rename(temporary, path);
+    // The rename is rank 0's alone; its failure must stop every rank before the next write.
+    std::error_code renamed;
+    if (comm->getRank() == 0) std::filesystem::rename(temporary, path, renamed);
+    int moved = renamed ? 0 : 1;
+    Teuchos::broadcast(*comm, 0, &moved);
+    GRANET_CHECK_IO(moved, path + ": cannot write: " + (renamed ? renamed.message() : "the rename failed on rank 0"));
   };
   write("G.mtx", matrices.rigidity, "rigidity matrix G (seed eq. A3); rows: 3 per contact (n, t1, t2)");
   write("Kloc.mtx", matrices.local_stiffness, "local stiffness (seed eq. A2), diag(K_N, K_T, K_T) per contact");

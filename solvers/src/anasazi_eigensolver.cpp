@@ -87,7 +87,7 @@ Teuchos::RCP<tpetra::CrsMatrix> shifted_copy(const tpetra::CrsMatrix& a, double 
     const auto global = rows->getGlobalElement(static_cast<int>(r));
     const auto summed = b->sumIntoGlobalValues(global, Teuchos::tuple<tpetra::GlobalOrdinal>(global),
                                                Teuchos::tuple<double>(-shift));
-    GRANET_REQUIRE(summed == 1, "shift-and-invert: row " + std::to_string(global) + " has no diagonal entry");
+    GRANET_ASSERT(summed == 1, "shift-and-invert: row " + std::to_string(global) + " has no diagonal entry");
   }
   b->fillComplete(a.getDomainMap(), a.getRangeMap());
   return b;
@@ -143,7 +143,7 @@ Teuchos::RCP<MV> shift_invert_vectors(const std::shared_ptr<ShiftInvert>& shift_
   problem->setHermitian(true);
   problem->setNEV(request.nev);
   if (aux != Teuchos::null && aux->getNumVectors() > 0) problem->setAuxVecs(aux);
-  GRANET_REQUIRE(problem->setProblem(), "Anasazi: the eigenproblem could not be set up");
+  GRANET_ASSERT(problem->setProblem(), "Anasazi: the eigenproblem could not be set up");
 
   Teuchos::ParameterList p;
   p.set("Verbosity", static_cast<int>(Anasazi::Errors));
@@ -181,7 +181,7 @@ Teuchos::RCP<MV> shift_invert_vectors(const std::shared_ptr<ShiftInvert>& shift_
       status = run<Anasazi::BlockKrylovSchurSolMgr<double, MV, OP>>(problem, p);
       break;
     default:
-      throw InputError("Anasazi: not an Anasazi method: " + eigen_method_name(request.method));
+      throw InternalError("Anasazi: not an Anasazi method: " + eigen_method_name(request.method));
   }
   const Anasazi::Eigensolution<double, MV>& solution = problem->getSolution();
   if (status != Anasazi::Converged || solution.numVecs < request.nev)

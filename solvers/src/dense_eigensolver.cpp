@@ -6,6 +6,7 @@
 
 #include "eigen_internals.hpp"
 #include "granet/core/error.hpp"
+#include "granet/core/test_failure.hpp"
 #include "root_gather.hpp"
 
 extern "C" void dsyevd_(const char* jobz, const char* uplo, const int* n, double* a, const int* lda, double* w,
@@ -18,9 +19,11 @@ DenseEigen dense_eigen(const tpetra::CrsMatrix& a) {
   const auto n = static_cast<long long>(a.getRowMap()->getGlobalNumElements());
   DenseEigen out;
   const Teuchos::RCP<const tpetra::CrsMatrix> whole = RootGather(a.getRowMap()).matrix(a);
-  int info = 0;
   out.values.resize(n);
-  if (comm->getRank() == 0) {
+  // The n x n matrix lives on rank 0 alone: the allocation that fails there first.
+  on_root(*comm, [&] {
+    inject_test_failure("alloc");
+    int info = 0;
     out.matrix = Eigen::MatrixXd::Zero(n, n);
     const auto local = whole->getLocalMatrixHost();
     const auto columns = whole->getColMap();
@@ -41,9 +44,8 @@ DenseEigen dense_eigen(const tpetra::CrsMatrix& a) {
       dsyevd_("V", "L", &size, out.vectors.data(), &size, out.values.data(), work.data(), &lwork, iwork.data(), &liwork,
               &info);
     }
-  }
-  Teuchos::broadcast(*comm, 0, &info);
-  if (info != 0) throw NumericalError("LAPACK dsyevd failed (info " + std::to_string(info) + ")");
+    if (info != 0) throw NumericalError("LAPACK dsyevd failed (info " + std::to_string(info) + ")");
+  });
   Teuchos::broadcast(*comm, 0, static_cast<int>(n), out.values.data());
   return out;
 }

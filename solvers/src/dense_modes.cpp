@@ -55,7 +55,9 @@ void dense_modes(const network::VibrationSystem& system, const network::Structur
   out.solves = 1;
   const double zero = options.zero_threshold * system.norm_bound;
   long long counts[1] = {0};
-  if (comm->getRank() == 0) {
+  // Rank 0 holds the dense eigenvectors: the residuals, the kernel and the kept vectors are made
+  // there (n x n matrices again), and a failure there is every rank's.
+  on_root(*comm, [&] {
     const Eigen::Index n = dense.values.size();
     const Eigen::MatrixXd residual = dense.matrix * dense.vectors - dense.vectors * dense.values.asDiagonal();
     std::vector<int> zero_columns, kept;
@@ -95,7 +97,7 @@ void dense_modes(const network::VibrationSystem& system, const network::Structur
       for (std::size_t j = 0; j < kept.size(); ++j) y.col(static_cast<Eigen::Index>(j)) = dense.vectors.col(kept[j]);
       out.vectors = displacements(system, y);
     }
-  }
+  });
   Teuchos::broadcast(*comm, 0, 1, counts);
   Teuchos::broadcast(*comm, 0, &out.max_residual);
   out.numerical_zero_modes = static_cast<std::size_t>(counts[0]);

@@ -12,6 +12,7 @@
 #include <chrono>
 
 #include "granet/core/error.hpp"
+#include "granet/core/test_failure.hpp"
 #include "granet/solvers/linear_solver.hpp"
 #include "root_gather.hpp"
 #include "serial_factorization.hpp"
@@ -31,14 +32,12 @@ double seconds_since(Clock::time_point start) {
 /// The upper triangle of K~ + alpha D as CSR (row r holds the columns c <= r), on rank 0:
 /// D = diag(K~), except that a zero diagonal entry (a rotation that deforms no contact, as the
 /// spin of a two-coordinated grain about its chord) takes the mean diagonal of its DOF component.
-/// On one rank the matrix is read in place; otherwise it is first gathered onto rank 0.
-detail::CsrMatrix upper_triangle_on_root(const CrsMatrix& a, const detail::RootGather& gather, double alpha) {
-  const Teuchos::RCP<const CrsMatrix> local = gather.matrix(a);
+/// `local`: the whole matrix, on rank 0 (gathered there unless on one rank).
+detail::CsrMatrix upper_triangle(const CrsMatrix& local, double alpha) {
   detail::CsrMatrix csr;
-  if (a.getComm()->getRank() != 0) return csr;
-  const auto matrix = local->getLocalMatrixHost();
-  const auto col_map = local->getColMap();
-  const long long n = static_cast<long long>(local->getRowMap()->getNodeNumElements());
+  const auto matrix = local.getLocalMatrixHost();
+  const auto col_map = local.getColMap();
+  const long long n = static_cast<long long>(local.getRowMap()->getNodeNumElements());
   std::vector<long long> global_column(col_map->getNodeNumElements());
   for (std::size_t k = 0; k < global_column.size(); ++k) global_column[k] = col_map->getGlobalElement(static_cast<int>(k));
   const bool sorted = std::is_sorted(global_column.begin(), global_column.end());
@@ -89,19 +88,18 @@ public:
     tolerance_ = parameters.get<double>("Refinement Tolerance");
     max_steps_ = parameters.get<int>("Maximum Refinement Steps");
     const auto comm = matrix->getComm();
-    const detail::CsrMatrix csr = upper_triangle_on_root(*matrix, gather_, alpha_);
-    // Factor on rank 0; a failure there must stop every rank, not leave them waiting.
-    std::string failure;
-    if (comm->getRank() == 0) {
+    const Teuchos::RCP<const CrsMatrix> whole = gather_.matrix(*matrix);
+    // Factor on rank 0; a failure there (the factorization, or memory for the copy) must stop
+    // every rank, not leave them waiting.
+    detail::on_root(*comm, [&] {
+      inject_test_failure("factorize");
+      const detail::CsrMatrix csr = upper_triangle(*whole, alpha_);
       try {
         factorization_ = detail::factorize(kind_, csr);
-      } catch (const std::exception& e) {
-        failure = e.what();
+      } catch (const NumericalError& e) {
+        throw NumericalError("direct solver (" + kind_ + "): " + e.what());
       }
-    }
-    int failed = failure.empty() ? 0 : 1;
-    Teuchos::broadcast(*comm, 0, &failed);
-    if (failed) throw NumericalError("direct solver (" + kind_ + "): " + (failure.empty() ? "failed on rank 0" : failure));
+    });
     setup_seconds_ = seconds_since(start);
   }
 
@@ -116,7 +114,7 @@ public:
     report.setup_seconds = setup_seconds_;
     for (int step = 1; step <= max_steps_; ++step) {
       gather_.to_root(residual, root_residual);
-      if (matrix_->getComm()->getRank() == 0) {
+      detail::on_root(*matrix_->getComm(), [&] {
         const std::size_t n = gather_.root_map()->getNodeNumElements();
         std::vector<double> rhs(n * n_rhs), solution(n * n_rhs);
         {
@@ -128,7 +126,7 @@ public:
         auto view = root_correction.getLocalViewHost(Tpetra::Access::OverwriteAll);
         for (int j = 0; j < n_rhs; ++j)
           for (std::size_t i = 0; i < n; ++i) view(i, j) = solution[j * n + i];
-      }
+      });
       gather_.from_root(root_correction, correction);
       x.update(1.0, correction, 1.0);
       matrix_->apply(x, residual);

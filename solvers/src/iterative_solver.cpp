@@ -57,7 +57,7 @@ public:
     auto problem = Teuchos::rcp(new Belos::LinearProblem<double, MultiVector, Operator>(
         matrix_, Teuchos::rcpFromRef(x), Teuchos::rcpFromRef(b)));
     if (preconditioner_) problem->setRightPrec(preconditioner_);
-    GRANET_REQUIRE(problem->setProblem(), "Belos: the linear problem could not be set up");
+    GRANET_ASSERT(problem->setProblem(), "Belos: the linear problem could not be set up");
     Belos::SolverFactory<double, MultiVector, Operator> factory;
     auto belos = Teuchos::rcp(new Teuchos::ParameterList(parameters_.sublist("Belos")));
     auto solver = factory.create(parameters_.get<std::string>("Belos Solver"), belos);

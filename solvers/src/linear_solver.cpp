@@ -33,10 +33,50 @@ Teuchos::ParameterList default_solver_parameters() {
   return p;
 }
 
+namespace {
+
+/// Sublists handed to a Trilinos package as they are: their keys are the package's to check.
+bool package_sublist(const std::string& path) {
+  return path == "Iterative/Ifpack2" || path == "Iterative/MueLu" || path == "Iterative/Belos";
+}
+
+std::string key_names(const Teuchos::ParameterList& list) {
+  std::string names;
+  for (auto it = list.begin(); it != list.end(); ++it) names += (names.empty() ? "'" : ", '") + list.name(it) + "'";
+  return names;
+}
+
+/// Every key of `given` must be a key of `defaults` at the same place, of the same type.
+void check_keys(const Teuchos::ParameterList& given, const Teuchos::ParameterList& defaults, const std::string& path) {
+  const std::string where = path.empty() ? "the top level" : "'" + path + "'";
+  for (auto it = given.begin(); it != given.end(); ++it) {
+    const std::string& name = given.name(it);
+    const Teuchos::ParameterEntry& entry = given.entry(it);
+    const Teuchos::ParameterEntry* expected = defaults.getEntryPtr(name);
+    GRANET_REQUIRE(expected, "solver parameters: unknown key '" + name + "' in " + where + " (valid keys: " +
+                                 key_names(defaults) + ")");
+    GRANET_REQUIRE(entry.isList() == expected->isList() && entry.getAny(false).type() == expected->getAny(false).type(),
+                   "solver parameters: '" + name + "' in " + where + " must be of type " +
+                       expected->getAny(false).typeName() + ", like its default");
+    const std::string inner = path.empty() ? name : path + "/" + name;
+    if (entry.isList() && !package_sublist(inner))
+      check_keys(Teuchos::getValue<Teuchos::ParameterList>(entry), Teuchos::getValue<Teuchos::ParameterList>(*expected),
+                 inner);
+  }
+}
+
+}  // namespace
+
+Teuchos::ParameterList merged_solver_parameters(const Teuchos::ParameterList& given) {
+  Teuchos::ParameterList p = default_solver_parameters();
+  check_keys(given, p, "");
+  p.setParameters(given);
+  return p;
+}
+
 std::unique_ptr<LinearSolver> make_linear_solver(const Teuchos::RCP<const tpetra::CrsMatrix>& matrix,
                                                  const Teuchos::ParameterList& parameters) {
-  Teuchos::ParameterList p = default_solver_parameters();
-  p.setParameters(parameters);
+  const Teuchos::ParameterList p = merged_solver_parameters(parameters);
   const std::string kind = p.get<std::string>("Solver");
   if (kind == "direct") return make_direct_solver(matrix, p.sublist("Direct"));
   if (kind == "iterative") return make_iterative_solver(matrix, p.sublist("Iterative"));

@@ -12,13 +12,12 @@ using hdf5::Hid;
 
 void write_mode_file(const std::string& path, const ModeFile& m) {
   const hsize_t modes = m.n_modes(), grains = m.grain_id.size(), per = static_cast<hsize_t>(m.dofs_per_grain);
-  GRANET_REQUIRE(m.omega.size() == modes && m.participation.size() == modes && m.rotational_share.size() == modes &&
+  GRANET_ASSERT(m.omega.size() == modes && m.participation.size() == modes && m.rotational_share.size() == modes &&
                      m.vectors.size() == modes * grains * per,
                  path + ": inconsistent mode data");
   write_atomically(path, [&](const std::string& temporary) {
     hdf5::QuietHdf5Errors quiet;
-    Hid file(H5Fcreate(temporary.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT));
-    GRANET_REQUIRE(file.valid(), temporary + ": cannot create HDF5 file");
+    Hid file = hdf5::create_file_in_memory(temporary);
     hdf5::write_attribute(file.get(), "format", std::string("granet-modes"));
     hdf5::write_attribute(file.get(), "granet_version", std::string(version_string));
     const H5Location root{file.get(), path, "/"};
@@ -35,7 +34,7 @@ void write_mode_file(const std::string& path, const ModeFile& m) {
     hdf5::write_doubles(at, "participation", m.participation.data(), {modes});
     hdf5::write_doubles(at, "rotational_share", m.rotational_share.data(), {modes});
     hdf5::write_doubles(at, "vectors", m.vectors.data(), {modes, grains, per});
-    GRANET_REQUIRE(H5Fflush(file.get(), H5F_SCOPE_GLOBAL) >= 0, temporary + ": flush failed");
+    hdf5::write_file_image(file.get(), temporary);
   });
 }
 

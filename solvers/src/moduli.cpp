@@ -18,14 +18,20 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 Teuchos::ParameterList solver_parameters(const ModuliOptions& options, const tpetra::Comm& comm) {
-  Teuchos::ParameterList parameters = default_solver_parameters();
+  Teuchos::ParameterList given;
   if (!options.parameter_file.empty()) {
     GRANET_REQUIRE(std::filesystem::exists(options.parameter_file), options.parameter_file + ": no such file");
     try {
-      Teuchos::updateParametersFromXmlFileAndBroadcast(options.parameter_file, Teuchos::ptrFromRef(parameters), comm);
+      Teuchos::updateParametersFromXmlFileAndBroadcast(options.parameter_file, Teuchos::ptrFromRef(given), comm);
     } catch (const std::exception& e) {
       throw InputError(options.parameter_file + ": not a valid Teuchos XML parameter list: " + e.what());
     }
+  }
+  Teuchos::ParameterList parameters;
+  try {
+    parameters = merged_solver_parameters(given);
+  } catch (const InputError& e) {
+    throw InputError(options.parameter_file + ": " + e.what());
   }
   if (!options.method.empty()) {
     GRANET_REQUIRE(options.method == "direct" || options.method == "iterative",

@@ -1,10 +1,14 @@
 #include "root_gather.hpp"
 
 #include <Teuchos_CommHelpers.hpp>
+#include <Teuchos_DefaultMpiComm.hpp>
 #include <Tpetra_CrsMatrix.hpp>
 #include <Tpetra_Import.hpp>
 #include <Tpetra_Map.hpp>
 #include <Tpetra_MultiVector.hpp>
+
+#include "granet/core/error.hpp"
+#include "granet/solvers/rank_agreement.hpp"
 
 namespace granet::solvers::detail {
 
@@ -45,6 +49,15 @@ Eigen::MatrixXd RootGather::columns(const tpetra::MultiVector& v, const std::vec
   for (std::size_t j = 0; j < columns.size(); ++j)
     for (Eigen::Index r = 0; r < n; ++r) out(r, static_cast<Eigen::Index>(j)) = view(r, columns[j]);
   return out;
+}
+
+void on_root(const tpetra::Comm& comm, const std::function<void()>& step) {
+  const auto* mpi = dynamic_cast<const Teuchos::MpiComm<int>*>(&comm);
+  GRANET_ASSERT(mpi, "solvers: the communicator is not an MPI communicator");
+  const bool root = comm.getRank() == 0;
+  agreed_step(*mpi->getRawMpiComm(), [&] {
+    if (root) step();
+  });
 }
 
 void broadcast_from_root(const tpetra::Comm& comm, Eigen::MatrixXd& m) {

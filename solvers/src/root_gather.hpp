@@ -2,6 +2,7 @@
 // Private to solvers/: moving distributed objects onto rank 0 and back, for what works on one
 // process (the direct solver's factorization, the dense eigensolver) and for the eigenvectors
 // the modes hand out. On one rank nothing moves.
+#include <functional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -29,6 +30,11 @@ private:
   Teuchos::RCP<const tpetra::Map> map_, root_map_;
   Teuchos::RCP<const tpetra::Import> importer_;  ///< null on one rank
 };
+
+/// Runs `step` on rank 0 only (the work that is done there: factorization, solve, dense
+/// eigensolver) and makes its failure every rank's: the others wait and then throw the same
+/// error (rank_agreement.hpp). Collective.
+void on_root(const tpetra::Comm& comm, const std::function<void()>& step);
 
 /// `m` of rank 0, shape included, on every rank.
 void broadcast_from_root(const tpetra::Comm& comm, Eigen::MatrixXd& m);

@@ -51,17 +51,15 @@ SchurComplement schur_complement(const network::ElasticSystem& system, LinearSol
 }
 
 SchurComplement schur_complement(const network::ElasticSystem& system, const Teuchos::ParameterList& parameters) {
-  Teuchos::ParameterList p = default_solver_parameters();
-  p.setParameters(parameters);
+  const Teuchos::ParameterList p = merged_solver_parameters(parameters);
   auto solver = make_linear_solver(system.k_tilde, p);
   return schur_complement(system, *solver, p.get<double>("Residual Tolerance"));
 }
 
 Matrix6 compliance_by_stress_route(const network::ElasticSystem& system,
                                             const Teuchos::ParameterList& parameters) {
-  GRANET_REQUIRE(system.grounded, "stress route: the system must be grounded");
-  Teuchos::ParameterList p = default_solver_parameters();
-  p.setParameters(parameters);
+  GRANET_ASSERT(system.grounded, "stress route: the system must be grounded");
+  const Teuchos::ParameterList p = merged_solver_parameters(parameters);
   const auto comm = system.map->getComm();
   const int rank = comm->getRank();
   const GO strain0 = static_cast<GO>(system.dofs.n_dofs());

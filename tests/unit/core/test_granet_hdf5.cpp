@@ -185,5 +185,36 @@ TEST(AtomicWrite, FailedWriteLeavesTargetUntouched) {
   }
 }
 
+TEST(GranetHdf5, RunIntegersKeepEverySixtyFourBitValue) {
+  // Above 2^53 a double skips integers: 2^63 + 1 would come back as 2^63.
+  PackingState state;
+  state.packing = packing_with_contacts();
+  const std::uint64_t seed = (std::uint64_t{1} << 63) + 1, largest = ~std::uint64_t{0};
+  state.run_integers["seed"] = seed;
+  state.run_integers["largest"] = largest;
+  state.run_numbers["sigma1"] = 1e4;
+  const std::string path = testing::scratch_path("run-integers.h5");
+  write_granet_hdf5(path, std::vector<PackingState>{state});
+  const PackingState back = read_granet_hdf5_state(path, -1);
+  EXPECT_EQ(back.run_integers.at("seed"), seed);
+  EXPECT_EQ(back.run_integers.at("largest"), largest);
+  EXPECT_EQ(back.run_numbers.at("sigma1"), 1e4);
+  EXPECT_EQ(back.run_numbers.count("seed"), 0u);
+}
+
+TEST(AtomicWrite, AFailedWriteIsAnIoErrorNamingThePath) {
+  const std::string path = testing::scratch_path("atomic-io.txt");
+  try {
+    write_atomically(path, [](const std::string& temporary) {
+      std::ofstream(temporary) << "half";
+      throw IoError(temporary + ": write failed");
+    });
+    ADD_FAILURE() << "expected IoError";
+  } catch (const IoError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(path + ": cannot write (", 0), 0u) << e.what();
+  }
+  EXPECT_FALSE(std::filesystem::exists(path));
+}
+
 }  // namespace
 }  // namespace granet

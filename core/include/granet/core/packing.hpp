@@ -70,6 +70,9 @@ struct PackingState {
   /// the state's `run` group; granet never requires them to read a packing.
   std::map<std::string, double> run_numbers;
   std::map<std::string, std::string> run_texts;
+  /// Named integers that a double would round (a 64-bit random seed): stored exactly, as
+  /// unsigned 64-bit attributes of `run`.
+  std::map<std::string, std::uint64_t> run_integers;
 };
 
 }  // namespace granet

@@ -77,6 +77,7 @@ constexpr int granet_hdf5_schema_version = 1;
 
 /// Writes a file atomically: `write` fills a temporary file beside `path`, which is then
 /// renamed onto `path`. On any exception the temporary file is removed and `path` untouched.
+/// A failed write or rename (a full disk, a read-only directory) is an IoError naming `path`.
 void write_atomically(const std::string& path, const std::function<void(const std::string&)>& write);
 
 }  // namespace granet

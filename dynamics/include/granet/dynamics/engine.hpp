@@ -98,6 +98,9 @@ private:
   void update_cell_rate();
   void update_time_step();
   void kick(double half_step);
+  /// Throws NumericalError naming the step and grain when the state is no longer physical
+  /// (blow_up_check.cpp).
+  void check_blow_up() const;
 
   EngineParameters parameters_;
   CellControl control_;

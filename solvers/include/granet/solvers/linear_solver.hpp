@@ -25,6 +25,12 @@ public:
 /// The default parameters (docs/solvers.md).
 Teuchos::ParameterList default_solver_parameters();
 
+/// The defaults with `given` merged over them. Every key of `given` must be one of the
+/// defaults', at the same place and of the same type, else InputError naming it and the valid
+/// keys; the sublists handed to a Trilinos package (Iterative/Ifpack2, MueLu, Belos) are the
+/// package's to check.
+Teuchos::ParameterList merged_solver_parameters(const Teuchos::ParameterList& given);
+
 /// `parameters` "Solver" = "direct" or "iterative" and the matching sublist. Collective.
 std::unique_ptr<LinearSolver> make_linear_solver(const Teuchos::RCP<const tpetra::CrsMatrix>& matrix,
                                                  const Teuchos::ParameterList& parameters);

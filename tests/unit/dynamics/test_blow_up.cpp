@@ -1,0 +1,45 @@
+// Blow-up detection: an unstable integration stops the run with a NumericalError naming the
+// step and the grain; a stable one runs on.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "granet/core/error.hpp"
+#include "granet/dynamics/engine.hpp"
+#include "lattice_factory.hpp"
+
+namespace granet::dynamics {
+namespace {
+
+/// 108 grains with overlaps near those of a 100 kPa state.
+Packing start() { return testing::perturbed_fcc(3, 1e-3, 1.5e-4, 0.001, 5e-5, 3); }
+
+/// The message of the blow-up within `steps`, or "" if none.
+std::string blow_up_message(double normal_damping, int steps) {
+  EngineParameters parameters;
+  parameters.normal_damping = normal_damping;
+  parameters.time_step_fraction = 0.5;  // the largest allowed
+  Engine engine(start(), parameters, CellControl::fixed());
+  try {
+    engine.run(steps);
+  } catch (const NumericalError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(BlowUp, AnUnstableStepStopsNamingTheStepAndTheGrain) {
+  // Explicit damping is stable while c dt / m* = 2 zeta f < 2; at zeta = 100, f = 0.5 each step
+  // reverses the relative velocity and multiplies it by ~99.
+  const std::string message = blow_up_message(100.0, 100);
+  ASSERT_FALSE(message.empty());
+  EXPECT_EQ(message.rfind("the DEM blew up at step ", 0), 0u) << message;
+  EXPECT_NE(message.find(": grain "), std::string::npos) << message;
+  EXPECT_NE(message.find(" in one step, more than its radius 0.0005 m"), std::string::npos) << message;
+  EXPECT_NE(message.find("try a smaller --dt-fraction (now 0.5)"), std::string::npos) << message;
+}
+
+TEST(BlowUp, AStableStepRunsOn) { EXPECT_EQ(blow_up_message(0.5, 2000), ""); }
+
+}  // namespace
+}  // namespace granet::dynamics
