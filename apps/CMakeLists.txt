@@ -3,6 +3,9 @@
 add_library(granet_apps STATIC
   granet/mpi_session.cpp
   granet/root_result.cpp
+  granet/writable_outputs.cpp
+  granet/option_checks.cpp
+  granet/run_outcome.cpp
   granet/packing_options.cpp
   granet/json_output.cpp
   granet/state_checks.cpp

@@ -17,6 +17,7 @@
 #include "json_output.hpp"
 #include "packing_options.hpp"
 #include "progress_line.hpp"
+#include "writable_outputs.hpp"
 
 namespace granet::apps {
 namespace {
@@ -99,6 +100,7 @@ void print_row(const PathRow& r, const network::StateSummary& s) {
 /// The report's JSON on rank 0 (null elsewhere); printed (as JSON or a table, row by row) if `print`.
 nlohmann::json run_compress(CompressCommandOptions& o, bool root, const ReadResult* in_memory, bool print) {
   if (!root) return nullptr;  // the DEM is serial
+  require_writable_outputs({{"--out", o.out}});
   GRANET_REQUIRE(o.sigma1.empty() || o.decades.empty(), "compress: give --sigma1 or --decades, not both");
   o.path.levels = !o.sigma1.empty() ? o.sigma1 : !o.decades.empty() ? parse_decades(o.decades) : dynamics::seed_levels();
   const ReadResult read = o.packing.read(in_memory);

@@ -78,7 +78,7 @@ nlohmann::json run_info_all_states(const InfoOptions& options, bool root, bool p
   for (std::size_t k = 0; k < n; ++k) {
     PackingOptions one = options.packing;
     one.state = static_cast<long>(k);
-    const ReadResult read = read_packing(one.path, one.read_options());
+    const ReadResult read = one.read();
     const CheckedNetwork checked =
         checked_network(one.path + " state " + std::to_string(k), read, options.packing.strict, root && print);
     const network::StateSummary& s = checked.summary;

@@ -164,7 +164,7 @@ nlohmann::json run_moduli_all_states(ModuliCommandOptions& options, bool root, b
   for (std::size_t k = 0; k < n; ++k) {
     PackingOptions one = options.packing;
     one.state = static_cast<long>(k);
-    const ReadResult read = read_packing(one.path, one.read_options());
+    const ReadResult read = one.read();
     const Analysis a = analyse(one.path + " state " + std::to_string(k), read, options, root && print);
     if (!root) continue;
     const std::string& label = read.label;

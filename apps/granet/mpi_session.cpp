@@ -4,7 +4,13 @@
 
 #include <cstdlib>
 
+#include "granet/core/test_failure.hpp"
+#include "granet/solvers/rank_agreement.hpp"
+
 namespace granet::apps {
+namespace {
+MPI_Comm session_agreement_comm = MPI_COMM_NULL;
+}  // namespace
 
 void prefer_singleton_transport() {
   // A process started without mpiexec is an MPI singleton. Telling Open MPI that it needs no
@@ -23,8 +29,21 @@ MpiSession::MpiSession(int* argc, char*** argv) {
   MPI_Init(argc, argv);
   MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
   MPI_Comm_size(MPI_COMM_WORLD, &size_);
+  MPI_Comm_dup(MPI_COMM_WORLD, &agreement_comm_);
+  session_agreement_comm = agreement_comm_;
+  set_test_failure_rank(rank_);
 }
 
-MpiSession::~MpiSession() { MPI_Finalize(); }
+MpiSession::~MpiSession() {
+  session_agreement_comm = MPI_COMM_NULL;
+  MPI_Comm_free(&agreement_comm_);
+  MPI_Finalize();
+}
+
+MPI_Comm agreement_comm() {
+  return session_agreement_comm != MPI_COMM_NULL ? session_agreement_comm : MPI_COMM_WORLD;
+}
+
+void run_agreed(const std::function<void()>& step) { solvers::agreed_step(agreement_comm(), step); }
 
 }  // namespace granet::apps

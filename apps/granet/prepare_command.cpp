@@ -12,6 +12,7 @@
 #include "command_forms.hpp"
 #include "json_output.hpp"
 #include "progress_line.hpp"
+#include "writable_outputs.hpp"
 
 namespace granet::apps {
 namespace {
@@ -27,6 +28,7 @@ struct PrepareCommandOptions {
 /// The report's JSON on rank 0 (null elsewhere); printed (as JSON or a table) if `print`.
 nlohmann::json run_prepare(PrepareCommandOptions& o, bool root, const ReadResult* /*prepare reads no packing*/, bool print) {
   if (!root) return nullptr;  // the DEM is serial
+  require_writable_outputs({{"--out", o.out}});
   GRANET_REQUIRE(o.preparation.n >= 10, "prepare: --n must be at least 10");
   o.material.apply(o.preparation.material);
   o.preparation.material.validate();

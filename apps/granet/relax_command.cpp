@@ -20,6 +20,7 @@
 #include "json_output.hpp"
 #include "packing_options.hpp"
 #include "progress_line.hpp"
+#include "writable_outputs.hpp"
 
 namespace granet::apps {
 namespace {
@@ -64,6 +65,7 @@ nlohmann::json run_relax(RelaxCommandOptions& o, bool root, const ReadResult* in
     checkpoint.path = o.out + ".checkpoint.h5";
   // The engine is serial: rank 0 runs it; the other ranks have nothing to do.
   if (!root) return nullptr;
+  require_writable_outputs({{"--out", o.out}, {"--checkpoint", checkpoint.path}});
   dynamics::RelaxationOptions relaxation = o.engine.relaxation;
   dynamics::RelaxationProgress progress_state;
   std::unique_ptr<dynamics::Engine> engine;

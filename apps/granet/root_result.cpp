@@ -4,8 +4,7 @@
 
 #include <string>
 
-#include "exit_status.hpp"
-#include "granet/core/error.hpp"
+#include "granet/solvers/rank_agreement.hpp"
 
 namespace granet::apps {
 
@@ -16,26 +15,23 @@ bool is_root_rank() {
 }
 
 nlohmann::json result_from_root(const std::function<nlohmann::json()>& command) {
-  int status = exit_ok;
+  solvers::Failure failure;
   std::string text;
   try {
     text = command().dump();
-  } catch (const InputError& e) {
-    status = exit_input, text = e.what();
-  } catch (const NumericalError& e) {
-    status = exit_numerical, text = e.what();
-  } catch (const std::exception& e) {
-    status = exit_internal, text = e.what();
+  } catch (...) {
+    failure = solvers::describe_failure(std::current_exception(), 0);
+    text = failure.message;
   }
-  // Rank 0's status, then its text.
-  MPI_Bcast(&status, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  // Rank 0's kind of failure (or none), then its text: the JSON or the message.
+  int kind = static_cast<int>(failure.kind);
+  MPI_Bcast(&kind, 1, MPI_INT, 0, MPI_COMM_WORLD);
   long size = static_cast<long>(text.size());
   MPI_Bcast(&size, 1, MPI_LONG, 0, MPI_COMM_WORLD);
   text.resize(static_cast<std::size_t>(size));
   MPI_Bcast(text.data(), static_cast<int>(size), MPI_CHAR, 0, MPI_COMM_WORLD);
-  if (status == exit_input) throw InputError(text);
-  if (status == exit_numerical) throw NumericalError(text);
-  if (status != exit_ok) throw std::runtime_error(text);
+  if (kind != static_cast<int>(solvers::FailureKind::none))
+    solvers::throw_failure({static_cast<solvers::FailureKind>(kind), text, 0});
   return nlohmann::json::parse(text);
 }
 

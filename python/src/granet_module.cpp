@@ -111,6 +111,8 @@ PYBIND11_MODULE(_granet, m) {
   // granet's errors keep granet's messages; bad input is a ValueError.
   py::register_exception<InputError>(m, "InputError", PyExc_ValueError);
   py::register_exception<NumericalError>(m, "NumericalError", PyExc_ArithmeticError);
+  py::register_exception<IoError>(m, "IoError", PyExc_OSError);
+  py::register_exception<InternalError>(m, "InternalError", PyExc_RuntimeError);
 
   py::class_<PythonPacking>(m, "Packing")
       .def(py::init([](python::Doubles positions, python::Doubles diameters, python::Doubles cell,
