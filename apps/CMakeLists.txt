@@ -7,6 +7,7 @@ add_executable(granet
   granet/state_checks.cpp
   granet/provenance.cpp
   granet/info_command.cpp
+  granet/moduli_analysis.cpp
   granet/moduli_command.cpp
   granet/progress_line.cpp
   granet/engine_options.cpp
@@ -16,7 +17,22 @@ add_executable(granet
   granet/compress_command.cpp
   granet/mode_options.cpp
   granet/modes_command.cpp
-  granet/floppy_command.cpp)
+  granet/floppy_command.cpp
+  granet/study_description.cpp
+  granet/study_series.cpp
+  granet/study_moduli.cpp
+  granet/study_table.cpp
+  granet/study_progress.cpp
+  granet/study_command.cpp)
 target_link_libraries(granet PRIVATE granet::dynamics granet::network granet::solvers CLI11::CLI11 nlohmann_json::nlohmann_json
   MPI::MPI_CXX granet_warnings)
+# `granet study` draws its figures with tools/plot_study.py.
+include(granetPython)
+set(GRANET_PYTHON "${Python3_EXECUTABLE}")
+if(NOT GRANET_PYTHON)
+  set(GRANET_PYTHON python3)
+endif()
+# On its one source file, so that the other commands' objects do not depend on them.
+set_source_files_properties(granet/study_command.cpp PROPERTIES COMPILE_DEFINITIONS
+  "GRANET_PYTHON=\"${GRANET_PYTHON}\";GRANET_PLOT_STUDY=\"${PROJECT_SOURCE_DIR}/tools/plot_study.py\"")
 install(TARGETS granet EXPORT granetTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

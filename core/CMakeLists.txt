@@ -16,6 +16,7 @@ granet_add_module(NAME core
     src/hdf5_handles.cpp
     src/granet_hdf5_format.cpp
     src/granet_hdf5_groups.cpp
+    src/granet_hdf5_results.cpp
     src/packing_reader.cpp
   PUBLIC_DEPS Eigen3::Eigen
   PRIVATE_DEPS HDF5::HDF5 MPI::MPI_CXX)  # Debian's HDF5 is the parallel build: its headers include mpi.h

@@ -19,6 +19,18 @@
 #include "progress_line.hpp"
 
 namespace granet::apps {
+
+void describe_state(PackingState& state, const network::StateSummary& s) {
+  state.run_numbers["phi"] = s.solid_fraction;
+  state.run_numbers["z"] = s.coordination;
+  state.run_numbers["z_star"] = s.backbone_coordination;
+  state.run_numbers["x0"] = s.rattler_fraction;
+  state.run_numbers["K0"] = s.k0;
+  state.run_numbers["c2"] = s.c2;
+  state.run_numbers["f2"] = s.f2;
+  for (int a = 0; a < 3; ++a) state.run_numbers["sigma_measured_" + std::to_string(a + 1)] = s.stress(a, a);
+}
+
 namespace {
 
 struct CompressCommandOptions {
@@ -41,18 +53,6 @@ std::vector<double> parse_decades(const std::string& text) {
                  "option --decades: expected a:b:n (log10 of the first and last sigma1 in Pa, levels per decade), got '" +
                      text + "'");
   return dynamics::levels_by_decades(first, last, per_decade);
-}
-
-/// The quantities of the seed's tables, stored with each state and printed.
-void describe(PackingState& state, const network::StateSummary& s) {
-  state.run_numbers["phi"] = s.solid_fraction;
-  state.run_numbers["z"] = s.coordination;
-  state.run_numbers["z_star"] = s.backbone_coordination;
-  state.run_numbers["x0"] = s.rattler_fraction;
-  state.run_numbers["K0"] = s.k0;
-  state.run_numbers["c2"] = s.c2;
-  state.run_numbers["f2"] = s.f2;
-  for (int a = 0; a < 3; ++a) state.run_numbers["sigma_measured_" + std::to_string(a + 1)] = s.stress(a, a);
 }
 
 /// One row of the path's table and JSON: the starting state or a level.
@@ -114,7 +114,7 @@ void run_compress(CompressCommandOptions& o, const MpiSession& mpi) {
     const network::ContactNetwork net = network::build_contact_network(state.packing);
     const network::StateSummary summary = network::summarize(state.packing, net);
     if (!std::isfinite(row.sigma1)) row.sigma1 = summary.stress(0, 0);  // the start: as measured
-    describe(state, summary);
+    describe_state(state, summary);
     series.push_back(std::move(state));
     write_granet_hdf5(o.out, series);
     rows.push_back(row_json(series.size() - 1, row, summary));

@@ -5,13 +5,8 @@
 #include <iostream>
 #include <memory>
 
-#include "granet/network/contact_network.hpp"
-#include "granet/network/state_summary.hpp"
-#include "granet/solvers/direct_estimates.hpp"
-#include "granet/solvers/elastic_analysis.hpp"
-#include "granet/solvers/estimates.hpp"
-#include "granet/solvers/moduli.hpp"
 #include "json_output.hpp"
+#include "moduli_analysis.hpp"
 #include "packing_options.hpp"
 #include "provenance.hpp"
 #include "state_checks.hpp"
@@ -21,80 +16,9 @@ namespace {
 
 struct ModuliCommandOptions {
   PackingOptions packing;
-  std::string law = "hertz";
-  std::optional<double> linear_normal_stiffness;
-  solvers::ModuliOptions moduli;
+  AnalysisOptions analysis;
   bool json = false;
 };
-
-struct Analysis {
-  network::StateSummary state;
-  solvers::ModuliReport report;
-  solvers::TransverseModuli ti;
-  solvers::DerivedModuli derived;
-  double voigt_bulk = 0;
-  solvers::DirectEstimates direct;  ///< the estimates by their definitions
-  solvers::ClosedFormEstimates estimates;
-  std::vector<network::PhysicalCheck> checks;
-};
-
-nlohmann::json to_json(const Analysis& a) {
-  const auto& t = a.ti;
-  const auto& d = a.derived;
-  const auto& e = a.estimates;
-  const auto& r = a.report;
-  const double reduce = r.mean_contact_diameter / r.mean_normal_stiffness;  // eq. (39)
-  nlohmann::json out = {
-      {"C", apps::to_json(r.moduli)},
-      {"C_voigt", apps::to_json(r.voigt)},
-      {"C_voigt_common_spin", apps::to_json(a.direct.voigt_common_spin)},
-      {"moduli", {{"C11", t.c11}, {"C22", t.c22}, {"C12", t.c12}, {"C23", t.c23}, {"C44", t.c44}, {"C55", t.c55}}},
-      {"ti_deviation", t.deviation},
-      {"B", d.bulk},
-      {"B_voigt", a.voigt_bulk},
-      {"E1", d.young1},
-      {"E2", d.young2},
-      {"nu12", d.poisson12},
-      {"nu23", d.poisson23},
-      {"S_P", d.proportional_compliance},
-      {"S_P_reuss", apps::to_json(a.direct.reuss_compliance)},
-      {"velocities", {{"VP1", d.vp1}, {"VP2", d.vp2}, {"VS1", d.vs1}, {"VS2", d.vs2}}},
-      {"symmetry_error", r.symmetry_error},
-      {"state", apps::to_json(a.state)},
-      {"checks", checks_json(a.checks)},
-      {"solver",
-       {{"name", r.solve.name},
-        {"ranks", r.ranks},
-        {"residual", r.solve.residual},
-        {"seconds", r.total_seconds},
-        {"iterations", r.solve.iterations},
-        {"assembly_seconds", r.assembly_seconds},
-        {"setup_seconds", r.solve.setup_seconds},
-        {"solve_seconds", r.solve.solve_seconds}}},
-      {"zero_modes", {{"translations", 3}, {"two_coordinated", r.n_two_coordinated}}},
-      {"n_dofs", r.n_dofs},
-      {"n_backbone_grains", r.n_nodes},
-      {"reduced_moduli",
-       {{"c11", t.c11 * reduce}, {"c22", t.c22 * reduce}, {"c12", t.c12 * reduce}, {"c23", t.c23 * reduce}}},
-      {"mean_normal_stiffness", r.mean_normal_stiffness},
-      {"estimates",
-       {{"C0", apps::to_json(e.c0)},
-        {"D_tilde", apps::to_json(e.d_tilde)},
-        {"Z_1_3", apps::to_json(e.z13)},
-        {"Z_5_3_tilde", apps::to_json(e.z53_tilde)},
-        {"C11", apps::to_json(e.c11)},
-        {"C22", apps::to_json(e.c22)},
-        {"C12", apps::to_json(e.c12)},
-        {"C23", apps::to_json(e.c23)},
-        {"C44", apps::to_json(e.c44)},
-        {"C55", apps::to_json(e.c55)},
-        {"C55_without_spin", apps::to_json(e.c55_affine)},
-        {"B", apps::to_json(e.bulk)},
-        {"S_P_reuss", apps::to_json(e.proportional_compliance)},
-        {"K0_first_order", apps::to_json(e.k0_first_order)}}},
-  };
-  return out;
-}
 
 void print_report(const std::string& path, const Analysis& a) {
   const auto& r = a.report;
@@ -126,33 +50,6 @@ void print_report(const std::string& path, const Analysis& a) {
   std::printf("  physical checks: %s\n", checks_line(a.checks).c_str());
 }
 
-/// The contact law and the solver settings a result was computed with.
-nlohmann::json law_json(const ModuliCommandOptions& options) {
-  nlohmann::json law = {{"name", options.law}, {"solver", options.moduli.method},
-                        {"solver_parameters", options.moduli.parameter_file}};
-  if (options.linear_normal_stiffness) law["K_N"] = *options.linear_normal_stiffness;
-  return law;
-}
-
-/// `warn`: print the failed physical checks (rank 0).
-Analysis analyse(const std::string& path, const ReadResult& read, ModuliCommandOptions& options, bool warn) {
-  CheckedNetwork checked = checked_network(path, read, options.packing.strict, warn);
-  const network::ContactNetwork& net = checked.network;
-  Analysis a;
-  a.state = checked.summary;
-  a.checks = std::move(checked.checks);
-  options.moduli.contact_law.law = network::parse_contact_law(options.law);
-  options.moduli.contact_law.linear_normal_stiffness = options.linear_normal_stiffness;
-  a.report = solvers::compute_moduli(MPI_COMM_WORLD, read.packing, net, options.moduli);
-  a.ti = solvers::transversely_isotropic(a.report.moduli);
-  const double effective_density = read.packing.material.density * a.state.solid_fraction * (1.0 - a.state.rattler_fraction);
-  a.derived = solvers::derive(a.ti, a.state.k0, effective_density);
-  a.voigt_bulk = a.report.voigt.topLeftCorner<3, 3>().sum() / 9.0;
-  a.direct = solvers::direct_estimates(read.packing, net, options.moduli.contact_law, a.state.stress);
-  a.estimates = solvers::closed_form_estimates(read.packing, net, a.state);
-  return a;
-}
-
 /// --all-states: the moduli of every state of the series, one row each (collective).
 void run_moduli_all_states(ModuliCommandOptions& options, const MpiSession& mpi) {
   const std::size_t n = options.packing.count_states();
@@ -164,7 +61,7 @@ void run_moduli_all_states(ModuliCommandOptions& options, const MpiSession& mpi)
     PackingOptions one = options.packing;
     one.state = static_cast<long>(k);
     const ReadResult read = read_packing(one.path, one.read_options());
-    const Analysis a = analyse(one.path + " state " + std::to_string(k), read, options, mpi.is_root());
+    const Analysis a = analyse(one.path + " state " + std::to_string(k), read, options.analysis, options.packing.strict, mpi.is_root());
     if (!mpi.is_root()) continue;
     const std::string& label = read.label;
     if (options.json) {
@@ -172,7 +69,7 @@ void run_moduli_all_states(ModuliCommandOptions& options, const MpiSession& mpi)
       row["index"] = k;
       row["label"] = label;
       row["source"] = provenance_json(one, read);
-      row["contact_law"] = law_json(options);
+      row["contact_law"] = law_json(options.analysis);
       rows.push_back(row);
     } else {
       const auto& t = a.ti;
@@ -193,19 +90,19 @@ void run_moduli_all_states(ModuliCommandOptions& options, const MpiSession& mpi)
 void run_moduli(ModuliCommandOptions& options, const MpiSession& mpi) {
   if (options.packing.all_states) return run_moduli_all_states(options, mpi);
   const ReadResult read = read_packing(options.packing.path, options.packing.read_options());
-  const Analysis a = analyse(options.packing.path, read, options, mpi.is_root());
+  const Analysis a = analyse(options.packing.path, read, options.analysis, options.packing.strict, mpi.is_root());
   if (!mpi.is_root()) return;
   for (const std::string& note : read.notes) std::cerr << "note: " << options.packing.path << ": " << note << '\n';
   if (options.json) {
     nlohmann::json out = to_json(a);
     out["source"] = provenance_json(options.packing, read);
-    out["contact_law"] = law_json(options);
+    out["contact_law"] = law_json(options.analysis);
     std::cout << out.dump(2) << std::endl;
   } else {
     print_report(options.packing.path, a);
     std::printf("  source: %s; contact law %s; solver %s%s\n", provenance_line(options.packing, read).c_str(),
-                options.law.c_str(), options.moduli.method.c_str(),
-                options.moduli.parameter_file.empty() ? "" : (" with " + options.moduli.parameter_file).c_str());
+                options.analysis.law.c_str(), options.analysis.moduli.method.c_str(),
+                options.analysis.moduli.parameter_file.empty() ? "" : (" with " + options.analysis.moduli.parameter_file).c_str());
   }
 }
 
@@ -217,17 +114,17 @@ void register_moduli_command(CLI::App& app, const MpiSession& mpi) {
   options->packing.declare(*command);
   options->packing.declare_all_states(*command);
   options->packing.declare_strict(*command);
-  command->add_option("--law", options->law, "Contact law: hertz (eqs. 2-3) or linear (one K_N for all)")
+  command->add_option("--law", options->analysis.law, "Contact law: hertz (eqs. 2-3) or linear (one K_N for all)")
       ->check(CLI::IsMember({"hertz", "linear"}))
       ->capture_default_str();
-  command->add_option("--kn", options->linear_normal_stiffness,
+  command->add_option("--kn", options->analysis.linear_normal_stiffness,
                       "K_N of the linear law [N/m] (default: backbone mean of the Hertz K_N)");
-  command->add_option("--solver", options->moduli.method, "direct (CHOLMOD on rank 0) or iterative (Belos)")
+  command->add_option("--solver", options->analysis.moduli.method, "direct (CHOLMOD on rank 0) or iterative (Belos)")
       ->check(CLI::IsMember({"direct", "iterative"}))
       ->capture_default_str();
-  command->add_option("--solver-params", options->moduli.parameter_file,
+  command->add_option("--solver-params", options->analysis.moduli.parameter_file,
                       "Teuchos XML ParameterList merged over the defaults (docs/solvers.md)");
-  command->add_option("--export-matrices", options->moduli.export_directory,
+  command->add_option("--export-matrices", options->analysis.moduli.export_directory,
                       "Write G, Kloc and K (MatrixMarket) and dofs.txt into this directory");
   command->add_flag("--json", options->json, "Print one JSON object instead of a report");
   command->callback([options, &mpi] { run_moduli(*options, mpi); });

@@ -10,10 +10,8 @@
 #include "hdf5_handles.hpp"
 
 namespace granet {
-namespace {
 
-using detail::H5Location;
-using detail::Hid;
+namespace detail {
 
 std::string state_name(std::size_t index) {
   char name[32];
@@ -21,8 +19,35 @@ std::string state_name(std::size_t index) {
   return name;
 }
 
+/// Opens a file and checks its root attributes; returns the number of states.
+std::size_t open_checked(const std::string& path, Hid& file, unsigned access) {
+  GRANET_REQUIRE(H5Fis_hdf5(path.c_str()) > 0, path + ": not an HDF5 file (or cannot be opened)");
+  file = Hid(H5Fopen(path.c_str(), access, H5P_DEFAULT));
+  GRANET_REQUIRE(file.valid(), path + ": cannot open HDF5 file (truncated or corrupt?)");
+  const std::string where = path + ": /";
+  GRANET_REQUIRE(has_attribute(file.get(), "format") &&
+                     read_string_attribute(file.get(), "format", where) == "granet",
+                 where + ": attribute 'format' is not \"granet\": not a granet HDF5 file");
+  const long long version = read_int_attribute(file.get(), "schema_version", where);
+  GRANET_REQUIRE(version == granet_hdf5_schema_version,
+                 where + ": schema_version " + std::to_string(version) + " is not supported (this granet reads " +
+                     std::to_string(granet_hdf5_schema_version) + ")");
+  const long long n_states = read_int_attribute(file.get(), "n_states", where);
+  GRANET_REQUIRE(n_states > 0, where + ": n_states must be positive");
+  const H5Location root{file.get(), path, "/"};
+  Hid states = open_group(root, "states");
+  return static_cast<std::size_t>(n_states);
+}
+
+}  // namespace detail
+
+namespace {
+
+using detail::H5Location;
+using detail::Hid;
+
 void write_state(const H5Location& states, std::size_t index, const PackingState& state) {
-  const std::string name = state_name(index);
+  const std::string name = detail::state_name(index);
   Hid group = detail::create_group(states, name);
   const H5Location at{group.get(), states.file, states.path + "/" + name};
   detail::write_attribute(group.get(), "label", state.label);
@@ -38,7 +63,7 @@ void write_state(const H5Location& states, std::size_t index, const PackingState
 }
 
 PackingState read_state(const H5Location& states, std::size_t index) {
-  const std::string name = state_name(index);
+  const std::string name = detail::state_name(index);
   Hid group = detail::open_group(states, name);
   const H5Location at{group.get(), states.file, states.path + "/" + name};
   PackingState state;
@@ -53,26 +78,6 @@ PackingState read_state(const H5Location& states, std::size_t index) {
   detail::read_loading(at, state);
   detail::read_run(at, state);
   return state;
-}
-
-/// Opens a file and checks its root attributes; returns the number of states.
-std::size_t open_checked(const std::string& path, Hid& file) {
-  GRANET_REQUIRE(H5Fis_hdf5(path.c_str()) > 0, path + ": not an HDF5 file (or cannot be opened)");
-  file = Hid(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
-  GRANET_REQUIRE(file.valid(), path + ": cannot open HDF5 file (truncated or corrupt?)");
-  const std::string where = path + ": /";
-  GRANET_REQUIRE(detail::has_attribute(file.get(), "format") &&
-                     detail::read_string_attribute(file.get(), "format", where) == "granet",
-                 where + ": attribute 'format' is not \"granet\": not a granet HDF5 file");
-  const long long version = detail::read_int_attribute(file.get(), "schema_version", where);
-  GRANET_REQUIRE(version == granet_hdf5_schema_version,
-                 where + ": schema_version " + std::to_string(version) + " is not supported (this granet reads " +
-                     std::to_string(granet_hdf5_schema_version) + ")");
-  const long long n_states = detail::read_int_attribute(file.get(), "n_states", where);
-  GRANET_REQUIRE(n_states > 0, where + ": n_states must be positive");
-  const H5Location root{file.get(), path, "/"};
-  Hid states = detail::open_group(root, "states");
-  return static_cast<std::size_t>(n_states);
 }
 
 }  // namespace
@@ -104,13 +109,13 @@ void write_granet_hdf5(const std::string& path, const Packing& packing) {
 std::size_t count_granet_hdf5_states(const std::string& path) {
   detail::QuietHdf5Errors quiet;
   Hid file;
-  return open_checked(path, file);
+  return detail::open_checked(path, file);
 }
 
 PackingState read_granet_hdf5_state(const std::string& path, long index) {
   detail::QuietHdf5Errors quiet;
   Hid file;
-  const long n_states = static_cast<long>(open_checked(path, file));
+  const long n_states = static_cast<long>(detail::open_checked(path, file));
   const long k = index < 0 ? n_states + index : index;
   GRANET_REQUIRE(k >= 0 && k < n_states, path + ": state " + std::to_string(index) + " requested, the file has " +
                                              std::to_string(n_states) + " state(s)");
@@ -122,7 +127,7 @@ PackingState read_granet_hdf5_state(const std::string& path, long index) {
 std::vector<PackingState> read_granet_hdf5(const std::string& path) {
   detail::QuietHdf5Errors quiet;
   Hid file;
-  const std::size_t n_states = open_checked(path, file);
+  const std::size_t n_states = detail::open_checked(path, file);
   const H5Location root{file.get(), path, "/"};
   Hid states_group = detail::open_group(root, "states");
   const H5Location at{states_group.get(), path, "/states"};

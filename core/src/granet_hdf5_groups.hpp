@@ -35,7 +35,13 @@ void read_loading(const H5Location& state, PackingState& values);
 void write_run(const H5Location& state, const PackingState& values);
 void read_run(const H5Location& state, PackingState& values);
 
-/// results/: reserved for results stored with the state; nothing of it is read yet.
+/// results/: created empty with each state; filled by granet_hdf5_results.cpp.
 void write_results(const H5Location& state);
+
+/// The group name of state `index` under /states: 000000, 000001, ...
+std::string state_name(std::size_t index);
+/// Opens a granet file (`access`: H5F_ACC_RDONLY or H5F_ACC_RDWR) and checks its root
+/// attributes; returns the number of states.
+std::size_t open_checked(const std::string& path, Hid& file, unsigned access = H5F_ACC_RDONLY);
 
 }  // namespace granet::detail

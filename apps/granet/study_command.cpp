@@ -1,0 +1,234 @@
+#include "study_command.hpp"
+
+#include <mpi.h>
+
+#include <atomic>
+#include <condition_variable>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <optional>
+#include <thread>
+
+#include "granet/core/error.hpp"
+#include "granet/core/packing_io.hpp"
+#include "progress_line.hpp"
+#include "study_description.hpp"
+#include "study_moduli.hpp"
+#include "study_progress.hpp"
+#include "study_series.hpp"
+#include "study_table.hpp"
+
+namespace granet::apps {
+namespace {
+
+/// Options given on the command line; each one set replaces the description's value.
+struct StudyCommandOptions {
+  std::string out;
+  std::string config;
+  std::optional<std::vector<std::string>> states, laws;
+  std::optional<std::size_t> samples, n;
+  std::optional<std::uint64_t> first_seed;
+  std::optional<std::vector<double>> sigma1;
+  bool no_unload = false;
+  std::optional<double> preparation_inertia, path_inertia;
+  std::optional<std::int64_t> stabilization_steps;
+  std::optional<std::string> solver;
+  std::size_t jobs = 0;
+  bool no_plots = false;
+  std::string python = GRANET_PYTHON;
+  std::string plot_script = GRANET_PLOT_STUDY;
+  bool quiet = false;
+};
+
+nlohmann::json read_json_file(const std::string& path) {
+  std::ifstream in(path);
+  GRANET_REQUIRE(in, path + ": cannot open");
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(path + ": not JSON: " + e.what());
+  }
+}
+
+/// The description: the one stored in DIR/study.json by a former run (so that `granet study
+/// --out DIR` resumes it), else the seed's defaults; then --config; then the options. A rerun
+/// must describe the same study as the stored one.
+StudyDescription describe_study(const StudyCommandOptions& o) {
+  const std::string stored_path = (std::filesystem::path(o.out) / "study.json").string();
+  const bool stored = std::filesystem::exists(stored_path);
+  StudyDescription d;
+  if (stored) read_study_description(read_json_file(stored_path), stored_path, d);
+  if (!o.config.empty()) read_study_description(read_json_file(o.config), o.config, d);
+  if (o.states) d.states = *o.states;
+  if (o.laws) d.laws = *o.laws;
+  if (o.samples) d.samples = *o.samples;
+  if (o.n) d.n = *o.n;
+  if (o.first_seed) d.first_seed = *o.first_seed;
+  if (o.sigma1) d.sigma1 = *o.sigma1;
+  if (o.no_unload) d.unload = false;
+  if (o.preparation_inertia) d.preparation_inertia = *o.preparation_inertia;
+  if (o.path_inertia) d.path_inertia = *o.path_inertia;
+  if (o.stabilization_steps) d.stabilization_steps = *o.stabilization_steps;
+  if (o.solver) d.solver = *o.solver;
+  d.validate();
+  if (stored) {
+    StudyDescription before;
+    read_study_description(read_json_file(stored_path), stored_path, before);
+    GRANET_REQUIRE(to_json(before) == to_json(d), stored_path + " describes another study than the one asked for (" +
+                                                      to_json(before).dump() + "); use another --out to make a new one");
+  }
+  return d;
+}
+
+/// What a run found on disk and what it made: the proof that a rerun recomputes nothing.
+struct StudyCounts {
+  std::size_t states_found = 0, states_made = 0;
+  std::size_t results_found = 0, results_made = 0;  ///< states with all (found) or some missing (made) results
+};
+
+/// The DEM of every series, `jobs` side by side (rank 0 only).
+void run_dem_phase(const StudyDescription& d, const std::vector<StudySeries>& all, std::size_t jobs, bool quiet,
+                   StudyCounts& counts) {
+  const std::size_t per_series = study_path(d).size();
+  StudyProgress progress(jobs, all.size(), per_series);
+  std::vector<const StudySeries*> todo;
+  for (const StudySeries& s : all) {
+    const std::size_t stored = stored_states(s);
+    counts.states_found += stored;
+    progress.already_stored(stored > 0 ? 1 : 0, stored > 0 ? stored - 1 : 0);
+    if (stored < per_series) todo.push_back(&s);
+  }
+  if (todo.empty()) return;
+  std::atomic<std::size_t> made{0};
+  std::mutex hdf5, done_mutex;
+  std::condition_variable done;
+  std::atomic<std::size_t> next{0};
+  std::size_t running = std::min(jobs, todo.size());
+  std::exception_ptr failure;
+  std::vector<std::thread> workers;
+  for (std::size_t w = 0; w < running; ++w) {
+    workers.emplace_back([&, w] {
+      try {
+        for (std::size_t k; !failure && (k = next++) < todo.size();) {
+          SeriesProgress report;
+          report.running = [&](const std::string& text) { progress.running(w, text); };
+          report.stored = [&](std::size_t index, double seconds) {
+            progress.stored(index, seconds);
+            ++made;
+          };
+          run_series_dem(d, *todo[k], hdf5, report);
+          progress.running(w, "");
+        }
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(done_mutex);
+        if (!failure) failure = std::current_exception();
+      }
+      std::lock_guard<std::mutex> lock(done_mutex);
+      --running;
+      done.notify_all();
+    });
+  }
+  {
+    ProgressLine line(!quiet, 30.0);
+    std::unique_lock<std::mutex> lock(done_mutex);
+    while (running > 0) {
+      done.wait_for(lock, std::chrono::seconds(1));
+      line.update(progress.line());
+    }
+  }
+  for (auto& t : workers) t.join();
+  counts.states_made = made;
+  if (failure) std::rethrow_exception(failure);
+}
+
+/// The figures, when Python and matplotlib are there (tools/plot_study.py can be run later).
+void make_figures(const StudyCommandOptions& o, const std::string& csv) {
+  const std::string figures = (std::filesystem::path(o.out) / "figures").string();
+  const std::string rerun = o.python + " " + o.plot_script + " " + csv + " " + figures;
+  if (!std::filesystem::exists(o.plot_script) ||
+      std::system((o.python + " -c 'import matplotlib' > /dev/null 2>&1").c_str()) != 0) {
+    std::printf("figures: skipped (needs %s with matplotlib, Debian python3-matplotlib, and %s); later: %s\n",
+                o.python.c_str(), o.plot_script.c_str(), rerun.c_str());
+    return;
+  }
+  std::fflush(stdout);  // before the script's own output
+  if (std::system((rerun + (o.quiet ? " > /dev/null" : "")).c_str()) != 0) {
+    std::printf("figures: %s failed (the table is complete)\n", rerun.c_str());
+    return;
+  }
+  std::printf("figures: %s (e.g. %s/fig01_C11_C22.png)\n", figures.c_str(), figures.c_str());
+}
+
+void run_study(const StudyCommandOptions& o, const MpiSession& mpi) {
+  std::filesystem::create_directories(o.out);
+  const StudyDescription d = describe_study(o);
+  MPI_Barrier(MPI_COMM_WORLD);  // every rank has read study.json before rank 0 writes it
+  const std::vector<StudySeries> all = study_series(d, o.out);
+  StudyCounts counts;
+  const std::size_t jobs =
+      o.jobs > 0 ? o.jobs : std::max<std::size_t>(1, std::min<std::size_t>(std::thread::hardware_concurrency(), all.size()));
+  if (mpi.is_root()) {
+    const std::string stored_path = (std::filesystem::path(o.out) / "study.json").string();
+    write_atomically(stored_path, [&](const std::string& temporary) { std::ofstream(temporary) << to_json(d).dump(2) << '\n'; });
+    if (!o.quiet)
+      std::fprintf(stderr, "study: %zu series (%zu states x %zu samples), N = %zu, %zu states each, %zu job(s), in %s\n",
+                   all.size(), d.states.size(), d.samples, d.n, study_path(d).size(), jobs, o.out.c_str());
+    run_dem_phase(d, all, jobs, o.quiet, counts);  // the DEM is serial: rank 0's threads
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  {
+    // The moduli: every rank (the solvers are parallel), series after series.
+    ProgressLine line(mpi.is_root() && !o.quiet, 30.0);
+    for (const StudySeries& s : all) {
+      const std::size_t made = run_series_moduli(d, s, mpi.is_root(), [&](std::size_t index) {
+        line.update("study: moduli of " + s.name() + " state " + std::to_string(index + 1) + "/" +
+                    std::to_string(study_path(d).size()) + ", " + duration_text(line.elapsed()) + " elapsed");
+      });
+      counts.results_made += made;
+      counts.results_found += study_path(d).size() - made;
+    }
+  }
+  if (!mpi.is_root()) return;
+  const std::vector<StudyRow> rows = study_table(d, all);
+  const std::string csv = (std::filesystem::path(o.out) / "study.csv").string();
+  write_study_csv(csv, rows);
+  print_study_summary(rows);
+  std::printf("states: %zu found stored, %zu made; moduli: %zu states found with their results, %zu computed\n",
+              counts.states_found, counts.states_made, counts.results_found, counts.results_made);
+  std::printf("table: %s\n", csv.c_str());
+  if (!o.no_plots) make_figures(o, csv);
+}
+
+}  // namespace
+
+void register_study_command(CLI::App& app, const MpiSession& mpi) {
+  auto o = std::make_shared<StudyCommandOptions>();
+  CLI::App* c = app.add_subcommand("study", "The seed's study: states along the oedometric cycle, their moduli, table and figures");
+  c->add_option("--out", o->out, "Directory of the study (its HDF5 series, study.json, study.csv, figures/); rerun to resume")
+      ->required();
+  c->add_option("--config", o->config, "JSON description of the study (docs/study.md); options override it");
+  c->add_option("--states", o->states, "Comma-separated states (default: DHi,DHo,DLi,DLo,LLi,LLo)")->delimiter(',');
+  c->add_option("--samples", o->samples, "Samples per state (default 1)");
+  c->add_option("--n", o->n, "Grains per sample (default 1000)");
+  c->add_option("--seed", o->first_seed, "Seed of the first sample; the others follow (default 1)");
+  c->add_option("--sigma1", o->sigma1, "Comma-separated loading levels [Pa] (default: the seed's 1e4 ... 3.12e7)")
+      ->delimiter(',');
+  c->add_flag("--no-unload", o->no_unload, "Loading branch only");
+  c->add_option("--laws", o->laws, "Comma-separated contact laws of the moduli (default: hertz,linear)")->delimiter(',');
+  c->add_option("--preparation-inertia", o->preparation_inertia, "Inertia number of the preparation (default 1e-3)");
+  c->add_option("--path-inertia", o->path_inertia, "Inertia number of the path (default 1e-3)");
+  c->add_option("--stabilization", o->stabilization_steps, "Steps at fixed stress before a level is stored (default 2000)");
+  c->add_option("--solver", o->solver, "Solver of the moduli: direct or iterative (default direct)");
+  c->add_option("--jobs", o->jobs, "Series run side by side (default: the cores, at most the series)");
+  c->add_flag("--no-plots", o->no_plots, "No figures");
+  c->add_option("--python", o->python, "Python with matplotlib for the figures")->capture_default_str();
+  c->add_option("--plot-script", o->plot_script, "The figures' script")->capture_default_str();
+  c->add_flag("--quiet", o->quiet, "No progress on stderr");
+  c->callback([o, &mpi] { run_study(*o, mpi); });
+}
+
+}  // namespace granet::apps

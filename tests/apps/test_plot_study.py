@@ -1,0 +1,124 @@
+"""tools/plot_study.py makes the seed's Figs. 1-18 from a small study table: every PNG and PDF
+file, and the data on the axes are the table's (run by ctest with Debian's python3)."""
+import csv
+import math
+import os
+import subprocess
+import sys
+
+import pytest
+
+TOOLS = os.environ.get("GRANET_TOOLS", os.path.join(os.path.dirname(__file__), "..", "..", "tools"))
+sys.path.insert(0, TOOLS)
+import plot_study  # noqa: E402
+
+QUANTITIES = ["sigma11", "sigma22", "sigma33", "P", "phi", "z", "z_star", "x0", "K0", "c2", "f2", "kappa", "C11",
+              "C22", "C12", "C23", "C44", "C55", "ti_deviation", "B", "E1", "E2", "nu12", "nu23", "VP1", "VP2", "VS1",
+              "VS2", "C11_voigt", "C22_voigt", "C12_voigt", "C23_voigt", "C44_voigt", "C55_voigt", "B_voigt", "S_P",
+              "S_P_reuss", "c11_reduced", "c22_reduced", "mean_normal_stiffness", "z_phi", "C11_over_C22",
+              "C55_over_C44", "C11_voigt_over_C22_voigt", "C55_voigt_over_C44_voigt", "C11_voigt_over_C11",
+              "C44_voigt_over_C44", "B_voigt_over_B", "S_P_reuss_over_S_P", "residual", "checks_passed"]
+LEVELS = [(1e4, "loading"), (1e5, "loading"), (1e6, "loading"), (1e5, "unloading"), (1e4, "unloading")]
+
+
+def synthetic_value(state, law, index, q):
+    """Distinct, positive, made-up numbers: each (state, law, level, quantity) its own."""
+    return (1 + ["DHi", "LLo"].index(state)) * 10 + (law == "linear") * 5 + index + 0.01 * (QUANTITIES.index(q) + 1)
+
+
+@pytest.fixture(scope="module")
+def table(tmp_path_factory):
+    path = tmp_path_factory.mktemp("study") / "study.csv"
+    with open(path, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["state", "law", "index", "branch", "sigma1", "samples"] + [x for q in QUANTITIES for x in (q, q + "_sd")])
+        for state in ["DHi", "LLo"]:
+            for law in ["hertz", "linear"]:
+                for index, (sigma1, branch) in enumerate(LEVELS):
+                    values = []
+                    for q in QUANTITIES:
+                        values += [synthetic_value(state, law, index, q), 0.1 if state == "DHi" else "nan"]
+                    w.writerow([state, law, index, branch, sigma1, 2] + values)
+    return str(path)
+
+
+def test_every_figure_is_written_as_png_and_pdf(table, tmp_path):
+    out = tmp_path / "figures"
+    subprocess.run([sys.executable, os.path.join(TOOLS, "plot_study.py"), table, str(out)], check=True)
+    names = sorted(plot_study.FIGURES)
+    assert len(names) == 18
+    assert [n[:5] for n in names] == [f"fig{k:02d}" for k in range(1, 19)]
+    for name in names:
+        for extension, magic in (("png", b"\x89PNG"), ("pdf", b"%PDF")):
+            path = out / f"{name}.{extension}"
+            assert path.exists(), path
+            assert path.read_bytes()[:4] == magic
+
+
+find = plot_study.curve
+
+
+@pytest.fixture(scope="module")
+def figures(table):
+    return plot_study.make_figures(plot_study.read_table(table))
+
+
+def expected(state, law, q, indices):
+    return [synthetic_value(state, law, k, q) for k in indices]
+
+
+def test_the_data_on_the_axes_are_the_tables(table, figures):
+    rows = plot_study.read_table(table)
+    figs = figures
+    load, unload = [0, 1, 2], [2, 3, 4]  # unloading starts at the peak
+    # Fig. 1: C11 (a) and C22 (b) against sigma11, loading and unloading apart.
+    x, y = find(figs["fig01_C11_C22"], "DHi")
+    assert x == expected("DHi", "hertz", "sigma11", load) and y == expected("DHi", "hertz", "C11", load)
+    x, y = find(figs["fig01_C11_C22"], "LLo unloading", panel=1)
+    assert x == expected("LLo", "hertz", "sigma11", unload) and y == expected("LLo", "hertz", "C22", unload)
+    # Fig. 3b: C44 against sigma2 = (sigma22 + sigma33) / 2.
+    x, y = find(figs["fig03_C55_C44"], "DHi", panel=1)
+    s2 = [0.5 * (a + b) for a, b in zip(expected("DHi", "hertz", "sigma22", load), expected("DHi", "hertz", "sigma33", load))]
+    assert x == pytest.approx(s2) and y == expected("DHi", "hertz", "C44", load)
+    # Fig. 5: the ratio and, dashed, its Voigt prediction (LLo is anisotropic: panel a).
+    assert find(figs["fig05_C11_over_C22"], "LLo")[1] == expected("LLo", "hertz", "C11_over_C22", load)
+    assert find(figs["fig05_C11_over_C22"], "LLo Voigt")[1] == expected("LLo", "hertz", "C11_voigt_over_C22_voigt", load)
+    # Fig. 7: B against P.
+    x, y = find(figs["fig07_B"], "LLo")
+    assert x == expected("LLo", "hertz", "P", load) and y == expected("LLo", "hertz", "B", load)
+    # Fig. 8: the linear law dashed beside the Hertz one.
+    x, y = find(figs["fig08_poisson"], "DHi (linear)", panel=1)
+    assert y == expected("DHi", "linear", "nu23", load)
+    # Fig. 10: V_P / sigma^(1/6).
+    x, y = find(figs["fig10_VP"], "DHi")
+    assert y == pytest.approx([v / s ** (1 / 6) for v, s in zip(expected("DHi", "hertz", "VP1", load),
+                                                                 expected("DHi", "hertz", "sigma11", load))])
+    # Fig. 12: Voigt over true against z*.
+    x, y = find(figs["fig12_voigt_over_true"], "LLo", panel=1)
+    assert x == expected("LLo", "hertz", "z_star", load) and y == expected("LLo", "hertz", "C44_voigt_over_C44", load)
+    # Fig. 14 and 13: ratios sample by sample.
+    assert find(figs["fig14_reuss_over_S_P"], "DHi")[1] == expected("DHi", "hertz", "S_P_reuss_over_S_P", load)
+    assert find(figs["fig13_B_voigt_over_B"], "LLo unloading")[1] == expected("LLo", "hertz", "B_voigt_over_B", unload)
+    # Fig. 16: reduced c11 against z Phi, Hertz and linear (DHi is isotropically assembled: panel a).
+    x, y = find(figs["fig16_c11_reduced"], "DHi (linear)", panel=0)
+    assert x == expected("DHi", "linear", "z_phi", load) and y == expected("DHi", "linear", "c11_reduced", load)
+    # Fig. 18: C11/C22 - 1, LLo in panel b.
+    x, y = find(figs["fig18_C11_over_C22_minus_1"], "LLo", panel=1)
+    assert y == pytest.approx([v - 1 for v in expected("LLo", "hertz", "C11_over_C22", load)])
+    # Fig. 15: one dot per Hertz state over (c2, f2), coloured by the ratio.
+    scatter = figs["fig15_anisotropy_map"].axes[0].collections[0]
+    offsets = [tuple(p) for p in scatter.get_offsets()]
+    hertz = [r for r in rows if r["law"] == "hertz"]
+    assert offsets == [(r["c2"], r["f2"]) for r in hertz]
+    assert list(scatter.get_array()) == [r["C11_over_C22"] for r in hertz]
+
+
+def test_error_bars_are_the_sample_spread(figures):
+    ax = figures["fig01_C11_C22"].axes[0]
+    # errorbar containers: DHi has spread 0.1 on every point, LLo none (nan: one sample).
+    with_bars = [c for c in ax.containers if c.has_yerr]
+    assert with_bars, "DHi's spread is drawn"
+    segments = with_bars[0].lines[2][0].get_segments()
+    assert all(math.isclose(abs(s[1][1] - s[0][1]), 0.2) for s in segments)
+    labels = [c.get_label() for c in ax.containers if not c.has_yerr]
+    assert "LLo" in labels

@@ -1,0 +1,347 @@
+#!/usr/bin/python3
+"""The seed's Figs. 1-18 from the table of `granet study` (its study.csv), as PNG and PDF.
+
+    tools/plot_study.py STUDY.csv OUT_DIRECTORY
+
+Each figure has the seed's axes and quantities (docs/study.md): one colour per state series,
+loading with filled markers and solid lines, unloading with open markers and dotted lines, error
+bars the spread over the samples (none with one sample). Figures whose law or states are absent
+from the table are drawn with what there is. Needs matplotlib (Debian python3-matplotlib)."""
+import csv
+import math
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+STATES = ["DHo", "DLo", "LLo", "DHi", "DLi", "LLi"]  # the seed's order in Fig. 1
+COLOURS = {"DHo": "#1b6ca8", "DLo": "#c0392b", "LLo": "#27ae60", "DHi": "#8e44ad", "DLi": "#d35400", "LLi": "#2c3e50"}
+MARKERS = {"DHo": "o", "DLo": "s", "LLo": "^", "DHi": "D", "DLi": "v", "LLi": "p"}
+ISOTROPIC = ["DHi", "DLi", "LLi"]
+ANISOTROPIC = ["DHo", "DLo", "LLo"]
+
+
+def read_table(path):
+    """Rows of the CSV: numbers as floats (nan for undefined), state/law/branch as texts."""
+    rows = []
+    with open(path, newline="") as f:
+        for row in csv.DictReader(f):
+            out = {}
+            for key, value in row.items():
+                out[key] = value if key in ("state", "law", "branch") else float(value)
+            rows.append(out)
+    return rows
+
+
+def series(rows, state, law="hertz", branch=None):
+    """The rows of one state and law in path order, optionally one branch only."""
+    picked = [r for r in rows if r["state"] == state and r["law"] == law and (branch is None or r["branch"] == branch)]
+    return sorted(picked, key=lambda r: r["index"])
+
+
+def branches(rows, state, law="hertz"):
+    """Loading then unloading; the unloading curve starts at the last loading point."""
+    loading = series(rows, state, law, "loading")
+    unloading = series(rows, state, law, "unloading")
+    if unloading and loading:
+        unloading = [loading[-1]] + unloading
+    return [("loading", loading), ("unloading", unloading)]
+
+
+def sigma2(r):
+    return 0.5 * (r["sigma22"] + r["sigma33"])
+
+
+def value(r, key):
+    """A column, or a quantity derived from columns: 'sigma2'; 'a/b^p' style handled by callers."""
+    if key == "sigma2":
+        return sigma2(r)
+    return r[key]
+
+
+def spread(r, key):
+    sd = r.get(key + "_sd", float("nan"))
+    return 0.0 if sd is None or math.isnan(sd) else sd
+
+
+def plot_curves(ax, rows, x, y, states=STATES, law="hertz", scale=None, linestyle=None, label_law=False,
+                branch_filter=None, suffix=""):
+    """One curve per state and branch: y(row) against x(row), error bars from y's spread.
+    `x`, `y`: column names or functions of a row (then `scale` is a function giving (value, sd))."""
+    for state in states:
+        for branch, points in branches(rows, state, law):
+            if branch_filter and branch not in branch_filter:
+                continue
+            if len(points) == 0:
+                continue
+            xs = [x(r) if callable(x) else value(r, x) for r in points]
+            if scale:
+                ys, es = zip(*[scale(r) for r in points])
+            else:
+                ys = [value(r, y) for r in points]
+                es = [spread(r, y) for r in points]
+            loading = branch == "loading"
+            style = linestyle or ("-" if loading else ":")
+            label = state + ("" if loading else " unloading") + (f" ({law})" if label_law else "") + suffix
+            ax.errorbar(xs, ys, yerr=es if any(e > 0 for e in es) else None, color=COLOURS[state],
+                        marker=MARKERS[state], markerfacecolor=COLOURS[state] if loading else "white",
+                        linestyle=style, linewidth=1.2, markersize=4, capsize=2, label=label)
+
+
+def slope_lines(ax, slopes, rows, x, y, states=STATES):
+    """Dashed guide lines of the seed's power-law slopes through the middle of the data."""
+    pts = [(value(r, x), value(r, y)) for s in states for r in series(rows, s) if value(r, x) > 0 and value(r, y) > 0]
+    if not pts:
+        return
+    xs = sorted(p[0] for p in pts)
+    x0, x1 = xs[0], xs[-1]
+    ymid = math.exp(sum(math.log(p[1]) for p in pts) / len(pts))
+    xmid = math.sqrt(x0 * x1)
+    for k, slope in enumerate(slopes):
+        factor = 1.6 if k == 0 else 1 / 1.6
+        ax.plot([x0, x1], [ymid * factor * (x0 / xmid) ** slope, ymid * factor * (x1 / xmid) ** slope], "k--",
+                linewidth=0.8, label=f"slope {slope:g}")
+
+
+def finish(ax, xlabel, ylabel, logx=True, logy=False, title=None):
+    if logx:
+        ax.set_xscale("log")
+    if logy:
+        ax.set_yscale("log")
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    if title:
+        ax.set_title(title, fontsize=10)
+    ax.grid(True, which="both", linewidth=0.3, alpha=0.5)
+    ax.legend(fontsize=6, ncol=2)
+
+
+def new_figure(panels=1):
+    fig, axes = plt.subplots(1, panels, figsize=(5.2 * panels, 4.2), squeeze=False)
+    return fig, list(axes[0])
+
+
+def ratio_with(key_sd):
+    return lambda r: (r[key_sd], spread(r, key_sd))
+
+
+def normalised_velocity(velocity, stress):
+    """V / sigma^(1/6), the sample spread of V scaled alike."""
+    def f(r):
+        s = value(r, stress) ** (1.0 / 6.0)
+        return r[velocity] / s, spread(r, velocity) / s
+    return f
+
+
+def fig01(rows):
+    fig, (a, b) = new_figure(2)
+    plot_curves(a, rows, "sigma11", "C11")
+    slope_lines(a, [1 / 3, 0.42], rows, "sigma11", "C11")
+    finish(a, "σ1 [Pa]", "C11 [Pa]", logy=True, title="(a)")
+    plot_curves(b, rows, "sigma11", "C22")
+    finish(b, "σ1 [Pa]", "C22 [Pa]", logy=True, title="(b)")
+    return fig
+
+
+def fig02(rows):
+    fig, (a,) = new_figure(1)
+    plot_curves(a, rows, "sigma2", "C22", states=ISOTROPIC, branch_filter=["loading"])
+    plot_curves(a, rows, "sigma2", "C22", states=["DHi"], branch_filter=["unloading"])
+    slope_lines(a, [1 / 3, 0.4], rows, "sigma2", "C22", states=ISOTROPIC)
+    finish(a, "σ2 [Pa]", "C22 [Pa]", logy=True)
+    return fig
+
+
+def fig03(rows):
+    fig, (a, b) = new_figure(2)
+    plot_curves(a, rows, "sigma11", "C55")
+    slope_lines(a, [1 / 3, 1 / 2], rows, "sigma11", "C55")
+    finish(a, "σ1 [Pa]", "C55 [Pa]", logy=True, title="(a)")
+    plot_curves(b, rows, "sigma2", "C44")
+    slope_lines(b, [1 / 3, 1 / 2], rows, "sigma2", "C44")
+    finish(b, "σ2 [Pa]", "C44 [Pa]", logy=True, title="(b)")
+    return fig
+
+
+def fig04(rows):
+    fig, (a,) = new_figure(1)
+    plot_curves(a, rows, "sigma11", "C12")
+    slope_lines(a, [1 / 3], rows, "sigma11", "C12")
+    finish(a, "σ1 [Pa]", "C12 [Pa]", logy=True)
+    return fig
+
+
+def ratio_figure(rows, ratio, voigt, ylabel):
+    """Figs. 5 and 6: a ratio against sigma1, (a) anisotropic, (b) isotropic series, with the
+    Voigt prediction dashed."""
+    fig, axes = new_figure(2)
+    for ax, states, title in zip(axes, [ANISOTROPIC, ISOTROPIC], ["(a) initially anisotropic", "(b) initially isotropic"]):
+        plot_curves(ax, rows, "sigma11", ratio, states=states)
+        plot_curves(ax, rows, "sigma11", voigt, states=states, linestyle="--", branch_filter=["loading"], suffix=" Voigt")
+        finish(ax, "σ1 [Pa]", ylabel, title=title)
+    return fig
+
+
+def fig05(rows):
+    return ratio_figure(rows, "C11_over_C22", "C11_voigt_over_C22_voigt", "C11 / C22")
+
+
+def fig06(rows):
+    return ratio_figure(rows, "C55_over_C44", "C55_voigt_over_C44_voigt", "C55 / C44")
+
+
+def fig07(rows):
+    fig, (a,) = new_figure(1)
+    plot_curves(a, rows, "P", "B")
+    slope_lines(a, [1 / 3, 0.4], rows, "P", "B")
+    finish(a, "P [Pa]", "B [Pa]", logy=True)
+    return fig
+
+
+def fig08(rows):
+    fig, (a, b) = new_figure(2)
+    for ax, key, title in [(a, "nu12", "(a) ν12"), (b, "nu23", "(b) ν23")]:
+        plot_curves(ax, rows, "sigma11", key)
+        plot_curves(ax, rows, "sigma11", key, law="linear", linestyle="--", label_law=True)
+        finish(ax, "σ1 [Pa]", title[4:], title=title + "; dashed: linear contacts")
+    return fig
+
+
+def fig09(rows):
+    fig, (a, b) = new_figure(2)
+    plot_curves(a, rows, "sigma11", "E1")
+    finish(a, "σ1 [Pa]", "E1 [Pa]", logy=True, title="(a)")
+    plot_curves(b, rows, "sigma2", "E2")
+    finish(b, "σ2 [Pa]", "E2 [Pa]", logy=True, title="(b)")
+    return fig
+
+
+def velocity_figure(rows, along, across, name):
+    fig, (a, b) = new_figure(2)
+    plot_curves(a, rows, "sigma11", None, scale=normalised_velocity(along, "sigma11"))
+    finish(a, "σ1 [Pa]", f"{name}(1) / σ1^(1/6) [m/s Pa^-1/6]", title="(a) along the axis")
+    plot_curves(b, rows, "sigma2", None, scale=normalised_velocity(across, "sigma2"))
+    finish(b, "σ2 [Pa]", f"{name}(2) / σ2^(1/6) [m/s Pa^-1/6]", title="(b) across the axis")
+    return fig
+
+
+def fig10(rows):
+    return velocity_figure(rows, "VP1", "VP2", "V_P")
+
+
+def fig11(rows):
+    return velocity_figure(rows, "VS1", "VS2", "V_S")
+
+
+def fig12(rows):
+    fig, (a, b) = new_figure(2)
+    plot_curves(a, rows, "z_star", "C11_voigt_over_C11")
+    finish(a, "z*", "C11^V / C11", logx=False, title="(a)")
+    plot_curves(b, rows, "z_star", "C44_voigt_over_C44")
+    finish(b, "z*", "C44^V / C44", logx=False, title="(b)")
+    return fig
+
+
+def fig13(rows):
+    fig, (a,) = new_figure(1)
+    plot_curves(a, rows, "sigma11", "B_voigt_over_B")
+    finish(a, "σ1 [Pa]", "B^V / B")
+    return fig
+
+
+def fig14(rows):
+    fig, (a,) = new_figure(1)
+    plot_curves(a, rows, "sigma11", "S_P_reuss_over_S_P")
+    finish(a, "σ1 [Pa]", "S_P^R / S_P")
+    return fig
+
+
+def fig15(rows):
+    fig, axes = new_figure(2)
+    hertz = [r for r in rows if r["law"] == "hertz"]
+    for ax, key, title in zip(axes, ["C11_over_C22", "C55_over_C44"], ["(a) C11 / C22", "(b) C55 / C44"]):
+        points = ax.scatter([r["c2"] for r in hertz], [r["f2"] for r in hertz], c=[r[key] for r in hertz],
+                            cmap="viridis", s=18, edgecolors="k", linewidths=0.3)
+        fig.colorbar(points, ax=ax, label=title[4:])
+        ax.set_xlabel("c̃2")
+        ax.set_ylabel("f̃2")
+        ax.set_title(title, fontsize=10)
+        ax.grid(True, linewidth=0.3, alpha=0.5)
+    return fig
+
+
+def reduced_figure(rows, key, name):
+    fig, axes = new_figure(2)
+    for ax, states, title in zip(axes, [ISOTROPIC, ANISOTROPIC], ["(a) isotropically assembled", "(b) oedometrically assembled"]):
+        plot_curves(ax, rows, "z_phi", key, states=states)
+        plot_curves(ax, rows, "z_phi", key, states=states, law="linear", linestyle="--", label_law=True)
+        finish(ax, "zΦ", name, logx=False, title=title + "; dashed: linear contacts")
+    return fig
+
+
+def fig16(rows):
+    return reduced_figure(rows, "c11_reduced", "c11 = C11 <d> / <K_N>")
+
+
+def fig17(rows):
+    return reduced_figure(rows, "c22_reduced", "c22 = C22 <d> / <K_N>")
+
+
+def anisotropy_minus_one(r):
+    return r["C11_over_C22"] - 1.0, spread(r, "C11_over_C22")
+
+
+def fig18(rows):
+    fig, axes = new_figure(2)
+    for ax, states, title in zip(axes, [ISOTROPIC, ANISOTROPIC], ["(a) isotropically assembled", "(b) oedometrically assembled"]):
+        plot_curves(ax, rows, "sigma11", None, states=states, scale=anisotropy_minus_one, branch_filter=["loading"])
+        plot_curves(ax, rows, "sigma11", None, states=states, law="linear", scale=anisotropy_minus_one, linestyle="--",
+                    label_law=True, branch_filter=["loading"])
+        finish(ax, "σ1 [Pa]", "C11 / C22 − 1", title=title + "; dashed: linear contacts")
+    return fig
+
+
+FIGURES = {
+    "fig01_C11_C22": fig01, "fig02_C22_sigma2": fig02, "fig03_C55_C44": fig03, "fig04_C12": fig04,
+    "fig05_C11_over_C22": fig05, "fig06_C55_over_C44": fig06, "fig07_B": fig07, "fig08_poisson": fig08,
+    "fig09_young": fig09, "fig10_VP": fig10, "fig11_VS": fig11, "fig12_voigt_over_true": fig12,
+    "fig13_B_voigt_over_B": fig13, "fig14_reuss_over_S_P": fig14, "fig15_anisotropy_map": fig15,
+    "fig16_c11_reduced": fig16, "fig17_c22_reduced": fig17, "fig18_C11_over_C22_minus_1": fig18,
+}
+
+
+def make_figures(rows):
+    """Every figure, by name (for the tests and for callers that save them themselves)."""
+    return {name: make(rows) for name, make in FIGURES.items()}
+
+
+def curve(fig, label, panel=0):
+    """The (x, y) data of the curve called `label` in panel `panel` of a figure."""
+    ax = fig.axes[panel]
+    for container in ax.containers:
+        if container.get_label() == label:
+            line = container.lines[0]
+            return list(line.get_xdata()), list(line.get_ydata())
+    raise KeyError(f"no curve {label!r} in panel {panel}: {[c.get_label() for c in ax.containers]}")
+
+
+def main(argv):
+    if len(argv) != 3:
+        sys.exit(__doc__)
+    rows = read_table(argv[1])
+    os.makedirs(argv[2], exist_ok=True)
+    for name, fig in make_figures(rows).items():
+        fig.tight_layout()
+        for extension in ("png", "pdf"):
+            path = os.path.join(argv[2], f"{name}.{extension}")
+            fig.savefig(path + ".tmp", format=extension, dpi=130)
+            os.replace(path + ".tmp", path)
+        plt.close(fig)
+    print(f"{len(FIGURES)} figures in {argv[2]} (PNG and PDF)")
+
+
+if __name__ == "__main__":
+    main(sys.argv)
