@@ -1,17 +1,19 @@
-#!/usr/bin/env python3
-"""Density of states of contact networks, as SVG, from `granet modes --json --dos BINS` outputs.
+#!/usr/bin/python3
+"""Density of states of contact networks from `granet modes --json --dos BINS` outputs (matplotlib).
 
-    tools/plot_dos.py OUT.svg LABEL=modes.json [LABEL=modes.json ...]
+    tools/plot_dos.py OUT.svg|OUT.png|OUT.pdf LABEL=modes.json [LABEL=modes.json ...]
 
 Three panels against omega: the normalised density of states D(omega) (each JSON's "dos"), and
 the mean participation ratio and mean rotational share of the modes in each bin (from "omega",
-"participation", "rotational_share"). Standard library only."""
+"participation", "rotational_share"). The format follows OUT's extension. Needs matplotlib."""
 import json
 import os
 import sys
 
-COLOURS = ["#1b6ca8", "#c0392b", "#27ae60", "#8e44ad", "#d35400", "#2c3e50"]
-PANEL_W, PANEL_H, MARGIN = 340, 250, 72
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
 
 
 def binned_mean(run, key):
@@ -23,29 +25,8 @@ def binned_mean(run, key):
                 sums[b] += value
                 counts[b] += 1
                 break
-    return [(0.5 * (edges[b] + edges[b + 1]), sums[b] / counts[b]) for b in range(len(sums)) if counts[b] > 0]
-
-
-def panel(x0, title, series, ylabel):
-    xs = [x for _, points in series for x, _ in points]
-    ys = [y for _, points in series for _, y in points]
-    xmax, ymax = max(xs), max(ys) * 1.08 or 1.0
-    sx = lambda x: x0 + MARGIN + x / xmax * (PANEL_W - MARGIN - 12)
-    sy = lambda y: PANEL_H - 40 - y / ymax * (PANEL_H - 70)
-    out = [f'<text x="{x0 + PANEL_W / 2}" y="16" text-anchor="middle" font-size="13">{title}</text>',
-           f'<rect x="{x0 + MARGIN}" y="30" width="{PANEL_W - MARGIN - 12}" height="{PANEL_H - 70}" fill="none" stroke="#999"/>']
-    for k in range(5):
-        x, y = xmax * k / 4, ymax * k / 4
-        out.append(f'<text x="{sx(x)}" y="{PANEL_H - 26}" text-anchor="middle" font-size="10">{x:.3g}</text>')
-        out.append(f'<text x="{x0 + MARGIN - 4}" y="{sy(y) + 3}" text-anchor="end" font-size="10">{y:.3g}</text>')
-    out.append(f'<text x="{x0 + PANEL_W / 2}" y="{PANEL_H - 10}" text-anchor="middle" font-size="10">ω [rad/s]</text>')
-    out.append(f'<text x="{x0 + 14}" y="{PANEL_H / 2}" font-size="10" transform="rotate(-90 {x0 + 14} {PANEL_H / 2})" '
-               f'text-anchor="middle">{ylabel}</text>')
-    for index, (label, points) in enumerate(series):
-        colour = COLOURS[index % len(COLOURS)]
-        path = " ".join(f"{sx(x):.1f},{sy(y):.1f}" for x, y in points)
-        out.append(f'<polyline points="{path}" fill="none" stroke="{colour}" stroke-width="1.6"/>')
-    return out
+    points = [(0.5 * (edges[b] + edges[b + 1]), sums[b] / counts[b]) for b in range(len(sums)) if counts[b] > 0]
+    return [p[0] for p in points], [p[1] for p in points]
 
 
 def main(argv):
@@ -56,28 +37,26 @@ def main(argv):
         label, _, path = argument.partition("=")
         with open(path) as f:
             runs.append((label, json.load(f)))
-    density = []
-    for label, run in runs:
-        edges, values = run["dos"]["edges"], run["dos"]["density"]
-        steps = []
-        for b, v in enumerate(values):
-            steps += [(edges[b], v), (edges[b + 1], v)]
-        density.append((label, steps))
-    body = panel(0, "density of states D(ω)", density, "D(ω) [s/rad]")
-    body += panel(PANEL_W, "participation ratio", [(l, binned_mean(r, "participation")) for l, r in runs], "mean over the bin")
-    body += panel(2 * PANEL_W, "rotational share", [(l, binned_mean(r, "rotational_share")) for l, r in runs], "mean over the bin")
-    width, height = 3 * PANEL_W, PANEL_H + 24
-    for index, (label, _) in enumerate(runs):
-        x = 20 + 140 * index
-        colour = COLOURS[index % len(COLOURS)]
-        body.append(f'<line x1="{x}" y1="{height - 10}" x2="{x + 25}" y2="{height - 10}" stroke="{colour}" stroke-width="2"/>')
-        body.append(f'<text x="{x + 30}" y="{height - 6}" font-size="11">{label}</text>')
-    svg = (f'<svg xmlns="http://www.w3.org/2000/svg" width="{width}" height="{height}" font-family="sans-serif">'
-           + "".join(body) + "</svg>\n")
-    temporary = argv[1] + ".tmp"
-    with open(temporary, "w") as f:
-        f.write(svg)
-    os.replace(temporary, argv[1])
+    fig, (density, participation, rotation) = plt.subplots(1, 3, figsize=(13, 4))
+    for index, (label, run) in enumerate(runs):
+        colour = f"C{index}"
+        density.stairs(run["dos"]["density"], run["dos"]["edges"], color=colour, label=label)
+        participation.plot(*binned_mean(run, "participation"), color=colour, label=label)
+        rotation.plot(*binned_mean(run, "rotational_share"), color=colour, label=label)
+    for ax, title, ylabel in [(density, "density of states D(ω)", "D(ω) [s/rad]"),
+                              (participation, "participation ratio", "mean over the bin"),
+                              (rotation, "rotational share", "mean over the bin")]:
+        ax.set_title(title, fontsize=10)
+        ax.set_xlabel("ω [rad/s]")
+        ax.set_ylabel(ylabel)
+        ax.set_xlim(left=0)
+        ax.set_ylim(bottom=0)
+        ax.grid(True, linewidth=0.3, alpha=0.5)
+    density.legend(fontsize=8)
+    fig.tight_layout()
+    extension = os.path.splitext(argv[1])[1][1:] or "svg"
+    fig.savefig(argv[1] + ".tmp", format=extension)
+    os.replace(argv[1] + ".tmp", argv[1])
 
 
 if __name__ == "__main__":

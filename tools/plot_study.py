@@ -6,7 +6,8 @@
 Each figure has the seed's axes and quantities (docs/study.md): one colour per state series,
 loading with filled markers and solid lines, unloading with open markers and dotted lines, error
 bars the spread over the samples (none with one sample). Figures whose law or states are absent
-from the table are drawn with what there is. Needs matplotlib (Debian python3-matplotlib)."""
+from the table are drawn with what there is. Also writes claims.md: the seed's quantitative
+claims against the table (exponents, ratios, ranges). Needs matplotlib (Debian python3-matplotlib)."""
 import csv
 import math
 import os
@@ -124,10 +125,6 @@ def new_figure(panels=1):
     return fig, list(axes[0])
 
 
-def ratio_with(key_sd):
-    return lambda r: (r[key_sd], spread(r, key_sd))
-
-
 def normalised_velocity(velocity, stress):
     """V / sigma^(1/6), the sample spread of V scaled alike."""
     def f(r):
@@ -136,14 +133,22 @@ def normalised_velocity(velocity, stress):
     return f
 
 
-def fig01(rows):
-    fig, (a, b) = new_figure(2)
-    plot_curves(a, rows, "sigma11", "C11")
-    slope_lines(a, [1 / 3, 0.42], rows, "sigma11", "C11")
-    finish(a, "σ1 [Pa]", "C11 [Pa]", logy=True, title="(a)")
-    plot_curves(b, rows, "sigma11", "C22")
-    finish(b, "σ1 [Pa]", "C22 [Pa]", logy=True, title="(b)")
+def panels_figure(rows, panels):
+    """One panel per (x, y, xlabel, ylabel, options) of the Hertz curves of y(x) for every state;
+    options: slopes (the seed's guide lines), logx (default True), logy, title."""
+    fig, axes = new_figure(len(panels))
+    for ax, (x, y, xlabel, ylabel, options) in zip(axes, panels):
+        plot_curves(ax, rows, x, y)
+        if options.get("slopes"):
+            slope_lines(ax, options["slopes"], rows, x, y)
+        finish(ax, xlabel, ylabel, logx=options.get("logx", True), logy=options.get("logy", False),
+               title=options.get("title"))
     return fig
+
+
+def fig01(rows):
+    return panels_figure(rows, [("sigma11", "C11", "σ1 [Pa]", "C11 [Pa]", {"slopes": [1 / 3, 0.42], "logy": True, "title": "(a)"}),
+                                ("sigma11", "C22", "σ1 [Pa]", "C22 [Pa]", {"logy": True, "title": "(b)"})])
 
 
 def fig02(rows):
@@ -156,22 +161,12 @@ def fig02(rows):
 
 
 def fig03(rows):
-    fig, (a, b) = new_figure(2)
-    plot_curves(a, rows, "sigma11", "C55")
-    slope_lines(a, [1 / 3, 1 / 2], rows, "sigma11", "C55")
-    finish(a, "σ1 [Pa]", "C55 [Pa]", logy=True, title="(a)")
-    plot_curves(b, rows, "sigma2", "C44")
-    slope_lines(b, [1 / 3, 1 / 2], rows, "sigma2", "C44")
-    finish(b, "σ2 [Pa]", "C44 [Pa]", logy=True, title="(b)")
-    return fig
+    return panels_figure(rows, [("sigma11", "C55", "σ1 [Pa]", "C55 [Pa]", {"slopes": [1 / 3, 1 / 2], "logy": True, "title": "(a)"}),
+                                ("sigma2", "C44", "σ2 [Pa]", "C44 [Pa]", {"slopes": [1 / 3, 1 / 2], "logy": True, "title": "(b)"})])
 
 
 def fig04(rows):
-    fig, (a,) = new_figure(1)
-    plot_curves(a, rows, "sigma11", "C12")
-    slope_lines(a, [1 / 3], rows, "sigma11", "C12")
-    finish(a, "σ1 [Pa]", "C12 [Pa]", logy=True)
-    return fig
+    return panels_figure(rows, [("sigma11", "C12", "σ1 [Pa]", "C12 [Pa]", {"slopes": [1 / 3], "logy": True})])
 
 
 def ratio_figure(rows, ratio, voigt, ylabel):
@@ -194,11 +189,7 @@ def fig06(rows):
 
 
 def fig07(rows):
-    fig, (a,) = new_figure(1)
-    plot_curves(a, rows, "P", "B")
-    slope_lines(a, [1 / 3, 0.4], rows, "P", "B")
-    finish(a, "P [Pa]", "B [Pa]", logy=True)
-    return fig
+    return panels_figure(rows, [("P", "B", "P [Pa]", "B [Pa]", {"slopes": [1 / 3, 0.4], "logy": True})])
 
 
 def fig08(rows):
@@ -211,12 +202,8 @@ def fig08(rows):
 
 
 def fig09(rows):
-    fig, (a, b) = new_figure(2)
-    plot_curves(a, rows, "sigma11", "E1")
-    finish(a, "σ1 [Pa]", "E1 [Pa]", logy=True, title="(a)")
-    plot_curves(b, rows, "sigma2", "E2")
-    finish(b, "σ2 [Pa]", "E2 [Pa]", logy=True, title="(b)")
-    return fig
+    return panels_figure(rows, [("sigma11", "E1", "σ1 [Pa]", "E1 [Pa]", {"logy": True, "title": "(a)"}),
+                                ("sigma2", "E2", "σ2 [Pa]", "E2 [Pa]", {"logy": True, "title": "(b)"})])
 
 
 def velocity_figure(rows, along, across, name):
@@ -237,26 +224,16 @@ def fig11(rows):
 
 
 def fig12(rows):
-    fig, (a, b) = new_figure(2)
-    plot_curves(a, rows, "z_star", "C11_voigt_over_C11")
-    finish(a, "z*", "C11^V / C11", logx=False, title="(a)")
-    plot_curves(b, rows, "z_star", "C44_voigt_over_C44")
-    finish(b, "z*", "C44^V / C44", logx=False, title="(b)")
-    return fig
+    return panels_figure(rows, [("z_star", "C11_voigt_over_C11", "z*", "C11^V / C11", {"logx": False, "title": "(a)"}),
+                                ("z_star", "C44_voigt_over_C44", "z*", "C44^V / C44", {"logx": False, "title": "(b)"})])
 
 
 def fig13(rows):
-    fig, (a,) = new_figure(1)
-    plot_curves(a, rows, "sigma11", "B_voigt_over_B")
-    finish(a, "σ1 [Pa]", "B^V / B")
-    return fig
+    return panels_figure(rows, [("sigma11", "B_voigt_over_B", "σ1 [Pa]", "B^V / B", {})])
 
 
 def fig14(rows):
-    fig, (a,) = new_figure(1)
-    plot_curves(a, rows, "sigma11", "S_P_reuss_over_S_P")
-    finish(a, "σ1 [Pa]", "S_P^R / S_P")
-    return fig
+    return panels_figure(rows, [("sigma11", "S_P_reuss_over_S_P", "σ1 [Pa]", "S_P^R / S_P", {})])
 
 
 def fig15(rows):
@@ -328,11 +305,96 @@ def curve(fig, label, panel=0):
     raise KeyError(f"no curve {label!r} in panel {panel}: {[c.get_label() for c in ax.containers]}")
 
 
+def loading_exponent(rows, state, x, y):
+    """Least-squares slope of log y against log x over the Hertz loading branch."""
+    points = [(math.log(value(r, x)), math.log(value(r, y))) for r in series(rows, state, "hertz", "loading")]
+    if len(points) < 2:
+        return float("nan")
+    mx = sum(p[0] for p in points) / len(points)
+    my = sum(p[1] for p in points) / len(points)
+    return sum((p[0] - mx) * (p[1] - my) for p in points) / sum((p[0] - mx) ** 2 for p in points)
+
+
+def correlation(xs, ys):
+    mx, my = sum(xs) / len(xs), sum(ys) / len(ys)
+    sxy = sum((a - mx) * (b - my) for a, b in zip(xs, ys))
+    sxx = sum((a - mx) ** 2 for a in xs)
+    syy = sum((b - my) ** 2 for b in ys)
+    return sxy / math.sqrt(sxx * syy) if sxx > 0 and syy > 0 else float("nan")
+
+
+def claims(rows):
+    """The seed's quantitative claims measured on the table, as Markdown (docs/study.md)."""
+    states = [s for s in STATES if series(rows, s)]
+    fmt = lambda v: "–" if v is None or (isinstance(v, float) and math.isnan(v)) else f"{v:.3g}"
+    span = lambda vals: f"{fmt(min(vals))} – {fmt(max(vals))}" if vals else "–"
+    out = ["| quantity | seed | " + " | ".join(states) + " |", "|---|---|" + "---|" * len(states)]
+
+    def row(name, seed, per_state):
+        out.append(f"| {name} | {seed} | " + " | ".join(per_state(s) for s in states) + " |")
+
+    for y, x, seed in [("C11", "sigma11", "1/3 … 0.42"), ("C22", "sigma2", "1/3 … 0.4"), ("C55", "sigma11", "1/3 … 1/2"),
+                       ("C44", "sigma2", "1/3 … 1/2"), ("C12", "sigma11", "≈ 1/3"), ("B", "P", "1/3 … 0.4")]:
+        row(f"exponent of {y}({x}), loading", seed, lambda s, x=x, y=y: fmt(loading_exponent(rows, s, x, y)))
+
+    def along(key, law="hertz"):
+        return lambda s: span([r[key] for r in series(rows, s, law)])
+
+    def first_peak(key):
+        def f(s):
+            load = series(rows, s, "hertz", "loading")
+            return f"{fmt(load[0][key])} → {fmt(load[-1][key])}" if load else "–"
+        return f
+
+    row("C11/C22, first → peak level", "Fig. 5", first_peak("C11_over_C22"))
+    row("Voigt C11/C22, first → peak", "Fig. 5 (dashed)", first_peak("C11_voigt_over_C22_voigt"))
+    row("C55/C44, first → peak level", "Fig. 6; up to ≈ 1.6", first_peak("C55_over_C44"))
+    row("Voigt C55/C44, first → peak", "Fig. 6 (dashed)", first_peak("C55_voigt_over_C44_voigt"))
+    row("ν12 along the cycle", "Fig. 8", along("nu12"))
+    row("ν23 along the cycle", "Fig. 8", along("nu23"))
+    row("ν12, linear contacts", "Fig. 8 (dashed)", along("nu12", "linear"))
+    row("z* along the cycle", "4 … 6.2", along("z_star"))
+    row("C11^V/C11 along the cycle", "Fig. 12: grows as z* falls", along("C11_voigt_over_C11"))
+    row("C44^V/C44 along the cycle", "Fig. 12", along("C44_voigt_over_C44"))
+    row("B^V/B along the cycle", "1 … 1.15 (Fig. 13)", along("B_voigt_over_B"))
+    row("S_P^R/S_P along the cycle", "within 16 % (Fig. 14)", along("S_P_reuss_over_S_P"))
+    row("TI deviation, largest", "≤ 2–3 %", lambda s: fmt(max(r["ti_deviation"] for r in series(rows, s))))
+
+    def linear_over_hertz(s):
+        h, l = series(rows, s, "hertz", "loading"), series(rows, s, "linear", "loading")
+        if not h or not l:
+            return "–"
+        return fmt((l[-1]["C11_over_C22"] - 1) / (h[-1]["C11_over_C22"] - 1))
+
+    row("(C11/C22 − 1) linear / Hertz, peak", "≈ 0.5 for DHi, DLi, LLi, DHo (Fig. 18)", linear_over_hertz)
+
+    def c11_linear_over_hertz(s):
+        h, l = series(rows, s, "hertz"), series(rows, s, "linear")
+        return span([b["c11_reduced"] / a["c11_reduced"] for a, b in zip(h, l)]) if h and l else "–"
+
+    row("c11 linear / Hertz along the cycle", "close (Fig. 16)", c11_linear_over_hertz)
+
+    def sample_spread(s):
+        spreads = [r["C11_sd"] / r["C11"] for r in series(rows, s) if not math.isnan(r["C11_sd"])]
+        return span(spreads) if spreads else "one sample"
+
+    row("sample spread of C11 (sd/mean)", "≤ 5 % (low z), ≈ 1 % (high z)", sample_spread)
+    hertz = [r for r in rows if r["law"] == "hertz"]
+    if len(hertz) > 2:
+        ratio = [r["C11_over_C22"] for r in hertz]
+        out.append("")
+        out.append(f"Fig. 15, all Hertz states: correlation of C11/C22 with c̃2 {fmt(correlation([r['c2'] for r in hertz], ratio))}, "
+                   f"with f̃2 {fmt(correlation([r['f2'] for r in hertz], ratio))} (the seed: set by c̃2 more than by f̃2).")
+    return "\n".join(out) + "\n"
+
+
 def main(argv):
     if len(argv) != 3:
         sys.exit(__doc__)
     rows = read_table(argv[1])
     os.makedirs(argv[2], exist_ok=True)
+    with open(os.path.join(argv[2], "claims.md"), "w") as f:
+        f.write(claims(rows))
     for name, fig in make_figures(rows).items():
         fig.tight_layout()
         for extension in ("png", "pdf"):
@@ -340,7 +402,7 @@ def main(argv):
             fig.savefig(path + ".tmp", format=extension, dpi=130)
             os.replace(path + ".tmp", path)
         plt.close(fig)
-    print(f"{len(FIGURES)} figures in {argv[2]} (PNG and PDF)")
+    print(f"{len(FIGURES)} figures in {argv[2]} (PNG and PDF), the seed's claims measured in {argv[2]}/claims.md")
 
 
 if __name__ == "__main__":

@@ -19,4 +19,4 @@ set_tests_properties(study_cli PROPERTIES ENVIRONMENT "${GRANET_MPI_TEST_ENV}" T
 include(granetPython)
 add_test(NAME plot_study COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
   ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_study.py)
-set_tests_properties(plot_study PROPERTIES ENVIRONMENT "GRANET_TOOLS=${PROJECT_SOURCE_DIR}/tools" TIMEOUT 120)
+set_tests_properties(plot_study PROPERTIES ENVIRONMENT "GRANET_TOOLS=${PROJECT_SOURCE_DIR}/tools" TIMEOUT 300)

@@ -42,9 +42,16 @@ def table(tmp_path_factory):
     return str(path)
 
 
-def test_every_figure_is_written_as_png_and_pdf(table, tmp_path):
-    out = tmp_path / "figures"
+@pytest.fixture(scope="module")
+def written(table, tmp_path_factory):
+    """The script run as a user would, once: the directory it wrote."""
+    out = tmp_path_factory.mktemp("figures")
     subprocess.run([sys.executable, os.path.join(TOOLS, "plot_study.py"), table, str(out)], check=True)
+    return out
+
+
+def test_every_figure_is_written_as_png_and_pdf(written):
+    out = written
     names = sorted(plot_study.FIGURES)
     assert len(names) == 18
     assert [n[:5] for n in names] == [f"fig{k:02d}" for k in range(1, 19)]
@@ -122,3 +129,30 @@ def test_error_bars_are_the_sample_spread(figures):
     assert all(math.isclose(abs(s[1][1] - s[0][1]), 0.2) for s in segments)
     labels = [c.get_label() for c in ax.containers if not c.has_yerr]
     assert "LLo" in labels
+
+
+def test_claims_measure_the_loading_exponent():
+    # C11 = 1e6 (sigma11 / 1e4)^0.4 exactly on the loading branch: the fitted exponent is 0.4.
+    rows = [{"state": "DHi", "law": "hertz", "branch": "loading", "index": k, "sigma11": s, "C11": 1e6 * (s / 1e4) ** 0.4}
+            for k, s in enumerate([1e4, 1e5, 1e6, 3.12e7])]
+    assert plot_study.loading_exponent(rows, "DHi", "sigma11", "C11") == pytest.approx(0.4, rel=1e-12)
+
+
+def test_the_claims_table_is_written_beside_the_figures(written):
+    text = (written / "claims.md").read_text()
+    assert "| quantity | seed | LLo | DHi |" in text  # the seed's order of the series
+    assert "B^V/B along the cycle" in text
+
+
+def test_path_and_dos_plots_are_matplotlib_files(tmp_path):
+    path_csv = tmp_path / "path.csv"
+    path_csv.write_text("index,label,sigma11,phi,z,z_star,K0,checks\n0,\"a\",1e4,0.63,6.0,6.1,1.0,passed\n"
+                        "1,\"b\",1e5,0.64,6.1,6.2,0.6,passed\n2,\"c\",1e4,0.63,5.0,5.1,1.5,passed\n")
+    dos = tmp_path / "dos.json"
+    dos.write_text('{"dos": {"edges": [0, 1, 2], "density": [0.4, 0.6]}, "omega": [0.5, 1.5], '
+                   '"participation": [0.3, 0.4], "rotational_share": [0.1, 0.2]}')
+    for script, out, inputs in [("plot_path.py", tmp_path / "path.svg", [f"DHi={path_csv}"]),
+                                ("plot_dos.py", tmp_path / "dos.pdf", [f"DHi={dos}"])]:
+        subprocess.run([sys.executable, os.path.join(TOOLS, script), str(out)] + inputs, check=True)
+        head = out.read_bytes()[:200]
+        assert (b"<svg" in head or b"<?xml" in head) if out.suffix == ".svg" else head.startswith(b"%PDF")
