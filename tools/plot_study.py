@@ -104,7 +104,7 @@ def slope_lines(ax, slopes, rows, x, y, states=STATES):
     for k, slope in enumerate(slopes):
         factor = 1.6 if k == 0 else 1 / 1.6
         ax.plot([x0, x1], [ymid * factor * (x0 / xmid) ** slope, ymid * factor * (x1 / xmid) ** slope], "k--",
-                linewidth=0.8, label=f"slope {slope:g}")
+                linewidth=0.8, label=f"slope {slope:.3g}")
 
 
 def finish(ax, xlabel, ylabel, logx=True, logy=False, title=None):
@@ -117,7 +117,8 @@ def finish(ax, xlabel, ylabel, logx=True, logy=False, title=None):
     if title:
         ax.set_title(title, fontsize=10)
     ax.grid(True, which="both", linewidth=0.3, alpha=0.5)
-    ax.legend(fontsize=6, ncol=2)
+    if ax.get_legend_handles_labels()[0]:  # a panel of states absent from the table stays empty
+        ax.legend(fontsize=6, ncol=2)
 
 
 def new_figure(panels=1):

@@ -183,11 +183,17 @@ void run_study(const StudyCommandOptions& o, const MpiSession& mpi) {
   {
     // The moduli: every rank (the solvers are parallel), series after series.
     ProgressLine line(mpi.is_root() && !o.quiet, 30.0);
+    const std::size_t total = all.size() * study_path(d).size();
+    std::size_t seen = 0, computed = 0;  // states of the series before this one; states computed
     for (const StudySeries& s : all) {
       const std::size_t made = run_series_moduli(d, s, mpi.is_root(), [&](std::size_t index) {
+        const double per_state = line.elapsed() / static_cast<double>(++computed);
+        const std::size_t left = total - seen - index - 1;
         line.update("study: moduli of " + s.name() + " state " + std::to_string(index + 1) + "/" +
-                    std::to_string(study_path(d).size()) + ", " + duration_text(line.elapsed()) + " elapsed");
+                    std::to_string(study_path(d).size()) + ", " + duration_text(line.elapsed()) +
+                    " elapsed, at most " + duration_text(per_state * static_cast<double>(left)) + " left");
       });
+      seen += study_path(d).size();
       counts.results_made += made;
       counts.results_found += study_path(d).size() - made;
     }

@@ -39,7 +39,6 @@ std::size_t column(const std::string& name) {
 std::vector<StudyRow> study_table(const StudyDescription& d, const std::vector<StudySeries>& series) {
   const std::vector<PathPoint> path = study_path(d);
   const auto& names = study_quantities();
-  // values[state][law][index][quantity] over the samples
   std::vector<StudyRow> rows;
   for (const std::string& state : d.states) {
     // Each series' results, read once: [sample][index] -> sets by name
