@@ -16,6 +16,7 @@ granet_add_module(NAME core
     src/hdf5_handles.cpp
     src/granet_hdf5_format.cpp
     src/granet_hdf5_groups.cpp
+    src/granet_hdf5_results.cpp
     src/packing_reader.cpp
     src/test_failure.cpp
   PUBLIC_DEPS Eigen3::Eigen

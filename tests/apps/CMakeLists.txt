@@ -5,3 +5,12 @@ granet_add_cli_test(NAME cli_tests
           test_modes_cli.cpp test_checks_cli.cpp test_errors_cli.cpp
   LIBS granet_test_support granet::core granet::solvers nlohmann_json::nlohmann_json
   DEFINITIONS GRANET_EXAMPLE_PACKING="${PROJECT_SOURCE_DIR}/data/examples/perturbed_fcc_500.txt")
+# The study runs the DEM: its own entry, so that ctest -j2 runs it beside the others.
+granet_add_cli_test(NAME study_cli SOURCES test_study_cli.cpp
+  LIBS granet_test_support granet::core granet::solvers nlohmann_json::nlohmann_json)
+
+# tools/plot_study.py makes every figure from a small table (Debian's python3-matplotlib).
+include(granetPython)
+add_test(NAME plot_study COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+  ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_study.py)
+set_tests_properties(plot_study PROPERTIES ENVIRONMENT "GRANET_TOOLS=${PROJECT_SOURCE_DIR}/tools" TIMEOUT 300)
