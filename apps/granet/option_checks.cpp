@@ -14,7 +14,7 @@ CLI::Validator positive_integer() {
         if (text.empty() || *end != '\0' || value < 1) return "must be a positive integer, got " + text;
         return "";
       },
-      "POSITIVE INTEGER", "positive integer");
+      "POSITIVE", "positive integer");
 }
 
 CLI::Validator positive_number() {
