@@ -63,7 +63,6 @@ void run_relax(RelaxCommandOptions& o, const MpiSession& mpi) {
     checkpoint.path = o.out + ".checkpoint.h5";
   // The engine is serial: rank 0 runs it; the other ranks have nothing to do.
   if (!mpi.is_root()) return;
-  require_writable_outputs({{"--out", o.out}, {"--checkpoint", checkpoint.path}});
   dynamics::RelaxationOptions relaxation = o.engine.relaxation;
   dynamics::RelaxationProgress progress_state;
   std::unique_ptr<dynamics::Engine> engine;
@@ -81,6 +80,8 @@ void run_relax(RelaxCommandOptions& o, const MpiSession& mpi) {
     engine = std::make_unique<dynamics::Engine>(read.packing, o.engine.parameters, o.imposed.control());
   }
 
+  // After the input (a missing checkpoint to resume from is that error), before the run.
+  require_writable_outputs({{"--out", o.out}, {"--checkpoint", checkpoint.path}});
   ProgressLine progress(!o.quiet);
   dynamics::Checkpointer checkpointer(checkpoint, dynamics::relaxation_records(relaxation, progress_state));
   checkpointer.attach(*engine);

@@ -15,6 +15,8 @@
 // 200000` from both commits differ in that one attribute only.
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include <cstdint>
 #include <cstring>
 #include <string>
@@ -60,7 +62,11 @@ std::uint64_t fingerprint(const PackingState& s) {
   }
   f.number(static_cast<double>(s.step));
   f.number(s.time);
-  for (const auto& [name, value] : s.run_numbers) {
+  // The integers (the seed) among the numbers, in name order, as when they were stored as
+  // doubles: the fingerprints below predate run_integers.
+  std::map<std::string, double> numbers = s.run_numbers;
+  for (const auto& [name, value] : s.run_integers) numbers[name] = static_cast<double>(value);
+  for (const auto& [name, value] : numbers) {
     f.text(name);
     f.number(value);
   }
