@@ -65,7 +65,6 @@ nlohmann::json run_relax(RelaxCommandOptions& o, bool root, const ReadResult* in
     checkpoint.path = o.out + ".checkpoint.h5";
   // The engine is serial: rank 0 runs it; the other ranks have nothing to do.
   if (!root) return nullptr;
-  require_writable_outputs({{"--out", o.out}, {"--checkpoint", checkpoint.path}});
   dynamics::RelaxationOptions relaxation = o.engine.relaxation;
   dynamics::RelaxationProgress progress_state;
   std::unique_ptr<dynamics::Engine> engine;
@@ -84,6 +83,8 @@ nlohmann::json run_relax(RelaxCommandOptions& o, bool root, const ReadResult* in
     engine = std::make_unique<dynamics::Engine>(read.packing, o.engine.parameters, o.imposed.control());
   }
 
+  // After the input (a missing checkpoint to resume from is that error), before the run.
+  require_writable_outputs({{"--out", o.out}, {"--checkpoint", checkpoint.path}});
   ProgressLine progress(!o.quiet);
   dynamics::Checkpointer checkpointer(checkpoint, dynamics::relaxation_records(relaxation, progress_state));
   checkpointer.attach(*engine);
