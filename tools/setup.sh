@@ -39,3 +39,17 @@ elif [ ${#extra[@]} -gt 0 ]; then
   cmake "$build" "${extra[@]}"
 fi
 cmake --build "$build" --parallel "$(nproc)"
+
+# `import granet` for Debian's python3 without setting PYTHONPATH (README, "From Python and
+# LAMMPS"): a .pth file in its site-packages names this build's module. PYTHONPATH, when set,
+# still comes first.
+python=/usr/bin/python3
+if [ -x "$python" ] && [ -d "$build/python/granet" ]; then
+  site=$("$python" -c 'import site; print(site.getsitepackages()[0])' 2>/dev/null || true)
+  if [ -n "$site" ] && { [ -w "$site" ] || { [ ! -e "$site" ] && [ -w "$(dirname "$site")" ]; }; }; then
+    mkdir -p "$site"
+    echo "$build/python" > "$site/granet-build.pth.tmp" && mv "$site/granet-build.pth.tmp" "$site/granet-build.pth"
+  else
+    echo "granet setup: cannot write to $python's site-packages; use PYTHONPATH=$build/python" >&2
+  fi
+fi

@@ -14,9 +14,10 @@ add_test(NAME python_mpi_np2 COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLA
 set_tests_properties(python_tests python_mpi_np2 PROPERTIES ENVIRONMENT "${GRANET_PYTEST_ENV}" TIMEOUT 300)
 set_tests_properties(python_mpi_np2 PROPERTIES PROCESSORS 2)
 
-# The installed package (tests/downstream installs granet into build/test-install): importable
-# from its install directory alone, the extension finding granet's libraries by its RPATH.
-set(GRANET_INSTALLED_PYTHON ${CMAKE_BINARY_DIR}/test-install/${GRANET_PYTHON_INSTALL_DIR})
+# The installed package (tests/downstream installs granet and moves the prefix to
+# build/test-package/moved): importable from its install directory alone, the extension finding
+# granet's libraries by its relative RPATH wherever the prefix went.
+set(GRANET_INSTALLED_PYTHON ${CMAKE_BINARY_DIR}/test-package/moved/${GRANET_PYTHON_INSTALL_DIR})
 add_test(NAME python_installed COMMAND ${Python3_EXECUTABLE} -c
   "import sys, granet; assert granet.__file__.startswith(sys.argv[2]), granet.__file__; print(len(granet.read(sys.argv[1])), 'grains')"
   ${PROJECT_SOURCE_DIR}/data/examples/perturbed_fcc_500.txt ${GRANET_INSTALLED_PYTHON})
