@@ -15,12 +15,15 @@
 
 #include "granet/core/error.hpp"
 #include "granet/core/packing_io.hpp"
+#include "mpi_session.hpp"
+#include "option_checks.hpp"
 #include "progress_line.hpp"
 #include "study_description.hpp"
 #include "study_moduli.hpp"
 #include "study_progress.hpp"
 #include "study_series.hpp"
 #include "study_table.hpp"
+#include "writable_outputs.hpp"
 
 namespace granet::apps {
 namespace {
@@ -164,22 +167,29 @@ void make_figures(const StudyCommandOptions& o, const std::string& csv) {
 }
 
 void run_study(const StudyCommandOptions& o, const MpiSession& mpi) {
-  std::filesystem::create_directories(o.out);
-  const StudyDescription d = describe_study(o);
-  MPI_Barrier(MPI_COMM_WORLD);  // every rank has read study.json before rank 0 writes it
+  // The steps where ranks may fail alone are agreed (docs/errors.md): a failure in rank 0's DEM
+  // phase reaches the other ranks instead of leaving them in the next collective. Each agreed
+  // step also ends together on every rank, as a barrier would.
+  const std::string stored_path = (std::filesystem::path(o.out) / "study.json").string();
+  const StudyDescription d = agreed([&] {
+    std::error_code error;
+    std::filesystem::create_directories(o.out, error);
+    GRANET_CHECK_IO(!error, o.out + ": cannot create the study's directory (" + error.message() + ")");
+    return describe_study(o);  // every rank has read study.json before rank 0 writes it
+  });
   const std::vector<StudySeries> all = study_series(d, o.out);
   StudyCounts counts;
   const std::size_t jobs =
       o.jobs > 0 ? o.jobs : std::max<std::size_t>(1, std::min<std::size_t>(std::thread::hardware_concurrency(), all.size()));
-  if (mpi.is_root()) {
-    const std::string stored_path = (std::filesystem::path(o.out) / "study.json").string();
+  run_agreed([&] {
+    if (!mpi.is_root()) return;
+    require_writable_outputs({{"--out", stored_path}});
     write_atomically(stored_path, [&](const std::string& temporary) { std::ofstream(temporary) << to_json(d).dump(2) << '\n'; });
     if (!o.quiet)
       std::fprintf(stderr, "study: %zu series (%zu states x %zu samples), N = %zu, %zu states each, %zu job(s), in %s\n",
                    all.size(), d.states.size(), d.samples, d.n, study_path(d).size(), jobs, o.out.c_str());
     run_dem_phase(d, all, jobs, o.quiet, counts);  // the DEM is serial: rank 0's threads
-  }
-  MPI_Barrier(MPI_COMM_WORLD);
+  });
   {
     // The moduli: every rank (the solvers are parallel), series after series.
     ProgressLine line(mpi.is_root() && !o.quiet, 30.0);
@@ -218,15 +228,15 @@ void register_study_command(CLI::App& app, const MpiSession& mpi) {
       ->required();
   c->add_option("--config", o->config, "JSON description of the study (docs/study.md); options override it");
   c->add_option("--states", o->states, "Comma-separated states (default: DHi,DHo,DLi,DLo,LLi,LLo)")->delimiter(',');
-  c->add_option("--samples", o->samples, "Samples per state (default 1)");
-  c->add_option("--n", o->n, "Grains per sample (default 1000)");
+  c->add_option("--samples", o->samples, "Samples per state (default 1)")->check(positive_integer());
+  c->add_option("--n", o->n, "Grains per sample (default 1000)")->check(positive_integer());
   c->add_option("--seed", o->first_seed, "Seed of the first sample; the others follow (default 1)");
   c->add_option("--sigma1", o->sigma1, "Comma-separated loading levels [Pa] (default: the seed's 1e4 ... 3.12e7)")
       ->delimiter(',');
   c->add_flag("--no-unload", o->no_unload, "Loading branch only");
   c->add_option("--laws", o->laws, "Comma-separated contact laws of the moduli (default: hertz,linear)")->delimiter(',');
-  c->add_option("--preparation-inertia", o->preparation_inertia, "Inertia number of the preparation (default 1e-3)");
-  c->add_option("--path-inertia", o->path_inertia, "Inertia number of the path (default 1e-3)");
+  c->add_option("--preparation-inertia", o->preparation_inertia, "Inertia number of the preparation (default 1e-3)")->check(positive_number());
+  c->add_option("--path-inertia", o->path_inertia, "Inertia number of the path (default 1e-3)")->check(positive_number());
   c->add_option("--stabilization", o->stabilization_steps, "Steps at fixed stress before a level is stored (default 2000)");
   c->add_option("--solver", o->solver, "Solver of the moduli: direct or iterative (default direct)");
   c->add_option("--jobs", o->jobs, "Series run side by side (default: the cores, at most the series)");
