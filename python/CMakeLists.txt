@@ -2,11 +2,7 @@
 # commands (granet_apps) plus the pure-Python package around it. In the build tree it is
 # build/python/granet (PYTHONPATH=build/python); installed under GRANET_PYTHON_INSTALL_DIR.
 
-# Debian's /usr/bin/python3 is the interpreter that has python3-numpy, python3-mpi4py and
-# python3-lammps; a python3 earlier on PATH (pyenv, a venv) usually has none of them.
-if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
-  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python for the granet module")
-endif()
+include(granetPython)  # the interpreter
 set(PYBIND11_FINDPYTHON ON)
 find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
 find_package(pybind11 2.6 CONFIG REQUIRED)

@@ -2,7 +2,12 @@
 # under mpiexec with 1 and 2 ranks (granet_add_cli_test, cmake/granetTesting.cmake).
 granet_add_cli_test(NAME cli_tests
   SOURCES test_info_cli.cpp test_moduli_cli.cpp test_relax_cli.cpp test_prepare_cli.cpp
-          test_modes_cli.cpp test_checks_cli.cpp test_errors_cli.cpp
+          test_modes_cli.cpp test_checks_cli.cpp
+  LIBS granet_test_support granet::core granet::solvers nlohmann_json::nlohmann_json
+  DEFINITIONS GRANET_EXAMPLE_PACKING="${PROJECT_SOURCE_DIR}/data/examples/perturbed_fcc_500.txt")
+# The errors (docs/errors.md) in their own process, beside the others under ctest -j, so that
+# neither entry comes near its timeout on a loaded machine.
+granet_add_cli_test(NAME cli_errors SOURCES test_errors_cli.cpp
   LIBS granet_test_support granet::core granet::solvers nlohmann_json::nlohmann_json
   DEFINITIONS GRANET_EXAMPLE_PACKING="${PROJECT_SOURCE_DIR}/data/examples/perturbed_fcc_500.txt")
 # The study runs the DEM: its own entry, so that ctest -j2 runs it beside the others.
