@@ -1,8 +1,7 @@
 #include "study_moduli.hpp"
 
-#include <mpi.h>
-
 #include "granet/core/packing_io.hpp"
+#include "mpi_session.hpp"
 #include "state_checks.hpp"
 
 namespace granet::apps {
@@ -57,23 +56,26 @@ StateResults study_results(const Analysis& a) {
 
 std::size_t run_series_moduli(const StudyDescription& d, const StudySeries& series, bool root,
                               const std::function<void(std::size_t)>& computed) {
-  const std::size_t n = count_granet_hdf5_states(series.file);
   // Every rank decides what is missing before rank 0 writes anything, so that all take part in
-  // the same computations.
-  std::vector<std::vector<std::string>> missing(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    const auto stored = read_state_results(series.file, k);
-    for (const std::string& law : d.laws)
-      if (!stored.count(results_name(law))) missing[k].push_back(law);
-  }
-  MPI_Barrier(MPI_COMM_WORLD);
+  // the same computations. Reads and rank 0's writes are agreed steps (docs/errors.md): a rank
+  // that fails alone stops every rank with its error instead of leaving them waiting.
+  const auto missing = agreed([&] {
+    std::vector<std::vector<std::string>> laws(count_granet_hdf5_states(series.file));
+    for (std::size_t k = 0; k < laws.size(); ++k) {
+      const auto stored = read_state_results(series.file, k);
+      for (const std::string& law : d.laws)
+        if (!stored.count(results_name(law))) laws[k].push_back(law);
+    }
+    return laws;
+  });
+  const std::size_t n = missing.size();
   std::size_t made = 0;
   for (std::size_t k = 0; k < n; ++k) {
     if (missing[k].empty()) continue;
     ++made;
     ReadOptions read_options;
     read_options.state = static_cast<long>(k);
-    const ReadResult read = read_packing(series.file, read_options);
+    const ReadResult read = agreed([&] { return read_packing(series.file, read_options); });
     std::map<std::string, StateResults> results;
     for (const std::string& law : missing[k]) {
       AnalysisOptions options;
@@ -84,8 +86,10 @@ std::size_t run_series_moduli(const StudyDescription& d, const StudySeries& seri
       r.texts["law"] = law;
       results[results_name(law)] = std::move(r);
     }
-    if (root) write_state_results(series.file, k, results);
-    MPI_Barrier(MPI_COMM_WORLD);  // the file is complete before any rank reads it again
+    // The file is complete before any rank reads it again: the agreement waits for rank 0.
+    run_agreed([&] {
+      if (root) write_state_results(series.file, k, results);
+    });
     if (computed) computed(k);
   }
   return made;

@@ -199,7 +199,10 @@ void krylov_modes(const network::VibrationSystem& system, const network::Structu
   std::vector<Eigen::MatrixXd> zero_parts;
   for (std::size_t b = 0; b < batches.size(); ++b)
     if (!zero_columns[b].empty()) zero_parts.push_back(gather.columns(*batches[b], zero_columns[b]));
-  if (comm->getRank() == 0 && n_zero > 0) {
+  // Rank 0's dense work is an agreed step (docs/errors.md): an allocation that fails there
+  // reaches every rank instead of leaving them in the broadcast.
+  on_root(*comm, [&] {
+    if (n_zero == 0) return;
     Eigen::MatrixXd z(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n_zero));
     Eigen::Index at = 0;
     for (const auto& part : zero_parts) {
@@ -209,16 +212,16 @@ void krylov_modes(const network::VibrationSystem& system, const network::Structu
     // Orthonormal columns (Anasazi's are, to its tolerance; make it exact).
     Eigen::HouseholderQR<Eigen::MatrixXd> qr(z);
     out.mechanisms = qr.householderQ() * Eigen::MatrixXd::Identity(z.rows(), z.cols());
-  }
+  });
   broadcast_from_root(*comm, out.mechanisms);
   if (options.keep_vectors) {
     std::vector<Eigen::MatrixXd> columns;
     for (const auto& [batch, column] : mode_order) columns.push_back(gather.columns(*batches[batch], {column}));
-    if (comm->getRank() == 0) {
+    on_root(*comm, [&] {
       Eigen::MatrixXd y(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(columns.size()));
       for (std::size_t k = 0; k < columns.size(); ++k) y.col(static_cast<Eigen::Index>(k)) = columns[k].col(0);
       out.vectors = displacements(system, y);
-    }
+    });
   }
 }
 
