@@ -6,6 +6,15 @@
 #   runs on 1 and 2 ranks with the rank count in its name.
 find_package(GTest REQUIRED)
 
+# A test binary's time limit [s]. The sanitized Debug build runs the same tests 10-100x
+# slower (unoptimised Eigen loops under ASan), so it gets three times the limit.
+if(GRANET_SANITIZE)
+  set(GRANET_TEST_TIMEOUT_DEFAULT 900)
+else()
+  set(GRANET_TEST_TIMEOUT_DEFAULT 300)
+endif()
+set(GRANET_TEST_TIMEOUT ${GRANET_TEST_TIMEOUT_DEFAULT} CACHE STRING "Time limit of one test binary [s]")
+
 # OpenMPI refuses to run as root (CI runs as root) and to place more ranks than cores
 # unless told; these variables say so without changing the command line.
 set(GRANET_MPI_TEST_ENV
@@ -26,7 +35,7 @@ function(granet_add_gtest)
       COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${np} --oversubscribe
               $<TARGET_FILE:${T_NAME}>)
     set_tests_properties(${T_NAME}_np${np} PROPERTIES
-      ENVIRONMENT "${GRANET_MPI_TEST_ENV}" PROCESSORS ${np} TIMEOUT 300
+      ENVIRONMENT "${GRANET_MPI_TEST_ENV}" PROCESSORS ${np} TIMEOUT ${GRANET_TEST_TIMEOUT}
       LABELS "np${np}")
   endforeach()
 endfunction()
@@ -47,6 +56,6 @@ function(granet_add_cli_test)
     GRANET_MPIEXEC="${MPIEXEC_EXECUTABLE}" ${T_DEFINITIONS})
   add_dependencies(${T_NAME} granet)
   add_test(NAME ${T_NAME} COMMAND ${T_NAME})
-  set_tests_properties(${T_NAME} PROPERTIES ENVIRONMENT "${GRANET_MPI_TEST_ENV}" TIMEOUT 300 PROCESSORS 2
+  set_tests_properties(${T_NAME} PROPERTIES ENVIRONMENT "${GRANET_MPI_TEST_ENV}" TIMEOUT ${GRANET_TEST_TIMEOUT} PROCESSORS 2
     LABELS np2)
 endfunction()

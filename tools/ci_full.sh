@@ -1,9 +1,8 @@
 #!/usr/bin/env bash
-# The full CI, three legs (docs/testing.md), on a clean clone (90 minutes on the 2-core
-# machine; ccache keeps repeated runs short). Not yet .ci/run: legs 2 and 3 have not been run
-# end to end here; .ci/run calls the README's test command until they have.
-#   1. main     Release build with -Werror on granet's own code, the whole suite (README's
-#               test command, tools/test.sh), in build/
+# The CI, three legs (docs/testing.md), run by .ci/run on a clean clone within CI's 90 minutes
+# on the 2-core machine (ccache keeps repeated runs short):
+#   1. main     the README's test command (2), tools/test.sh: Release build with -Werror on
+#               granet's own code, the whole suite, in build/
 #   2. sanitize Debug build with AddressSanitizer + UndefinedBehaviorSanitizer (gcc) in
 #               build-asan/: the unit tests on 1 and 2 ranks, the readers over the fuzz corpus
 #   3. static   a static granet in build-static/ (libraries only), installed, and the
@@ -16,6 +15,8 @@ export CCACHE_BASEDIR="$root"
 leg() { echo "=== .ci/run: $* ($(date -u +%H:%M:%S))"; }
 
 leg "main: Release, -Werror, whole suite"
+# -Werror is the set-up's default for a new build directory; passed again so that a build
+# directory configured before that default gets it too.
 GRANET_CMAKE_ARGS="-DGRANET_WARNINGS_AS_ERRORS=ON" bash tools/test.sh
 
 leg "sanitize: Debug, ASan + UBSan, unit tests and the fuzz corpus"
@@ -37,10 +38,15 @@ cmake --build "$asan" --parallel "$(nproc)" --target "${unit_tests[@]/%/_tests}"
 export ASAN_OPTIONS="detect_leaks=1:fast_unwind_on_malloc=0:abort_on_error=1:strict_string_checks=1"
 export LSAN_OPTIONS="suppressions=$root/tools/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+# The DEM runs of the dynamics unit tests (a packing taken to equilibrium, checkpoints resumed
+# bitwise, a bit-for-bit rerun) take 0.3-20 s in the Release build and hours in this one; they
+# run in leg 1. What stays here exercises the same code (contact law, periodicity, collisions,
+# records) on a few steps.
+export GTEST_FILTER="-CellControl.*:Checkpoint.*:Determinism.*:BlowUp.AStableStepRunsOn"
 export OMPI_MCA_mca_base_component_disable_dlclose=1
 ctest --test-dir "$asan" --output-on-failure --parallel "$(nproc)" \
   --tests-regex "^(($(IFS='|'; echo "${unit_tests[*]}"))_tests_np[12]|fuzz_corpus_.*)\$"
-unset ASAN_OPTIONS LSAN_OPTIONS UBSAN_OPTIONS OMPI_MCA_mca_base_component_disable_dlclose
+unset ASAN_OPTIONS LSAN_OPTIONS UBSAN_OPTIONS OMPI_MCA_mca_base_component_disable_dlclose GTEST_FILTER
 
 leg "static: static libraries, install, downstream consumer"
 static="$root/build-static"

@@ -29,12 +29,15 @@ fi
 # base directory makes its hits independent of where the clone lives.
 export CCACHE_BASEDIR="$root"
 export CCACHE_MAXSIZE=${CCACHE_MAXSIZE:-5G}
-# Extra configure options, applied to a new or an existing build directory (.ci/run sets them:
-# GRANET_CMAKE_ARGS="-DGRANET_WARNINGS_AS_ERRORS=ON").
+# Extra configure options, applied to a new or an existing build directory (e.g.
+# GRANET_CMAKE_ARGS="-DGRANET_BUILD_BENCHMARKS=OFF").
 read -r -a extra <<< "${GRANET_CMAKE_ARGS:-}"
 if [ ! -f "$build/CMakeCache.txt" ]; then
+  # -Werror on granet's own code: this is the build of the project on the compiler it is
+  # developed with (Debian 12's gcc), where every warning is one we fix; a package build
+  # elsewhere leaves GRANET_WARNINGS_AS_ERRORS off (its default).
   cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER_LAUNCHER=ccache \
-        -DCMAKE_C_COMPILER_LAUNCHER=ccache "${extra[@]}"
+        -DCMAKE_C_COMPILER_LAUNCHER=ccache -DGRANET_WARNINGS_AS_ERRORS=ON "${extra[@]}"
 elif [ ${#extra[@]} -gt 0 ]; then
   cmake "$build" "${extra[@]}"
 fi
