@@ -16,7 +16,8 @@ add_executable(granet
   granet/compress_command.cpp
   granet/mode_options.cpp
   granet/modes_command.cpp
-  granet/floppy_command.cpp)
+  granet/floppy_command.cpp
+  granet/replicate_command.cpp)
 target_link_libraries(granet PRIVATE granet::dynamics granet::network granet::solvers CLI11::CLI11 nlohmann_json::nlohmann_json
   MPI::MPI_CXX granet_warnings)
 install(TARGETS granet EXPORT granetTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

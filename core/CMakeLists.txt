@@ -7,6 +7,7 @@ granet_add_module(NAME core
     src/cell.cpp
     src/material.cpp
     src/packing.cpp
+    src/replicate.cpp
     src/rattlers.cpp
     src/cell_list.cpp
     src/equilibrium_measures.cpp

@@ -15,6 +15,7 @@
 #include "prepare_command.hpp"
 #include "probe_command.hpp"
 #include "relax_command.hpp"
+#include "replicate_command.hpp"
 
 int main(int argc, char** argv) {
   granet::apps::MpiSession mpi(&argc, &argv);
@@ -30,6 +31,7 @@ int main(int argc, char** argv) {
   granet::apps::register_probe_command(app, mpi);
   granet::apps::register_prepare_command(app, mpi);
   granet::apps::register_compress_command(app, mpi);
+  granet::apps::register_replicate_command(app, mpi);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
