@@ -14,6 +14,10 @@ granet_add_module(NAME solvers
     src/amesos2_factorization.cpp
     src/iterative_solver.cpp
     src/muelu_preconditioner.cpp
+    src/structural_reduction.cpp
+    src/rigid_body_modes.cpp
+    src/multigrid_solver.cpp
+    src/solver_choice.cpp
     src/schur_complement.cpp
     src/moduli.cpp
     src/elastic_analysis.cpp

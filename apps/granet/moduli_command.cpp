@@ -64,6 +64,8 @@ nlohmann::json to_json(const Analysis& a) {
       {"checks", checks_json(a.checks)},
       {"solver",
        {{"name", r.solve.name},
+        {"choice", r.solver_choice},
+        {"reason", r.solver_reason},
         {"ranks", r.ranks},
         {"residual", r.solve.residual},
         {"seconds", r.total_seconds},
@@ -122,13 +124,15 @@ void print_report(const std::string& path, const Analysis& a) {
   std::printf("  velocities [m/s]: VP1 %.1f  VP2 %.1f  VS1 %.1f  VS2 %.1f\n", d.vp1, d.vp2, d.vs1, d.vs2);
   std::printf("  solver %s on %d rank(s): residual %.2e, symmetry error %.2e, %.3f s (assembly %.3f s)\n",
               r.solve.name.c_str(), r.ranks, r.solve.residual, r.symmetry_error, r.total_seconds, r.assembly_seconds);
+  std::printf("  solver choice: %s (%s)\n", r.solver_choice.c_str(), r.solver_reason.c_str());
   std::printf("  zero modes handled: 3 translations (grounded), %zu two-coordinated grains\n", r.n_two_coordinated);
   std::printf("  physical checks: %s\n", checks_line(a.checks).c_str());
 }
 
-/// The contact law and the solver settings a result was computed with.
-nlohmann::json law_json(const ModuliCommandOptions& options) {
-  nlohmann::json law = {{"name", options.law}, {"solver", options.moduli.method},
+/// The contact law and the solver settings a result was computed with (`solver`: the one used,
+/// after --solver auto chose).
+nlohmann::json law_json(const ModuliCommandOptions& options, const solvers::ModuliReport& report) {
+  nlohmann::json law = {{"name", options.law}, {"solver", report.solver_choice},
                         {"solver_parameters", options.moduli.parameter_file}};
   if (options.linear_normal_stiffness) law["K_N"] = *options.linear_normal_stiffness;
   return law;
@@ -172,7 +176,7 @@ void run_moduli_all_states(ModuliCommandOptions& options, const MpiSession& mpi)
       row["index"] = k;
       row["label"] = label;
       row["source"] = provenance_json(one, read);
-      row["contact_law"] = law_json(options);
+      row["contact_law"] = law_json(options, a.report);
       rows.push_back(row);
     } else {
       const auto& t = a.ti;
@@ -199,12 +203,12 @@ void run_moduli(ModuliCommandOptions& options, const MpiSession& mpi) {
   if (options.json) {
     nlohmann::json out = to_json(a);
     out["source"] = provenance_json(options.packing, read);
-    out["contact_law"] = law_json(options);
+    out["contact_law"] = law_json(options, a.report);
     std::cout << out.dump(2) << std::endl;
   } else {
     print_report(options.packing.path, a);
     std::printf("  source: %s; contact law %s; solver %s%s\n", provenance_line(options.packing, read).c_str(),
-                options.law.c_str(), options.moduli.method.c_str(),
+                options.law.c_str(), a.report.solver_choice.c_str(),
                 options.moduli.parameter_file.empty() ? "" : (" with " + options.moduli.parameter_file).c_str());
   }
 }
@@ -222,8 +226,10 @@ void register_moduli_command(CLI::App& app, const MpiSession& mpi) {
       ->capture_default_str();
   command->add_option("--kn", options->linear_normal_stiffness,
                       "K_N of the linear law [N/m] (default: backbone mean of the Hertz K_N)");
-  command->add_option("--solver", options->moduli.method, "direct (CHOLMOD on rank 0) or iterative (Belos)")
-      ->check(CLI::IsMember({"direct", "iterative"}))
+  command->add_option("--solver", options->moduli.method,
+                      "auto (CHOLMOD where it fits, else multigrid), direct (CHOLMOD on rank 0), multigrid (block CG "
+                      "with rigid-body MueLu, distributed) or iterative (Belos as the XML file sets it)")
+      ->check(CLI::IsMember({"auto", "direct", "iterative", "multigrid"}))
       ->capture_default_str();
   command->add_option("--solver-params", options->moduli.parameter_file,
                       "Teuchos XML ParameterList merged over the defaults (docs/solvers.md)");

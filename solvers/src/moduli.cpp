@@ -1,5 +1,6 @@
 #include "granet/solvers/moduli.hpp"
 
+#include <Teuchos_CommHelpers.hpp>
 #include <Teuchos_DefaultMpiComm.hpp>
 #include <Teuchos_XMLParameterListHelpers.hpp>
 #include <Tpetra_CrsMatrix.hpp>
@@ -11,6 +12,8 @@
 #include "granet/network/elastic_system.hpp"
 #include "granet/network/matrix_export.hpp"
 #include "granet/solvers/schur_complement.hpp"
+#include "granet/solvers/solver_choice.hpp"
+#include "multigrid_solver.hpp"
 
 namespace granet::solvers {
 namespace {
@@ -19,6 +22,8 @@ using Clock = std::chrono::steady_clock;
 
 Teuchos::ParameterList solver_parameters(const ModuliOptions& options, const tpetra::Comm& comm) {
   Teuchos::ParameterList parameters = default_solver_parameters();
+  parameters.set("Solver", "auto");
+  parameters.sublist("Multigrid") = default_multigrid_parameters();
   if (!options.parameter_file.empty()) {
     GRANET_REQUIRE(std::filesystem::exists(options.parameter_file), options.parameter_file + ": no such file");
     try {
@@ -28,11 +33,20 @@ Teuchos::ParameterList solver_parameters(const ModuliOptions& options, const tpe
     }
   }
   if (!options.method.empty()) {
-    GRANET_REQUIRE(options.method == "direct" || options.method == "iterative",
-                   "moduli solver: expected direct or iterative, got '" + options.method + "'");
+    GRANET_REQUIRE(options.method == "auto" || options.method == "direct" || options.method == "iterative" ||
+                       options.method == "multigrid",
+                   "moduli solver: expected auto, direct, iterative or multigrid, got '" + options.method + "'");
     parameters.set("Solver", options.method);
   }
   return parameters;
+}
+
+/// "auto" resolved on rank 0's memory, the same on every rank.
+SolverChoice resolve_solver(const std::string& requested, std::size_t backbone_grains, const tpetra::Comm& comm) {
+  if (requested != "auto") return {requested, "requested", estimated_direct_bytes(backbone_grains), 0.0};
+  double available = available_memory_bytes();
+  Teuchos::broadcast<int, double>(comm, 0, 1, &available);
+  return choose_solver(backbone_grains, available);
 }
 
 }  // namespace
@@ -46,7 +60,15 @@ ModuliReport compute_moduli(MPI_Comm mpi_comm, const Packing& packing, const net
   const network::ElasticSystem system = network::assemble_elastic_system(comm, packing, network, options.contact_law);
   ModuliReport report;
   report.assembly_seconds = std::chrono::duration<double>(Clock::now() - start).count();
-  const SchurComplement schur = schur_complement(system, parameters);
+  const SolverChoice choice = resolve_solver(parameters.get<std::string>("Solver"), system.dofs.n_nodes(), *comm);
+  report.solver_choice = choice.solver;
+  report.solver_reason = choice.reason;
+  Teuchos::ParameterList resolved = parameters;
+  resolved.set("Solver", choice.solver);
+  const std::unique_ptr<LinearSolver> solver =
+      choice.solver == "multigrid" ? make_multigrid_solver(system, packing, network, parameters.sublist("Multigrid"))
+                                   : make_linear_solver(system.k_tilde, resolved);
+  const SchurComplement schur = schur_complement(system, *solver, parameters.get<double>("Residual Tolerance"));
   report.moduli = schur.moduli;
   report.voigt = schur.voigt;
   report.symmetry_error = schur.symmetry_error;

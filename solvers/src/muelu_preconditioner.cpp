@@ -1,15 +1,45 @@
 // MueLu in a translation unit of its own: its headers are the heaviest granet includes.
 #include <MueLu_CreateTpetraPreconditioner.hpp>
 #include <Tpetra_CrsMatrix.hpp>
+#include <Tpetra_MultiVector.hpp>
 
 #include "granet/network/tpetra_types.hpp"
 
 namespace granet::solvers {
+namespace {
+
+using Operator = Tpetra::Operator<double>;
+
+/// MueLu 13.2's hierarchy keeps work vectors of the width of its first apply and fails on any
+/// other; Belos's block and pseudo-block CG drop converged columns and apply it to fewer. This
+/// pads such blocks with zero columns to the first width.
+class FixedWidthPreconditioner final : public Operator {
+public:
+  explicit FixedWidthPreconditioner(const Teuchos::RCP<Operator>& inner) : inner_(inner) {}
+  Teuchos::RCP<const tpetra::Map> getDomainMap() const override { return inner_->getDomainMap(); }
+  Teuchos::RCP<const tpetra::Map> getRangeMap() const override { return inner_->getRangeMap(); }
+  void apply(const tpetra::MultiVector& x, tpetra::MultiVector& y, Teuchos::ETransp mode, double alpha,
+             double beta) const override {
+    const std::size_t columns = x.getNumVectors();
+    if (width_ == 0) width_ = columns;
+    if (columns == width_) return inner_->apply(x, y, mode, alpha, beta);
+    tpetra::MultiVector padded_x(x.getMap(), width_), padded_y(y.getMap(), width_);
+    for (std::size_t j = 0; j < columns && j < width_; ++j) padded_x.getVectorNonConst(j)->assign(*x.getVector(j));
+    inner_->apply(padded_x, padded_y, mode, 1.0, 0.0);
+    for (std::size_t j = 0; j < columns; ++j) y.getVectorNonConst(j)->update(alpha, *padded_y.getVector(j), beta);
+  }
+
+private:
+  Teuchos::RCP<Operator> inner_;
+  mutable std::size_t width_ = 0;
+};
+
+}  // namespace
 
 Teuchos::RCP<Tpetra::Operator<double>> make_muelu_preconditioner(const Teuchos::RCP<const tpetra::CrsMatrix>& matrix,
                                                                   Teuchos::ParameterList& parameters) {
   Teuchos::RCP<Tpetra::Operator<double>> op = Teuchos::rcp_const_cast<tpetra::CrsMatrix>(matrix);
-  return MueLu::CreateTpetraPreconditioner(op, parameters);
+  return Teuchos::rcp(new FixedWidthPreconditioner(MueLu::CreateTpetraPreconditioner(op, parameters)));
 }
 
 }  // namespace granet::solvers

@@ -17,7 +17,9 @@ namespace granet::solvers {
 
 struct ModuliOptions {
   network::ContactLawOptions contact_law;
-  std::string method = "direct";  ///< "direct" or "iterative"; overrides "Solver" of the XML file
+  /// "auto", "direct", "iterative" (Belos, any preconditioner) or "multigrid" (block CG with
+  /// rigid-body MueLu); overrides "Solver" of the XML file; empty: the file's, else auto.
+  std::string method = "auto";
   std::string parameter_file;     ///< Teuchos XML ParameterList merged over the defaults
   std::string export_directory;   ///< if set, write G, Kloc, K (MatrixMarket) there
 };
@@ -27,6 +29,8 @@ struct ModuliReport {
   Matrix6 voigt = Matrix6::Zero();   ///< k / Omega
   double symmetry_error = 0.0;
   SolveReport solve;
+  std::string solver_choice;  ///< the solver used: direct, iterative or multigrid
+  std::string solver_reason;  ///< why (auto's memory estimate, or "requested")
   int ranks = 1;
   double assembly_seconds = 0.0;
   double total_seconds = 0.0;

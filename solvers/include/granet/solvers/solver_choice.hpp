@@ -1,0 +1,28 @@
+#pragma once
+// `--solver auto`: CHOLMOD on rank 0 where its factor fits in memory and is the quicker, the
+// multigrid-preconditioned block CG beyond. Trilinos-free.
+#include <cstddef>
+#include <string>
+
+namespace granet::solvers {
+
+struct SolverChoice {
+  std::string solver;                   ///< "direct" or "multigrid"
+  std::string reason;                   ///< one line, printed with the result
+  double estimated_direct_bytes = 0.0;  ///< the model's peak memory of the direct solve
+  double available_bytes = 0.0;         ///< what the machine of rank 0 has
+};
+
+/// Peak memory of the direct solve (gather, CHOLMOD factor, refinement) for `backbone_grains`:
+/// nested-dissection fill grows like N^1.4 in 3D; the constant is the measured peak at 4000
+/// grains (docs/benchmarks.md).
+double estimated_direct_bytes(std::size_t backbone_grains);
+
+/// MemAvailable of /proc/meminfo [bytes]; 0 if it cannot be read.
+double available_memory_bytes();
+
+/// Direct while its estimated memory stays below half of `available_bytes` and the network is
+/// no larger than the measured crossover where multigrid becomes the faster; multigrid beyond.
+SolverChoice choose_solver(std::size_t backbone_grains, double available_bytes);
+
+}  // namespace granet::solvers
