@@ -12,8 +12,6 @@ namespace {
 /// growth exponent of nested-dissection Cholesky in 3D.
 constexpr double kDirectBytesAt4000 = 216e6;
 constexpr double kDirectMemoryExponent = 1.4;
-/// Grains beyond which multigrid is quicker than CHOLMOD on this machine (docs/benchmarks.md).
-constexpr std::size_t kCrossoverGrains = 30000;
 
 std::string gigabytes(double bytes) {
   char text[32];
@@ -47,15 +45,11 @@ SolverChoice choose_solver(std::size_t backbone_grains, double available_bytes) 
                              gigabytes(available_bytes) + " available";
   if (choice.estimated_direct_bytes > 0.5 * available_bytes) {
     choice.solver = "multigrid";
-    choice.reason = memory + ": more than half, so multigrid";
-  } else if (backbone_grains > kCrossoverGrains) {
-    choice.solver = "multigrid";
-    choice.reason = std::to_string(backbone_grains) + " backbone grains > " + std::to_string(kCrossoverGrains) +
-                    ", where multigrid is the quicker (" + memory + ")";
+    choice.reason = std::to_string(backbone_grains) + " backbone grains: " + memory + ", more than half: multigrid";
   } else {
+    // Wherever it fits CHOLMOD has been the quicker in every measurement (docs/benchmarks.md).
     choice.solver = "direct";
-    choice.reason = std::to_string(backbone_grains) + " backbone grains <= " + std::to_string(kCrossoverGrains) +
-                    " and " + memory + ": CHOLMOD";
+    choice.reason = std::to_string(backbone_grains) + " backbone grains: " + memory + ", it fits: CHOLMOD";
   }
   return choice;
 }
