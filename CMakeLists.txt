@@ -14,6 +14,7 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(GNUInstallDirs)
 include(granetModule)
 include(CMakePackageConfigHelpers)
+include(granetSanitizers)
 
 option(GRANET_BUILD_TESTS "Build the test suite" ON)
 # Shared libraries keep HDF5, MPI and (later) Trilinos private to granet: a program that links
@@ -29,6 +30,8 @@ set(HDF5_PREFER_PARALLEL ON)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.9 REQUIRED)
+include(granetTrilinos)
+include(granetCholmod)
 
 # Common warning flags for our own targets only.
 add_library(granet_warnings INTERFACE)
@@ -40,6 +43,10 @@ add_subdirectory(dynamics)
 add_subdirectory(network)
 add_subdirectory(solvers)
 add_subdirectory(apps)
+option(GRANET_BUILD_PYTHON "Build the Python module in python/ (pybind11, numpy)" ON)
+if(GRANET_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 option(GRANET_BUILD_BENCHMARKS "Build the benchmarks in bench/" ON)
 if(GRANET_BUILD_BENCHMARKS)
   add_subdirectory(bench)
@@ -48,6 +55,9 @@ endif()
 if(GRANET_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(GRANET_BUILD_TESTS OR GRANET_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 # ---- Installed CMake package: find_package(granet) ----
@@ -60,4 +70,5 @@ write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/granetConfigVersio
   COMPATIBILITY SameMajorVersion)
 install(FILES "${CMAKE_CURRENT_BINARY_DIR}/granetConfig.cmake"
               "${CMAKE_CURRENT_BINARY_DIR}/granetConfigVersion.cmake"
+              cmake/granetTrilinos.cmake cmake/granetCholmod.cmake
         DESTINATION "${GRANET_CMAKE_DIR}")

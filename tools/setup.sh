@@ -29,8 +29,27 @@ fi
 # base directory makes its hits independent of where the clone lives.
 export CCACHE_BASEDIR="$root"
 export CCACHE_MAXSIZE=${CCACHE_MAXSIZE:-5G}
+# Extra configure options, applied to a new or an existing build directory (.ci/run sets them:
+# GRANET_CMAKE_ARGS="-DGRANET_WARNINGS_AS_ERRORS=ON").
+read -r -a extra <<< "${GRANET_CMAKE_ARGS:-}"
 if [ ! -f "$build/CMakeCache.txt" ]; then
   cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER_LAUNCHER=ccache \
-        -DCMAKE_C_COMPILER_LAUNCHER=ccache
+        -DCMAKE_C_COMPILER_LAUNCHER=ccache "${extra[@]}"
+elif [ ${#extra[@]} -gt 0 ]; then
+  cmake "$build" "${extra[@]}"
 fi
 cmake --build "$build" --parallel "$(nproc)"
+
+# `import granet` for Debian's python3 without setting PYTHONPATH (README, "From Python and
+# LAMMPS"): a .pth file in its site-packages names this build's module. PYTHONPATH, when set,
+# still comes first.
+python=/usr/bin/python3
+if [ -x "$python" ] && [ -d "$build/python/granet" ]; then
+  site=$("$python" -c 'import site; print(site.getsitepackages()[0])' 2>/dev/null || true)
+  if [ -n "$site" ] && { [ -w "$site" ] || { [ ! -e "$site" ] && [ -w "$(dirname "$site")" ]; }; }; then
+    mkdir -p "$site"
+    echo "$build/python" > "$site/granet-build.pth.tmp" && mv "$site/granet-build.pth.tmp" "$site/granet-build.pth"
+  else
+    echo "granet setup: cannot write to $python's site-packages; use PYTHONPATH=$build/python" >&2
+  fi
+fi

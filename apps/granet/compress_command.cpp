@@ -4,7 +4,6 @@
 #include <cstdio>
 #include <iostream>
 #include <limits>
-#include <memory>
 #include <sstream>
 #include <string>
 
@@ -14,11 +13,25 @@
 #include "granet/dynamics/compression.hpp"
 #include "granet/network/contact_network.hpp"
 #include "granet/network/state_summary.hpp"
+#include "command_forms.hpp"
 #include "json_output.hpp"
 #include "packing_options.hpp"
 #include "progress_line.hpp"
+#include "writable_outputs.hpp"
 
 namespace granet::apps {
+
+void describe_state(PackingState& state, const network::StateSummary& s) {
+  state.run_numbers["phi"] = s.solid_fraction;
+  state.run_numbers["z"] = s.coordination;
+  state.run_numbers["z_star"] = s.backbone_coordination;
+  state.run_numbers["x0"] = s.rattler_fraction;
+  state.run_numbers["K0"] = s.k0;
+  state.run_numbers["c2"] = s.c2;
+  state.run_numbers["f2"] = s.f2;
+  for (int a = 0; a < 3; ++a) state.run_numbers["sigma_measured_" + std::to_string(a + 1)] = s.stress(a, a);
+}
+
 namespace {
 
 struct CompressCommandOptions {
@@ -41,18 +54,6 @@ std::vector<double> parse_decades(const std::string& text) {
                  "option --decades: expected a:b:n (log10 of the first and last sigma1 in Pa, levels per decade), got '" +
                      text + "'");
   return dynamics::levels_by_decades(first, last, per_decade);
-}
-
-/// The quantities of the seed's tables, stored with each state and printed.
-void describe(PackingState& state, const network::StateSummary& s) {
-  state.run_numbers["phi"] = s.solid_fraction;
-  state.run_numbers["z"] = s.coordination;
-  state.run_numbers["z_star"] = s.backbone_coordination;
-  state.run_numbers["x0"] = s.rattler_fraction;
-  state.run_numbers["K0"] = s.k0;
-  state.run_numbers["c2"] = s.c2;
-  state.run_numbers["f2"] = s.f2;
-  for (int a = 0; a < 3; ++a) state.run_numbers["sigma_measured_" + std::to_string(a + 1)] = s.stress(a, a);
 }
 
 /// One row of the path's table and JSON: the starting state or a level.
@@ -96,17 +97,21 @@ void print_row(const PathRow& r, const network::StateSummary& s) {
               s.c2, s.f2, slip, r.seconds, r.equilibrium.c_str());
 }
 
-void run_compress(CompressCommandOptions& o, const MpiSession& mpi) {
-  if (!mpi.is_root()) return;  // the DEM is serial
+/// The report's JSON on rank 0 (null elsewhere); printed (as JSON or a table, row by row) if `print`.
+nlohmann::json run_compress(CompressCommandOptions& o, bool root, const ReadResult* in_memory, bool print) {
+  if (!root) return nullptr;  // the DEM is serial
+  require_writable_outputs({{"--out", o.out}});
   GRANET_REQUIRE(o.sigma1.empty() || o.decades.empty(), "compress: give --sigma1 or --decades, not both");
   o.path.levels = !o.sigma1.empty() ? o.sigma1 : !o.decades.empty() ? parse_decades(o.decades) : dynamics::seed_levels();
-  const ReadResult read = read_packing(o.packing.path, o.packing.read_options());
-  for (const std::string& note : read.notes) std::cerr << "note: " << o.packing.path << ": " << note << '\n';
+  const ReadResult read = o.packing.read(in_memory);
+  if (print)
+    for (const std::string& note : read.notes) std::cerr << "note: " << o.packing.path << ": " << note << '\n';
   ProgressLine progress(!o.quiet);
   std::vector<PackingState> series;
   nlohmann::json rows = nlohmann::json::array();
   bool all_converged = true;
-  if (!o.json) std::printf("%-9s %-12s %9s %7s %6s %6s %6s %6s %7s %7s %6s %8s %s\n", "branch", "sigma1 Pa", "eps11",
+  const bool table = print && !o.json;
+  if (table) std::printf("%-9s %-12s %9s %7s %6s %6s %6s %6s %7s %7s %6s %8s %s\n", "branch", "sigma1 Pa", "eps11",
                            "phi", "z", "z*", "x0", "K0", "c2", "f2", "slip", "seconds", "equilibrium");
   // Every stored state: its summary into its run/ record, the series rewritten (atomically, so
   // a killed path keeps its states), and a row of the table and the JSON.
@@ -114,11 +119,11 @@ void run_compress(CompressCommandOptions& o, const MpiSession& mpi) {
     const network::ContactNetwork net = network::build_contact_network(state.packing);
     const network::StateSummary summary = network::summarize(state.packing, net);
     if (!std::isfinite(row.sigma1)) row.sigma1 = summary.stress(0, 0);  // the start: as measured
-    describe(state, summary);
+    describe_state(state, summary);
     series.push_back(std::move(state));
     write_granet_hdf5(o.out, series);
     rows.push_back(row_json(series.size() - 1, row, summary));
-    if (!o.json) print_row(row, summary);
+    if (table) print_row(row, summary);
     std::fflush(stdout);
   };
   {
@@ -149,33 +154,41 @@ void run_compress(CompressCommandOptions& o, const MpiSession& mpi) {
         store(s.state, {s.loading ? "loading" : "unloading", s.sigma1, s.state.strain, s.near_coulomb_fraction,
                         s.steps, s.seconds, s.converged, s.converged ? "met" : "NOT met"});
       });
-  if (o.json) std::cout << nlohmann::json{{"out", o.out}, {"converged", all_converged}, {"states", rows}}.dump(2) << std::endl;
+  const nlohmann::json out = {{"out", o.out}, {"converged", all_converged}, {"states", rows}};
+  if (print && o.json) std::cout << out.dump(2) << std::endl;
   if (!all_converged) command_exit_status() = exit_not_converged;
+  return out;
+}
+
+void declare_compress_options(CLI::App& command, CompressCommandOptions& o) {
+  o.packing.declare(command);
+  command.add_option("--sigma1", o.sigma1, "Comma-separated sigma1 levels of the loading branch [Pa]")->delimiter(',');
+  command.add_option("--decades", o.decades, "a:b:n = levels from 10^a to 10^b Pa, n per decade");
+  command.add_flag("--unload", o.path.unload, "Then unload through the same levels");
+  command.add_option("--out", o.out, "Output granet HDF5 series")->required();
+  command.add_option("--inertia", o.path.inertia, "Inertia number capping the strain rate")->capture_default_str();
+  command.add_option("--stabilization", o.path.stabilization_steps, "Steps at fixed stress before storing a state")
+      ->capture_default_str();
+  command.add_option("--force-tol", o.path.criteria.force, "Equilibrium: max |net force| / <F_N>")->capture_default_str();
+  // --global-damping: the former name, kept as an alias.
+  command.add_option("--local-damping,--global-damping", o.path.parameters.local_damping,
+                     "Cundall's local damping fraction")
+      ->capture_default_str();
+  command.add_option("--max-steps", o.path.max_steps_per_level, "Give up a level after this many steps")
+      ->capture_default_str();
+  command.add_flag("--json", o.json, "Print one JSON object with a row per state");
+  command.add_flag("--quiet", o.quiet, "No progress on stderr");
 }
 
 }  // namespace
 
 void register_compress_command(CLI::App& app, const MpiSession& mpi) {
-  auto o = std::make_shared<CompressCommandOptions>();
-  CLI::App* command = app.add_subcommand("compress", "Oedometric loading path: one equilibrated state per sigma1 level");
-  o->packing.declare(*command);
-  command->add_option("--sigma1", o->sigma1, "Comma-separated sigma1 levels of the loading branch [Pa]")->delimiter(',');
-  command->add_option("--decades", o->decades, "a:b:n = levels from 10^a to 10^b Pa, n per decade");
-  command->add_flag("--unload", o->path.unload, "Then unload through the same levels");
-  command->add_option("--out", o->out, "Output granet HDF5 series")->required();
-  command->add_option("--inertia", o->path.inertia, "Inertia number capping the strain rate")->capture_default_str();
-  command->add_option("--stabilization", o->path.stabilization_steps, "Steps at fixed stress before storing a state")
-      ->capture_default_str();
-  command->add_option("--force-tol", o->path.criteria.force, "Equilibrium: max |net force| / <F_N>")->capture_default_str();
-  // --global-damping: the former name, kept as an alias.
-  command->add_option("--local-damping,--global-damping", o->path.parameters.local_damping,
-                      "Cundall's local damping fraction")
-      ->capture_default_str();
-  command->add_option("--max-steps", o->path.max_steps_per_level, "Give up a level after this many steps")
-      ->capture_default_str();
-  command->add_flag("--json", o->json, "Print one JSON object with a row per state");
-  command->add_flag("--quiet", o->quiet, "No progress on stderr");
-  command->callback([o, &mpi] { run_compress(*o, mpi); });
+  register_command(app, mpi, "compress", "Oedometric loading path: one equilibrated state per sigma1 level",
+                   declare_compress_options, run_compress);
+}
+
+nlohmann::json compress_json(const std::vector<std::string>& args, const ReadResult* in_memory) {
+  return command_json("compress", args, in_memory, declare_compress_options, run_compress);
 }
 
 }  // namespace granet::apps

@@ -3,15 +3,10 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
-#include <memory>
 
-#include "granet/network/contact_network.hpp"
-#include "granet/network/state_summary.hpp"
-#include "granet/solvers/direct_estimates.hpp"
-#include "granet/solvers/elastic_analysis.hpp"
-#include "granet/solvers/estimates.hpp"
-#include "granet/solvers/moduli.hpp"
+#include "command_forms.hpp"
 #include "json_output.hpp"
+#include "moduli_analysis.hpp"
 #include "packing_options.hpp"
 #include "provenance.hpp"
 #include "state_checks.hpp"
@@ -21,82 +16,9 @@ namespace {
 
 struct ModuliCommandOptions {
   PackingOptions packing;
-  std::string law = "hertz";
-  std::optional<double> linear_normal_stiffness;
-  solvers::ModuliOptions moduli;
+  AnalysisOptions analysis;
   bool json = false;
 };
-
-struct Analysis {
-  network::StateSummary state;
-  solvers::ModuliReport report;
-  solvers::TransverseModuli ti;
-  solvers::DerivedModuli derived;
-  double voigt_bulk = 0;
-  solvers::DirectEstimates direct;  ///< the estimates by their definitions
-  solvers::ClosedFormEstimates estimates;
-  std::vector<network::PhysicalCheck> checks;
-};
-
-nlohmann::json to_json(const Analysis& a) {
-  const auto& t = a.ti;
-  const auto& d = a.derived;
-  const auto& e = a.estimates;
-  const auto& r = a.report;
-  const double reduce = r.mean_contact_diameter / r.mean_normal_stiffness;  // eq. (39)
-  nlohmann::json out = {
-      {"C", apps::to_json(r.moduli)},
-      {"C_voigt", apps::to_json(r.voigt)},
-      {"C_voigt_common_spin", apps::to_json(a.direct.voigt_common_spin)},
-      {"moduli", {{"C11", t.c11}, {"C22", t.c22}, {"C12", t.c12}, {"C23", t.c23}, {"C44", t.c44}, {"C55", t.c55}}},
-      {"ti_deviation", t.deviation},
-      {"B", d.bulk},
-      {"B_voigt", a.voigt_bulk},
-      {"E1", d.young1},
-      {"E2", d.young2},
-      {"nu12", d.poisson12},
-      {"nu23", d.poisson23},
-      {"S_P", d.proportional_compliance},
-      {"S_P_reuss", apps::to_json(a.direct.reuss_compliance)},
-      {"velocities", {{"VP1", d.vp1}, {"VP2", d.vp2}, {"VS1", d.vs1}, {"VS2", d.vs2}}},
-      {"symmetry_error", r.symmetry_error},
-      {"state", apps::to_json(a.state)},
-      {"checks", checks_json(a.checks)},
-      {"solver",
-       {{"name", r.solve.name},
-        {"choice", r.solver_choice},
-        {"reason", r.solver_reason},
-        {"ranks", r.ranks},
-        {"residual", r.solve.residual},
-        {"seconds", r.total_seconds},
-        {"iterations", r.solve.iterations},
-        {"assembly_seconds", r.assembly_seconds},
-        {"setup_seconds", r.solve.setup_seconds},
-        {"solve_seconds", r.solve.solve_seconds}}},
-      {"zero_modes", {{"translations", 3}, {"two_coordinated", r.n_two_coordinated}}},
-      {"n_dofs", r.n_dofs},
-      {"n_backbone_grains", r.n_nodes},
-      {"reduced_moduli",
-       {{"c11", t.c11 * reduce}, {"c22", t.c22 * reduce}, {"c12", t.c12 * reduce}, {"c23", t.c23 * reduce}}},
-      {"mean_normal_stiffness", r.mean_normal_stiffness},
-      {"estimates",
-       {{"C0", apps::to_json(e.c0)},
-        {"D_tilde", apps::to_json(e.d_tilde)},
-        {"Z_1_3", apps::to_json(e.z13)},
-        {"Z_5_3_tilde", apps::to_json(e.z53_tilde)},
-        {"C11", apps::to_json(e.c11)},
-        {"C22", apps::to_json(e.c22)},
-        {"C12", apps::to_json(e.c12)},
-        {"C23", apps::to_json(e.c23)},
-        {"C44", apps::to_json(e.c44)},
-        {"C55", apps::to_json(e.c55)},
-        {"C55_without_spin", apps::to_json(e.c55_affine)},
-        {"B", apps::to_json(e.bulk)},
-        {"S_P_reuss", apps::to_json(e.proportional_compliance)},
-        {"K0_first_order", apps::to_json(e.k0_first_order)}}},
-  };
-  return out;
-}
 
 void print_report(const std::string& path, const Analysis& a) {
   const auto& r = a.report;
@@ -128,57 +50,28 @@ void print_report(const std::string& path, const Analysis& a) {
   std::printf("  zero modes handled: 3 translations (grounded), %zu two-coordinated grains\n", r.n_two_coordinated);
   std::printf("  physical checks: %s\n", checks_line(a.checks).c_str());
 }
-
-/// The contact law and the solver settings a result was computed with (`solver`: the one used,
-/// after --solver auto chose).
-nlohmann::json law_json(const ModuliCommandOptions& options, const solvers::ModuliReport& report) {
-  nlohmann::json law = {{"name", options.law}, {"solver", report.solver_choice},
-                        {"solver_parameters", options.moduli.parameter_file}};
-  if (options.linear_normal_stiffness) law["K_N"] = *options.linear_normal_stiffness;
-  return law;
-}
-
-/// `warn`: print the failed physical checks (rank 0).
-Analysis analyse(const std::string& path, const ReadResult& read, ModuliCommandOptions& options, bool warn) {
-  CheckedNetwork checked = checked_network(path, read, options.packing.strict, warn);
-  const network::ContactNetwork& net = checked.network;
-  Analysis a;
-  a.state = checked.summary;
-  a.checks = std::move(checked.checks);
-  options.moduli.contact_law.law = network::parse_contact_law(options.law);
-  options.moduli.contact_law.linear_normal_stiffness = options.linear_normal_stiffness;
-  a.report = solvers::compute_moduli(MPI_COMM_WORLD, read.packing, net, options.moduli);
-  a.ti = solvers::transversely_isotropic(a.report.moduli);
-  const double effective_density = read.packing.material.density * a.state.solid_fraction * (1.0 - a.state.rattler_fraction);
-  a.derived = solvers::derive(a.ti, a.state.k0, effective_density);
-  a.voigt_bulk = a.report.voigt.topLeftCorner<3, 3>().sum() / 9.0;
-  a.direct = solvers::direct_estimates(read.packing, net, options.moduli.contact_law, a.state.stress);
-  a.estimates = solvers::closed_form_estimates(read.packing, net, a.state);
-  return a;
-}
-
-/// --all-states: the moduli of every state of the series, one row each (collective).
-void run_moduli_all_states(ModuliCommandOptions& options, const MpiSession& mpi) {
+/// --all-states: the moduli of every state of the series, one row each (collective; the rows
+/// on rank 0, printed if `print`).
+nlohmann::json run_moduli_all_states(ModuliCommandOptions& options, bool root, bool print) {
   const std::size_t n = options.packing.count_states();
   nlohmann::json rows = nlohmann::json::array();
-  if (mpi.is_root() && !options.json)
+  if (root && print && !options.json)
     std::printf("index,label,sigma11,phi,z_star,K0,C11,C22,C12,C23,C44,C55,B,E1,E2,nu12,nu23,residual,"
                 "ti_deviation,VP1,VS1,VP2,VS2,C11_voigt,C22_voigt,C44_voigt,C55_voigt,B_voigt,S_P,S_P_reuss,checks\n");
   for (std::size_t k = 0; k < n; ++k) {
     PackingOptions one = options.packing;
     one.state = static_cast<long>(k);
-    const ReadResult read = read_packing(one.path, one.read_options());
-    const Analysis a = analyse(one.path + " state " + std::to_string(k), read, options, mpi.is_root());
-    if (!mpi.is_root()) continue;
+    const ReadResult read = one.read();
+    const Analysis a = analyse(one.path + " state " + std::to_string(k), read, options.analysis, options.packing.strict, root && print);
+    if (!root) continue;
     const std::string& label = read.label;
-    if (options.json) {
-      nlohmann::json row = to_json(a);
-      row["index"] = k;
-      row["label"] = label;
-      row["source"] = provenance_json(one, read);
-      row["contact_law"] = law_json(options, a.report);
-      rows.push_back(row);
-    } else {
+    nlohmann::json row = to_json(a);
+    row["index"] = k;
+    row["label"] = label;
+    row["source"] = provenance_json(one, read);
+    row["contact_law"] = law_json(options.analysis, a.report);
+    rows.push_back(row);
+    if (print && !options.json) {
       const auto& t = a.ti;
       const auto& d = a.derived;
       const auto& v = a.report.voigt;
@@ -191,52 +84,62 @@ void run_moduli_all_states(ModuliCommandOptions& options, const MpiSession& mpi)
                   d.proportional_compliance, a.direct.reuss_compliance, checks_field(a.checks).c_str());
     }
   }
-  if (mpi.is_root() && options.json) std::cout << rows.dump(2) << std::endl;
+  if (root && print && options.json) std::cout << rows.dump(2) << std::endl;
+  return root ? rows : nlohmann::json();
 }
 
-void run_moduli(ModuliCommandOptions& options, const MpiSession& mpi) {
-  if (options.packing.all_states) return run_moduli_all_states(options, mpi);
-  const ReadResult read = read_packing(options.packing.path, options.packing.read_options());
-  const Analysis a = analyse(options.packing.path, read, options, mpi.is_root());
-  if (!mpi.is_root()) return;
-  for (const std::string& note : read.notes) std::cerr << "note: " << options.packing.path << ": " << note << '\n';
-  if (options.json) {
-    nlohmann::json out = to_json(a);
-    out["source"] = provenance_json(options.packing, read);
-    out["contact_law"] = law_json(options, a.report);
+/// The report's JSON on rank 0 (null elsewhere); printed (as JSON or a report) if `print`.
+nlohmann::json run_moduli(ModuliCommandOptions& options, bool root, const ReadResult* in_memory, bool print) {
+  if (options.packing.all_states && !in_memory) return run_moduli_all_states(options, root, print);
+  const ReadResult read = options.packing.read(in_memory);
+  const Analysis a = analyse(options.packing.path, read, options.analysis, options.packing.strict, root && print);
+  if (!root) return nullptr;
+  if (print)
+    for (const std::string& note : read.notes) std::cerr << "note: " << options.packing.path << ": " << note << '\n';
+  nlohmann::json out = to_json(a);
+  out["source"] = provenance_json(options.packing, read);
+  out["contact_law"] = law_json(options.analysis, a.report);
+  if (print && options.json) {
     std::cout << out.dump(2) << std::endl;
-  } else {
+  } else if (print) {
     print_report(options.packing.path, a);
     std::printf("  source: %s; contact law %s; solver %s%s\n", provenance_line(options.packing, read).c_str(),
-                options.law.c_str(), a.report.solver_choice.c_str(),
-                options.moduli.parameter_file.empty() ? "" : (" with " + options.moduli.parameter_file).c_str());
+                options.analysis.law.c_str(), a.report.solver_choice.c_str(),
+                options.analysis.moduli.parameter_file.empty() ? "" : (" with " + options.analysis.moduli.parameter_file).c_str());
   }
+  return out;
+}
+
+void declare_moduli_options(CLI::App& command, ModuliCommandOptions& options) {
+  options.packing.declare(command);
+  options.packing.declare_all_states(command);
+  options.packing.declare_strict(command);
+  command.add_option("--law", options.analysis.law, "Contact law: hertz (eqs. 2-3) or linear (one K_N for all)")
+      ->check(CLI::IsMember({"hertz", "linear"}))
+      ->capture_default_str();
+  command.add_option("--kn", options.analysis.linear_normal_stiffness,
+                     "K_N of the linear law [N/m] (default: backbone mean of the Hertz K_N)");
+  command.add_option("--solver", options.analysis.moduli.method,
+                     "auto (CHOLMOD where it fits, else multigrid), direct (CHOLMOD on rank 0), multigrid (block CG "
+                     "with rigid-body MueLu, distributed) or iterative (Belos as the XML file sets it)")
+      ->check(CLI::IsMember({"auto", "direct", "iterative", "multigrid"}))
+      ->capture_default_str();
+  command.add_option("--solver-params", options.analysis.moduli.parameter_file,
+                     "Teuchos XML ParameterList merged over the defaults (docs/solvers.md)");
+  command.add_option("--export-matrices", options.analysis.moduli.export_directory,
+                     "Write G, Kloc and K (MatrixMarket) and dofs.txt into this directory");
+  command.add_flag("--json", options.json, "Print one JSON object instead of a report");
 }
 
 }  // namespace
 
 void register_moduli_command(CLI::App& app, const MpiSession& mpi) {
-  auto options = std::make_shared<ModuliCommandOptions>();
-  CLI::App* command = app.add_subcommand("moduli", "Elastic moduli by the stiffness-matrix method (seed eq. 10)");
-  options->packing.declare(*command);
-  options->packing.declare_all_states(*command);
-  options->packing.declare_strict(*command);
-  command->add_option("--law", options->law, "Contact law: hertz (eqs. 2-3) or linear (one K_N for all)")
-      ->check(CLI::IsMember({"hertz", "linear"}))
-      ->capture_default_str();
-  command->add_option("--kn", options->linear_normal_stiffness,
-                      "K_N of the linear law [N/m] (default: backbone mean of the Hertz K_N)");
-  command->add_option("--solver", options->moduli.method,
-                      "auto (CHOLMOD where it fits, else multigrid), direct (CHOLMOD on rank 0), multigrid (block CG "
-                      "with rigid-body MueLu, distributed) or iterative (Belos as the XML file sets it)")
-      ->check(CLI::IsMember({"auto", "direct", "iterative", "multigrid"}))
-      ->capture_default_str();
-  command->add_option("--solver-params", options->moduli.parameter_file,
-                      "Teuchos XML ParameterList merged over the defaults (docs/solvers.md)");
-  command->add_option("--export-matrices", options->moduli.export_directory,
-                      "Write G, Kloc and K (MatrixMarket) and dofs.txt into this directory");
-  command->add_flag("--json", options->json, "Print one JSON object instead of a report");
-  command->callback([options, &mpi] { run_moduli(*options, mpi); });
+  register_command(app, mpi, "moduli", "Elastic moduli by the stiffness-matrix method (seed eq. 10)",
+                   declare_moduli_options, run_moduli);
+}
+
+nlohmann::json moduli_json(const std::vector<std::string>& args, const ReadResult* in_memory) {
+  return command_json("moduli", args, in_memory, declare_moduli_options, run_moduli);
 }
 
 }  // namespace granet::apps

@@ -4,9 +4,15 @@
 
 #include <cstdlib>
 
-namespace granet::apps {
+#include "granet/core/test_failure.hpp"
+#include "granet/solvers/rank_agreement.hpp"
 
-MpiSession::MpiSession(int* argc, char*** argv) {
+namespace granet::apps {
+namespace {
+MPI_Comm session_agreement_comm = MPI_COMM_NULL;
+}  // namespace
+
+void prefer_singleton_transport() {
   // A process started without mpiexec is an MPI singleton. Telling Open MPI that it needs no
   // daemon and no network transport takes MPI_Init from 0.35 s to 0.04 s on this machine.
   // Only what the user has not set is set; other MPI implementations ignore these variables.
@@ -16,11 +22,28 @@ MpiSession::MpiSession(int* argc, char*** argv) {
     setenv("OMPI_MCA_pml", "ob1", 0);
     setenv("OMPI_MCA_btl", "self", 0);
   }
+}
+
+MpiSession::MpiSession(int* argc, char*** argv) {
+  prefer_singleton_transport();
   MPI_Init(argc, argv);
   MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
   MPI_Comm_size(MPI_COMM_WORLD, &size_);
+  MPI_Comm_dup(MPI_COMM_WORLD, &agreement_comm_);
+  session_agreement_comm = agreement_comm_;
+  set_test_failure_rank(rank_);
 }
 
-MpiSession::~MpiSession() { MPI_Finalize(); }
+MpiSession::~MpiSession() {
+  session_agreement_comm = MPI_COMM_NULL;
+  MPI_Comm_free(&agreement_comm_);
+  MPI_Finalize();
+}
+
+MPI_Comm agreement_comm() {
+  return session_agreement_comm != MPI_COMM_NULL ? session_agreement_comm : MPI_COMM_WORLD;
+}
+
+void run_agreed(const std::function<void()>& step) { solvers::agreed_step(agreement_comm(), step); }
 
 }  // namespace granet::apps

@@ -1,5 +1,7 @@
 #include "packing_options.hpp"
 
+#include "mpi_session.hpp"
+
 #include "granet/core/error.hpp"
 
 namespace granet::apps {
@@ -30,9 +32,12 @@ void PackingOptions::declare_strict(CLI::App& command) {
 }
 
 std::size_t PackingOptions::count_states() const {
-  GRANET_REQUIRE(detect_format(path) == PackingFormat::granet_hdf5,
-                 path + ": --all-states needs a granet HDF5 series (this file is " + format_name(detect_format(path)) + ")");
-  return count_granet_hdf5_states(path);
+  // Each rank reads for itself; a rank that fails alone takes the others with it (agreed).
+  return agreed([&] {
+    GRANET_REQUIRE(detect_format(path) == PackingFormat::granet_hdf5,
+                   path + ": --all-states needs a granet HDF5 series (this file is " + format_name(detect_format(path)) + ")");
+    return count_granet_hdf5_states(path);
+  });
 }
 
 ReadOptions PackingOptions::read_options() const {
@@ -46,6 +51,17 @@ ReadOptions PackingOptions::read_options() const {
   options.state = state;
   options.material = material;
   return options;
+}
+
+ReadResult PackingOptions::read(const ReadResult* in_memory) const {
+  return agreed([&] {
+    if (!in_memory) return read_packing(path, read_options());
+    GRANET_REQUIRE(!all_states, path + ": --all-states needs a granet HDF5 series, not a packing in memory");
+    ReadResult read = *in_memory;
+    material.apply(read.packing.material);
+    read.packing.material.validate();
+    return read;
+  });
 }
 
 }  // namespace granet::apps

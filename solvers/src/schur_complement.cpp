@@ -5,6 +5,8 @@
 #include <Tpetra_Map.hpp>
 #include <Tpetra_MultiVector.hpp>
 
+#include <cstdio>
+
 #include "granet/core/error.hpp"
 
 namespace granet::solvers {
@@ -29,8 +31,10 @@ Matrix6 transpose_product(const MultiVector& a, const MultiVector& b) {
 
 void require_residual(const SolveReport& report, double tolerance, const std::string& what) {
   if (!(report.residual <= tolerance)) {
-    throw NumericalError(what + ": solver " + report.name + " returned relative residual " +
-                         std::to_string(report.residual) + " > " + std::to_string(tolerance) +
+    char numbers[96];
+    std::snprintf(numbers, sizeof numbers, "%.3g > %.3g", report.residual, tolerance);
+    const std::string after = report.iterations > 0 ? " after " + std::to_string(report.iterations) + " iterations" : "";
+    throw NumericalError(what + ": solver " + report.name + " returned relative residual " + numbers + after +
                          "; the result is not trusted");
   }
 }
@@ -51,17 +55,15 @@ SchurComplement schur_complement(const network::ElasticSystem& system, LinearSol
 }
 
 SchurComplement schur_complement(const network::ElasticSystem& system, const Teuchos::ParameterList& parameters) {
-  Teuchos::ParameterList p = default_solver_parameters();
-  p.setParameters(parameters);
+  const Teuchos::ParameterList p = merged_solver_parameters(parameters);
   auto solver = make_linear_solver(system.k_tilde, p);
   return schur_complement(system, *solver, p.get<double>("Residual Tolerance"));
 }
 
 Matrix6 compliance_by_stress_route(const network::ElasticSystem& system,
                                             const Teuchos::ParameterList& parameters) {
-  GRANET_REQUIRE(system.grounded, "stress route: the system must be grounded");
-  Teuchos::ParameterList p = default_solver_parameters();
-  p.setParameters(parameters);
+  GRANET_ASSERT(system.grounded, "stress route: the system must be grounded");
+  const Teuchos::ParameterList p = merged_solver_parameters(parameters);
   const auto comm = system.map->getComm();
   const int rank = comm->getRank();
   const GO strain0 = static_cast<GO>(system.dofs.n_dofs());

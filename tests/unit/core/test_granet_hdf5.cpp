@@ -156,6 +156,43 @@ TEST(GranetHdf5, BadFilesNameTheObject) {
                      {"text.h5", "not an HDF5 file"});
 }
 
+/// Replaces a dataset by one of the given shape whose values were never written: its header
+/// declares them, the file holds none.
+void declare_unwritten(hid_t file, const char* path, hid_t type, std::vector<hsize_t> dims) {
+  H5Ldelete(file, path, H5P_DEFAULT);
+  const hid_t space = H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr);
+  H5Dclose(H5Dcreate2(file, path, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+  H5Sclose(space);
+}
+
+// Found while fuzzing the granet HDF5 reader (an input crafted for its fuzz target,
+// fuzz/corpus/granet_hdf5/huge_declared_ids.h5): a header declaring 10^12 ids made the reader
+// allocate 8 TB before reading any.
+TEST(GranetHdf5, ValuesDeclaredButNotInTheFileAreAnErrorNotAnAllocation) {
+  expect_input_error(
+      [] {
+        read_granet_hdf5(corrupted("huge.h5", [](hid_t f) {
+          declare_unwritten(f, "/states/000000/grains/id", H5T_STD_I64LE, {1000000000000ULL});
+        }));
+      },
+      {"huge.h5: /states/000000/grains/id", "declares 1000000000000 values of 8 bytes but holds 0 bytes"});
+  expect_input_error(
+      [] {
+        read_granet_hdf5(corrupted("unwritten.h5", [](hid_t f) {
+          declare_unwritten(f, "/states/000000/grains/position", H5T_IEEE_F64LE, {27, 3});
+        }));
+      },
+      {"unwritten.h5: /states/000000/grains/position", "declares 81 values"});
+}
+
+// Found by fuzzing the granet HDF5 reader (fuzz/corpus/granet_hdf5/huge_n_states.h5): reading
+// the series reserved n_states states before finding them, a length_error for a corrupt count.
+TEST(GranetHdf5, ACorruptStateCountMeetsTheMissingState) {
+  expect_input_error(
+      [] { read_granet_hdf5(corrupted("nstates.h5", [](hid_t f) { set_int_attribute(f, "n_states", 1000000000000000000LL); })); },
+      {"nstates.h5: /states/000001", "missing group"});
+}
+
 TEST(GranetHdf5, TruncatedFileIsAnErrorNotACrash) {
   const std::string path = testing::scratch_path("truncated.h5");
   write_granet_hdf5(path, testing::simple_cubic(6, 1e-3, 1e-4));
@@ -183,6 +220,37 @@ TEST(AtomicWrite, FailedWriteLeavesTargetUntouched) {
   for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(path).parent_path())) {
     EXPECT_EQ(entry.path().string().find(path + ".tmp"), std::string::npos) << "left behind: " << entry.path();
   }
+}
+
+TEST(GranetHdf5, RunIntegersKeepEverySixtyFourBitValue) {
+  // Above 2^53 a double skips integers: 2^63 + 1 would come back as 2^63.
+  PackingState state;
+  state.packing = packing_with_contacts();
+  const std::uint64_t seed = (std::uint64_t{1} << 63) + 1, largest = ~std::uint64_t{0};
+  state.run_integers["seed"] = seed;
+  state.run_integers["largest"] = largest;
+  state.run_numbers["sigma1"] = 1e4;
+  const std::string path = testing::scratch_path("run-integers.h5");
+  write_granet_hdf5(path, std::vector<PackingState>{state});
+  const PackingState back = read_granet_hdf5_state(path, -1);
+  EXPECT_EQ(back.run_integers.at("seed"), seed);
+  EXPECT_EQ(back.run_integers.at("largest"), largest);
+  EXPECT_EQ(back.run_numbers.at("sigma1"), 1e4);
+  EXPECT_EQ(back.run_numbers.count("seed"), 0u);
+}
+
+TEST(AtomicWrite, AFailedWriteIsAnIoErrorNamingThePath) {
+  const std::string path = testing::scratch_path("atomic-io.txt");
+  try {
+    write_atomically(path, [](const std::string& temporary) {
+      std::ofstream(temporary) << "half";
+      throw IoError(temporary + ": write failed");
+    });
+    ADD_FAILURE() << "expected IoError";
+  } catch (const IoError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(path + ": cannot write (", 0), 0u) << e.what();
+  }
+  EXPECT_FALSE(std::filesystem::exists(path));
 }
 
 }  // namespace
