@@ -74,8 +74,6 @@ Teuchos::ParameterList merged_solver_parameters(const Teuchos::ParameterList& gi
   Teuchos::ParameterList p = default_solver_parameters();
   check_keys(given, p, "");
   p.setParameters(given);
-  if (given.isSublist("Multigrid") && given.sublist("Multigrid").isSublist("MueLu"))
-    keep_only_given_type_parameters(p.sublist("Multigrid").sublist("MueLu"), given.sublist("Multigrid").sublist("MueLu"));
   return p;
 }
 

@@ -26,7 +26,8 @@ Teuchos::ParameterList default_multigrid_parameters() {
   belos.set("Convergence Tolerance", 1e-12);
   belos.set("Maximum Iterations", 5000);
   belos.set("Block Size", 6);
-  // Smoothed aggregation tuned on replicated DH and LL packings (docs/benchmarks.md).
+  // Smoothed aggregation tuned on replicated DHi and LLi packings (docs/benchmarks.md, "Tuning
+  // the multigrid path").
   Teuchos::ParameterList& muelu = p.sublist("MueLu");
   muelu.set("verbosity", "none");
   muelu.set("number of equations", 6);
@@ -34,25 +35,25 @@ Teuchos::ParameterList default_multigrid_parameters() {
   muelu.set("multigrid algorithm", "sa");
   muelu.set("aggregation: type", "uncoupled");
   muelu.set("aggregation: drop tol", 0.0);
-  muelu.set("coarse: max size", 3000);
-  muelu.set("smoother: type", "CHEBYSHEV");
-  muelu.sublist("smoother: params").set("chebyshev: degree", 2);
-  muelu.set("repartition: enable", false);
-  // Not Amesos2 KLU2 on the coarsest level: on a matrix distributed over 2 ranks it solves wrongly
-  // in Trilinos 13.2 (docs/solvers.md), which left CG stalling at a residual of 1e-1 on 2 ranks.
-  muelu.set("coarse: type", "RELAXATION");
-  muelu.sublist("coarse: params").set("relaxation: type", "Symmetric Gauss-Seidel");
-  muelu.sublist("coarse: params").set("relaxation: sweeps", 4);
+  // The smoother relaxes each grain's 6 unknowns together (a 6x6 block per grain, symmetric
+  // Gauss-Seidel between them): a grain's translations and rotations are strongly coupled,
+  // which point smoothers (Chebyshev on the diagonal, point Gauss-Seidel) do not see. On the
+  // frictional LLi replicas this cut the iterations from 439 to 85 (2000 grains).
+  muelu.set("smoother: type", "BLOCK RELAXATION");
+  Teuchos::ParameterList& smoother = muelu.sublist("smoother: params");
+  smoother.set("relaxation: type", "Symmetric Gauss-Seidel");
+  smoother.set("relaxation: sweeps", 1);
+  smoother.set("partitioner: type", "linear");  // MueLu then makes blocks of the level's block size
+  // The coarsest level small, gathered onto one rank and factored there: Amesos2 KLU2 on a
+  // matrix distributed over 2 ranks solves wrongly in Trilinos 13.2 (docs/solvers.md), on one
+  // rank it is exact. MueLu moves a level to fewer ranks where it has fewer than "min rows per
+  // proc" rows per rank, so with that above "coarse: max size" the coarsest is on one rank.
+  muelu.set("coarse: max size", 500);
+  muelu.set("coarse: type", "KLU2");
+  muelu.set("repartition: enable", true);
+  muelu.set("repartition: start level", 1);
+  muelu.set("repartition: min rows per proc", 800);
   return p;
-}
-
-void keep_only_given_type_parameters(Teuchos::ParameterList& merged_muelu, const Teuchos::ParameterList& given_muelu) {
-  for (const std::string level : {"smoother", "coarse"}) {
-    const std::string type = level + ": type", params = level + ": params";
-    if (!given_muelu.isParameter(type)) continue;
-    merged_muelu.remove(params, false);
-    if (given_muelu.isSublist(params)) merged_muelu.sublist(params) = given_muelu.sublist(params);
-  }
 }
 
 namespace {
@@ -84,10 +85,12 @@ std::string parameter_error_summary(const std::string& what) {
 /// Those are thrown on every rank alike (the parameters are the same everywhere, and Belos
 /// decides on reduced quantities), so every rank reaches the agreement; a failure on one rank
 /// in the middle of a collective is finish_run's last resort (docs/errors.md). What the step
-/// prints on std::cout (MueLu lists every valid name, with their distances to a misspelled
-/// one) is held back and printed only if the step succeeds, so that it never precedes the one
-/// error message nor breaks --json.
-void agreed_collective(const tpetra::Comm& comm, const std::string& what, const std::function<void()>& step) {
+/// prints on std::cout is held back and printed only if `show_output` and the step succeeded,
+/// so that it never precedes the one error message nor breaks --json: MueLu lists every valid
+/// name with its distance to a misspelled one, and Ifpack2's block relaxation lists its
+/// parameters, whatever the verbosity.
+void agreed_collective(const tpetra::Comm& comm, const std::string& what, bool show_output,
+                       const std::function<void()>& step) {
   const auto* mpi = dynamic_cast<const Teuchos::MpiComm<int>*>(&comm);
   GRANET_ASSERT(mpi, "multigrid: the communicator is not an MPI communicator");
   Failure mine;
@@ -105,7 +108,7 @@ void agreed_collective(const tpetra::Comm& comm, const std::string& what, const 
     mine = describe_failure(std::current_exception(), comm.getRank());
   }
   std::cout.rdbuf(out);
-  if (!mine) std::cout << held.str();
+  if (!mine && show_output) std::cout << held.str();
   const Failure agreed = agree_on_failure(*mpi->getRawMpiComm(), mine);
   if (agreed) throw_failure(agreed);
 }
@@ -128,7 +131,17 @@ public:
     Teuchos::ParameterList& user = iterative.sublist("MueLu").sublist("user data");
     user.set("Nullspace", modes.null_space);
     user.set("Coordinates", modes.coordinates);
-    agreed_collective(*k_tilde_->getComm(), "Multigrid (MueLu set-up)",
+    // MueLu never moves level 0 to fewer ranks: a system small enough to be its own coarsest
+    // level would be factored distributed, which Amesos2 KLU2 gets wrong. On several ranks it
+    // is coarsened once, so that the coarsest is a level that is gathered onto one rank.
+    Teuchos::ParameterList& muelu_list = iterative.sublist("MueLu");
+    const auto rows = static_cast<int>(reduced_->getGlobalNumRows());
+    if (k_tilde_->getComm()->getSize() > 1 && rows <= muelu_list.get<int>("coarse: max size"))
+      muelu_list.set("coarse: max size", rows / 2);
+    // MueLu's own output when asked for (its "verbosity"), else none.
+    const Teuchos::ParameterList& muelu = parameters.sublist("MueLu");
+    const bool verbose = muelu.isParameter("verbosity") && muelu.get<std::string>("verbosity") != "none";
+    agreed_collective(*k_tilde_->getComm(), "Multigrid (MueLu set-up)", verbose,
                       [&] { inner_ = make_iterative_solver(reduced_, iterative); });
   }
 
@@ -136,7 +149,7 @@ public:
     tpetra::MultiVector reduced_b(b, Teuchos::Copy);
     reduction_.to_reduced(reduced_b);
     SolveReport report;
-    agreed_collective(*k_tilde_->getComm(), "Multigrid (Belos " + belos_solver_ + ")",
+    agreed_collective(*k_tilde_->getComm(), "Multigrid (Belos " + belos_solver_ + ")", true,
                       [&] { report = inner_->solve(reduced_b, x); });
     reduction_.from_reduced(x);
     report.name = "multigrid:" + report.name.substr(report.name.find(':') + 1) + ", " +

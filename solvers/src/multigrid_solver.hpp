@@ -18,12 +18,6 @@ namespace granet::solvers {
 /// The "Multigrid" sublist (docs/solvers.md): "Belos Solver", "Belos", "MueLu".
 Teuchos::ParameterList default_multigrid_parameters();
 
-/// After a merge over the defaults: where `given` (the user's "Multigrid/MueLu") names its own
-/// "smoother: type" or "coarse: type", the default's parameters of the default type are not
-/// kept ("smoother: params", "coarse: params" become the given ones, or none), since the other
-/// type's package would reject them.
-void keep_only_given_type_parameters(Teuchos::ParameterList& merged_muelu, const Teuchos::ParameterList& given_muelu);
-
 /// `parameters`: the "Multigrid" sublist. Collective.
 std::unique_ptr<LinearSolver> make_multigrid_solver(const network::ElasticSystem& system, const Packing& packing,
                                                     const network::ContactNetwork& network,

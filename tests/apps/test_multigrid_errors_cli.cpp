@@ -68,15 +68,5 @@ TEST(MultigridErrorsCli, EachFailureIsOneMessageWithItsStatusOnOneAndTwoRanks) {
     }
 }
 
-TEST(MultigridErrorsCli, AnotherCoarseSolverDropsTheDefaultsParametersOfTheirs) {
-  // The default coarse solver's "relaxation: ..." parameters would make Amesos2 refuse to start.
-  const CommandResult r = multigrid_with("klu2",
-                                         "    <ParameterList name=\"MueLu\">\n"
-                                         "      <Parameter name=\"coarse: type\" type=\"string\" value=\"KLU2\"/>\n"
-                                         "    </ParameterList>\n",
-                                         1);
-  EXPECT_EQ(r.exit_code, 0) << r.out;
-}
-
 }  // namespace
 }  // namespace granet
