@@ -64,6 +64,14 @@ granet_add_gtest(NAME solver_tests NP 1 2 MAIN granet_gtest_trilinos_main
           unit/solvers/test_rank_agreement.cpp
   LIBS granet::solvers granet::trilinos)
 
+# The multigrid path's near-null space and structural reduction: private to solvers/, tested
+# through its private headers on a stored packing of the regression set.
+granet_add_gtest(NAME multigrid_tests NP 1 2 MAIN granet_gtest_trilinos_main
+  SOURCES unit/solvers/test_multigrid_modes.cpp
+  LIBS granet::solvers granet::trilinos)
+target_include_directories(multigrid_tests PRIVATE ${PROJECT_SOURCE_DIR}/solvers/src)
+target_compile_definitions(multigrid_tests PRIVATE GRANET_REGRESSION_DIR="${PROJECT_SOURCE_DIR}/tests/regression")
+
 # The estimates on small DEM states made in the test (seconds of DEM): one rank for the DEM,
 # the moduli on MPI_COMM_WORLD.
 granet_add_gtest(NAME estimates_dem_tests NP 1 MAIN granet_gtest_trilinos_main
