@@ -47,7 +47,8 @@ SolverChoice choose_solver(std::size_t backbone_grains, double available_bytes) 
     choice.solver = "multigrid";
     choice.reason = std::to_string(backbone_grains) + " backbone grains: " + memory + ", more than half: multigrid";
   } else {
-    // Wherever it fits CHOLMOD has been the quicker in every measurement (docs/benchmarks.md).
+    // CHOLMOD was the quicker up to 4000 grains and on loose networks at 3.2e4; dense ones at
+    // 3.2e4 grains were quicker by multigrid, which memory alone does not tell (docs/benchmarks.md).
     choice.solver = "direct";
     choice.reason = std::to_string(backbone_grains) + " backbone grains: " + memory + ", it fits: CHOLMOD";
   }
