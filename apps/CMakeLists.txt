@@ -27,7 +27,8 @@ add_library(granet_apps STATIC
   granet/study_moduli.cpp
   granet/study_table.cpp
   granet/study_progress.cpp
-  granet/study_command.cpp)
+  granet/study_command.cpp
+  granet/replicate_command.cpp)
 target_include_directories(granet_apps PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/granet)
 target_link_libraries(granet_apps PUBLIC granet::dynamics granet::network granet::solvers CLI11::CLI11
   nlohmann_json::nlohmann_json MPI::MPI_CXX PRIVATE granet_warnings)

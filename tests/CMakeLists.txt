@@ -18,6 +18,7 @@ granet_add_gtest(NAME core_tests NP 1 2
           unit/core/test_plain_text.cpp
           unit/core/test_lammps_dump.cpp
           unit/core/test_granet_hdf5.cpp
+          unit/core/test_replicate.cpp
   LIBS granet::core HDF5::HDF5 MPI::MPI_CXX)
 target_compile_definitions(core_tests PRIVATE GRANET_TEST_DATA_DIR="${GRANET_TEST_DATA_DIR}")
 
@@ -62,6 +63,14 @@ granet_add_gtest(NAME solver_tests NP 1 2 MAIN granet_gtest_trilinos_main
           unit/solvers/test_estimates.cpp
           unit/solvers/test_rank_agreement.cpp
   LIBS granet::solvers granet::trilinos)
+
+# The multigrid path's near-null space and structural reduction: private to solvers/, tested
+# through its private headers on a stored packing of the regression set.
+granet_add_gtest(NAME multigrid_tests NP 1 2 MAIN granet_gtest_trilinos_main
+  SOURCES unit/solvers/test_multigrid_modes.cpp
+  LIBS granet::solvers granet::trilinos)
+target_include_directories(multigrid_tests PRIVATE ${PROJECT_SOURCE_DIR}/solvers/src)
+target_compile_definitions(multigrid_tests PRIVATE GRANET_REGRESSION_DIR="${PROJECT_SOURCE_DIR}/tests/regression")
 
 # The estimates on small DEM states made in the test (seconds of DEM): one rank for the DEM,
 # the moduli on MPI_COMM_WORLD.

@@ -14,6 +14,7 @@
 #include "prepare_command.hpp"
 #include "probe_command.hpp"
 #include "relax_command.hpp"
+#include "replicate_command.hpp"
 #include "run_outcome.hpp"
 #include "study_command.hpp"
 
@@ -32,6 +33,7 @@ int main(int argc, char** argv) {
   granet::apps::register_prepare_command(app, mpi);
   granet::apps::register_compress_command(app, mpi);
   granet::apps::register_study_command(app, mpi);
+  granet::apps::register_replicate_command(app, mpi);
   // Every failure, on any rank, ends in finish_run: one status on all ranks, one message.
   granet::solvers::Failure failure;
   try {

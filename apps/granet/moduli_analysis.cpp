@@ -34,6 +34,8 @@ nlohmann::json to_json(const Analysis& a) {
       {"checks", checks_json(a.checks)},
       {"solver",
        {{"name", r.solve.name},
+        {"choice", r.solver_choice},
+        {"reason", r.solver_reason},
         {"ranks", r.ranks},
         {"residual", r.solve.residual},
         {"seconds", r.total_seconds},
@@ -66,8 +68,8 @@ nlohmann::json to_json(const Analysis& a) {
   return out;
 }
 
-nlohmann::json law_json(const AnalysisOptions& options) {
-  nlohmann::json law = {{"name", options.law}, {"solver", options.moduli.method},
+nlohmann::json law_json(const AnalysisOptions& options, const solvers::ModuliReport& report) {
+  nlohmann::json law = {{"name", options.law}, {"solver", report.solver_choice},
                         {"solver_parameters", options.moduli.parameter_file}};
   if (options.linear_normal_stiffness) law["K_N"] = *options.linear_normal_stiffness;
   return law;

@@ -44,7 +44,8 @@ Analysis analyse(const std::string& path, const ReadResult& read, AnalysisOption
 /// The object of `granet moduli --json` (without its "source" and "contact_law").
 nlohmann::json to_json(const Analysis& analysis);
 
-/// The contact law and the solver settings a result was computed with.
-nlohmann::json law_json(const AnalysisOptions& options);
+/// The contact law and the solver settings a result was computed with (`solver`: the one used,
+/// after --solver auto chose).
+nlohmann::json law_json(const AnalysisOptions& options, const solvers::ModuliReport& report);
 
 }  // namespace granet::apps

@@ -46,6 +46,7 @@ void print_report(const std::string& path, const Analysis& a) {
   std::printf("  velocities [m/s]: VP1 %.1f  VP2 %.1f  VS1 %.1f  VS2 %.1f\n", d.vp1, d.vp2, d.vs1, d.vs2);
   std::printf("  solver %s on %d rank(s): residual %.2e, symmetry error %.2e, %.3f s (assembly %.3f s)\n",
               r.solve.name.c_str(), r.ranks, r.solve.residual, r.symmetry_error, r.total_seconds, r.assembly_seconds);
+  std::printf("  solver choice: %s (%s)\n", r.solver_choice.c_str(), r.solver_reason.c_str());
   std::printf("  zero modes handled: 3 translations (grounded), %zu two-coordinated grains\n", r.n_two_coordinated);
   std::printf("  physical checks: %s\n", checks_line(a.checks).c_str());
 }
@@ -68,7 +69,7 @@ nlohmann::json run_moduli_all_states(ModuliCommandOptions& options, bool root, b
     row["index"] = k;
     row["label"] = label;
     row["source"] = provenance_json(one, read);
-    row["contact_law"] = law_json(options.analysis);
+    row["contact_law"] = law_json(options.analysis, a.report);
     rows.push_back(row);
     if (print && !options.json) {
       const auto& t = a.ti;
@@ -97,13 +98,13 @@ nlohmann::json run_moduli(ModuliCommandOptions& options, bool root, const ReadRe
     for (const std::string& note : read.notes) std::cerr << "note: " << options.packing.path << ": " << note << '\n';
   nlohmann::json out = to_json(a);
   out["source"] = provenance_json(options.packing, read);
-  out["contact_law"] = law_json(options.analysis);
+  out["contact_law"] = law_json(options.analysis, a.report);
   if (print && options.json) {
     std::cout << out.dump(2) << std::endl;
   } else if (print) {
     print_report(options.packing.path, a);
     std::printf("  source: %s; contact law %s; solver %s%s\n", provenance_line(options.packing, read).c_str(),
-                options.analysis.law.c_str(), options.analysis.moduli.method.c_str(),
+                options.analysis.law.c_str(), a.report.solver_choice.c_str(),
                 options.analysis.moduli.parameter_file.empty() ? "" : (" with " + options.analysis.moduli.parameter_file).c_str());
   }
   return out;
@@ -118,8 +119,10 @@ void declare_moduli_options(CLI::App& command, ModuliCommandOptions& options) {
       ->capture_default_str();
   command.add_option("--kn", options.analysis.linear_normal_stiffness,
                      "K_N of the linear law [N/m] (default: backbone mean of the Hertz K_N)");
-  command.add_option("--solver", options.analysis.moduli.method, "direct (CHOLMOD on rank 0) or iterative (Belos)")
-      ->check(CLI::IsMember({"direct", "iterative"}))
+  command.add_option("--solver", options.analysis.moduli.method,
+                     "auto (CHOLMOD where it fits, else multigrid), direct (CHOLMOD on rank 0), multigrid (block CG "
+                     "with rigid-body MueLu, distributed) or iterative (Belos as the XML file sets it)")
+      ->check(CLI::IsMember({"auto", "direct", "iterative", "multigrid"}))
       ->capture_default_str();
   command.add_option("--solver-params", options.analysis.moduli.parameter_file,
                      "Teuchos XML ParameterList merged over the defaults (docs/solvers.md)");

@@ -7,13 +7,14 @@
 #include <algorithm>
 
 #include "granet/core/error.hpp"
+#include "multigrid_solver.hpp"
 #include "solver_internals.hpp"
 
 namespace granet::solvers {
 
 Teuchos::ParameterList default_solver_parameters() {
   Teuchos::ParameterList p("granet solver");
-  p.set("Solver", "direct", "direct or iterative");
+  p.set("Solver", "direct", "direct or iterative; granet moduli also takes multigrid and auto (its default)");
   p.set("Residual Tolerance", 1e-9, "a solve whose relative residual exceeds this is an error");
   Teuchos::ParameterList& direct = p.sublist("Direct");
   direct.set("Factorization", "cholmod", "cholmod (SuiteSparse), klu2 or tacho (Amesos2), on rank 0");
@@ -30,6 +31,7 @@ Teuchos::ParameterList default_solver_parameters() {
   Teuchos::ParameterList& belos = iterative.sublist("Belos");
   belos.set("Convergence Tolerance", 1e-12);
   belos.set("Maximum Iterations", 20000);
+  p.sublist("Multigrid") = default_multigrid_parameters();
   return p;
 }
 
@@ -37,7 +39,8 @@ namespace {
 
 /// Sublists handed to a Trilinos package as they are: their keys are the package's to check.
 bool package_sublist(const std::string& path) {
-  return path == "Iterative/Ifpack2" || path == "Iterative/MueLu" || path == "Iterative/Belos";
+  return path == "Iterative/Ifpack2" || path == "Iterative/MueLu" || path == "Iterative/Belos" ||
+         path == "Multigrid/MueLu" || path == "Multigrid/Belos";
 }
 
 std::string key_names(const Teuchos::ParameterList& list) {

@@ -5,6 +5,8 @@
 #include <Tpetra_Map.hpp>
 #include <Tpetra_MultiVector.hpp>
 
+#include <cstdio>
+
 #include "granet/core/error.hpp"
 
 namespace granet::solvers {
@@ -29,8 +31,10 @@ Matrix6 transpose_product(const MultiVector& a, const MultiVector& b) {
 
 void require_residual(const SolveReport& report, double tolerance, const std::string& what) {
   if (!(report.residual <= tolerance)) {
-    throw NumericalError(what + ": solver " + report.name + " returned relative residual " +
-                         std::to_string(report.residual) + " > " + std::to_string(tolerance) +
+    char numbers[96];
+    std::snprintf(numbers, sizeof numbers, "%.3g > %.3g", report.residual, tolerance);
+    const std::string after = report.iterations > 0 ? " after " + std::to_string(report.iterations) + " iterations" : "";
+    throw NumericalError(what + ": solver " + report.name + " returned relative residual " + numbers + after +
                          "; the result is not trusted");
   }
 }

@@ -13,6 +13,13 @@ granet_add_cli_test(NAME cli_errors SOURCES test_errors_cli.cpp
 # The study runs the DEM: its own entry, so that ctest -j2 runs it beside the others.
 granet_add_cli_test(NAME study_cli SOURCES test_study_cli.cpp
   LIBS granet_test_support granet::core granet::solvers nlohmann_json::nlohmann_json)
+# `granet replicate` and the multigrid solver: two small DEM preparations and multigrid solves
+# of their replicas on 1 and 2 ranks, minutes; its own entry for the same reason. With the
+# multigrid path's errors.
+granet_add_cli_test(NAME replicate_cli SOURCES test_replicate_cli.cpp test_multigrid_errors_cli.cpp
+  LIBS granet_test_support granet::core granet::solvers nlohmann_json::nlohmann_json
+  DEFINITIONS GRANET_REGRESSION_DIR="${PROJECT_SOURCE_DIR}/tests/regression")
+set_tests_properties(replicate_cli PROPERTIES TIMEOUT 600)
 
 # tools/plot_study.py makes every figure from a small table (Debian's python3-matplotlib).
 include(granetPython)

@@ -1,0 +1,179 @@
+#include "multigrid_solver.hpp"
+
+#include <BelosTypes.hpp>
+#include <Teuchos_DefaultMpiComm.hpp>
+#include <Teuchos_Exceptions.hpp>
+#include <Tpetra_CrsMatrix.hpp>
+#include <Tpetra_MultiVector.hpp>
+
+#include <chrono>
+#include <functional>
+#include <iostream>
+#include <sstream>
+
+#include "granet/core/error.hpp"
+#include "granet/solvers/rank_agreement.hpp"
+#include "rigid_body_modes.hpp"
+#include "solver_internals.hpp"
+#include "structural_reduction.hpp"
+
+namespace granet::solvers {
+
+Teuchos::ParameterList default_multigrid_parameters() {
+  Teuchos::ParameterList p("Multigrid");
+  p.set("Belos Solver", "Block CG", "any Belos::SolverFactory name; Block CG solves the six columns together");
+  Teuchos::ParameterList& belos = p.sublist("Belos");
+  belos.set("Convergence Tolerance", 1e-12);
+  belos.set("Maximum Iterations", 5000);
+  belos.set("Block Size", 6);
+  // Smoothed aggregation tuned on replicated DHi and LLi packings (docs/benchmarks.md, "Tuning
+  // the multigrid path").
+  Teuchos::ParameterList& muelu = p.sublist("MueLu");
+  muelu.set("verbosity", "none");
+  muelu.set("number of equations", 6);
+  muelu.set("problem: symmetric", true);
+  muelu.set("multigrid algorithm", "sa");
+  muelu.set("aggregation: type", "uncoupled");
+  muelu.set("aggregation: drop tol", 0.0);
+  // The smoother relaxes each grain's 6 unknowns together (a 6x6 block per grain, symmetric
+  // Gauss-Seidel between them): a grain's translations and rotations are strongly coupled,
+  // which point smoothers (Chebyshev on the diagonal, point Gauss-Seidel) do not see. On the
+  // frictional LLi replicas this cut the iterations from 439 to 85 (2000 grains).
+  muelu.set("smoother: type", "BLOCK RELAXATION");
+  Teuchos::ParameterList& smoother = muelu.sublist("smoother: params");
+  smoother.set("relaxation: type", "Symmetric Gauss-Seidel");
+  smoother.set("relaxation: sweeps", 1);
+  smoother.set("partitioner: type", "linear");  // MueLu then makes blocks of the level's block size
+  // The coarsest level small, gathered onto one rank and factored there: Amesos2 KLU2 on a
+  // matrix distributed over 2 ranks solves wrongly in Trilinos 13.2 (docs/solvers.md), on one
+  // rank it is exact. MueLu moves a level to fewer ranks where it has fewer than "min rows per
+  // proc" rows per rank, so with that above "coarse: max size" the coarsest is on one rank.
+  muelu.set("coarse: max size", 500);
+  muelu.set("coarse: type", "KLU2");
+  muelu.set("repartition: enable", true);
+  muelu.set("repartition: start level", 1);
+  muelu.set("repartition: min rows per proc", 800);
+  return p;
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// The lines of a Teuchos parameter error that say what is wrong: MueLu's "Did you mean" line
+/// if there is one, else the lines before Teuchos's listing of every valid parameter, without
+/// the source locations and throw counters.
+std::string parameter_error_summary(const std::string& what) {
+  std::istringstream lines(what);
+  std::string line, summary;
+  bool listing = false;
+  while (std::getline(lines, line)) {
+    if (line.find("Did you mean") != std::string::npos) return line;
+    listing = listing || line.find("The valid parameters") != std::string::npos;
+    if (listing) continue;
+    if (line.empty() || line.rfind("Throw ", 0) == 0 || line.find(".hpp:") != std::string::npos ||
+        line.find(".cpp:") != std::string::npos)
+      continue;
+    summary += (summary.empty() ? "" : " ") + line;
+  }
+  return summary.empty() ? what : summary;
+}
+
+/// Runs the collective `step` (MueLu's set-up, Belos's iterations) on every rank and makes its
+/// failure one error that every rank throws (rank_agreement.hpp), of the kind the exit status
+/// tells: a parameter MueLu or Belos rejects is bad input, a breakdown of Belos numerical.
+/// Those are thrown on every rank alike (the parameters are the same everywhere, and Belos
+/// decides on reduced quantities), so every rank reaches the agreement; a failure on one rank
+/// in the middle of a collective is finish_run's last resort (docs/errors.md). What the step
+/// prints on std::cout is held back and printed only if `show_output` and the step succeeded,
+/// so that it never precedes the one error message nor breaks --json: MueLu lists every valid
+/// name with its distance to a misspelled one, and Ifpack2's block relaxation lists its
+/// parameters, whatever the verbosity.
+void agreed_collective(const tpetra::Comm& comm, const std::string& what, bool show_output,
+                       const std::function<void()>& step) {
+  const auto* mpi = dynamic_cast<const Teuchos::MpiComm<int>*>(&comm);
+  GRANET_ASSERT(mpi, "multigrid: the communicator is not an MPI communicator");
+  Failure mine;
+  std::ostringstream held;
+  std::streambuf* const out = std::cout.rdbuf(held.rdbuf());
+  try {
+    step();
+  } catch (const Teuchos::Exceptions::InvalidParameter& e) {
+    mine = {FailureKind::input, "solver parameters: " + what + ": " + parameter_error_summary(e.what()), comm.getRank()};
+  } catch (const std::invalid_argument& e) {  // Belos's factory: no solver of that name
+    mine = {FailureKind::input, "solver parameters: " + what + ": " + parameter_error_summary(e.what()), comm.getRank()};
+  } catch (const Belos::BelosError& e) {
+    mine = {FailureKind::numerical, what + ": " + e.what(), comm.getRank()};
+  } catch (...) {
+    mine = describe_failure(std::current_exception(), comm.getRank());
+  }
+  std::cout.rdbuf(out);
+  if (!mine && show_output) std::cout << held.str();
+  const Failure agreed = agree_on_failure(*mpi->getRawMpiComm(), mine);
+  if (agreed) throw_failure(agreed);
+}
+
+class MultigridSolver final : public LinearSolver {
+public:
+  MultigridSolver(const network::ElasticSystem& system, const Packing& packing, const network::ContactNetwork& network,
+                  const Teuchos::ParameterList& parameters)
+      : k_tilde_(system.k_tilde),
+        reduction_(packing, network, system),
+        belos_solver_(parameters.get<std::string>("Belos Solver")) {
+    const auto start = Clock::now();
+    reduced_ = reduction_.reduce(*k_tilde_);
+    detail::RigidBodyModes modes = detail::rigid_body_modes(packing, system);
+    reduction_.to_reduced(*modes.null_space);
+    setup_seconds_ = std::chrono::duration<double>(Clock::now() - start).count();  // MueLu's own is inner_'s
+    // The generic Belos driver with MueLu, given what MueLu cannot find itself.
+    Teuchos::ParameterList iterative = parameters;
+    iterative.set("Preconditioner", "muelu");
+    Teuchos::ParameterList& user = iterative.sublist("MueLu").sublist("user data");
+    user.set("Nullspace", modes.null_space);
+    user.set("Coordinates", modes.coordinates);
+    // MueLu never moves level 0 to fewer ranks: a system small enough to be its own coarsest
+    // level would be factored distributed, which Amesos2 KLU2 gets wrong. On several ranks it
+    // is coarsened once, so that the coarsest is a level that is gathered onto one rank.
+    Teuchos::ParameterList& muelu_list = iterative.sublist("MueLu");
+    const auto rows = static_cast<int>(reduced_->getGlobalNumRows());
+    if (k_tilde_->getComm()->getSize() > 1 && rows <= muelu_list.get<int>("coarse: max size"))
+      muelu_list.set("coarse: max size", rows / 2);
+    // MueLu's own output when asked for (its "verbosity"), else none.
+    const Teuchos::ParameterList& muelu = parameters.sublist("MueLu");
+    const bool verbose = muelu.isParameter("verbosity") && muelu.get<std::string>("verbosity") != "none";
+    agreed_collective(*k_tilde_->getComm(), "Multigrid (MueLu set-up)", verbose,
+                      [&] { inner_ = make_iterative_solver(reduced_, iterative); });
+  }
+
+  SolveReport solve(const tpetra::MultiVector& b, tpetra::MultiVector& x) override {
+    tpetra::MultiVector reduced_b(b, Teuchos::Copy);
+    reduction_.to_reduced(reduced_b);
+    SolveReport report;
+    agreed_collective(*k_tilde_->getComm(), "Multigrid (Belos " + belos_solver_ + ")", true,
+                      [&] { report = inner_->solve(reduced_b, x); });
+    reduction_.from_reduced(x);
+    report.name = "multigrid:" + report.name.substr(report.name.find(':') + 1) + ", " +
+                  std::to_string(reduction_.removed_modes()) + " structural modes removed";
+    report.setup_seconds += setup_seconds_;
+    report.residual = relative_residual(*k_tilde_, x, b);  // of the answer, on the original system
+    return report;
+  }
+
+private:
+  Teuchos::RCP<const tpetra::CrsMatrix> k_tilde_;
+  detail::StructuralReduction reduction_;
+  Teuchos::RCP<tpetra::CrsMatrix> reduced_;
+  std::unique_ptr<LinearSolver> inner_;
+  std::string belos_solver_;
+  double setup_seconds_ = 0.0;
+};
+
+}  // namespace
+
+std::unique_ptr<LinearSolver> make_multigrid_solver(const network::ElasticSystem& system, const Packing& packing,
+                                                    const network::ContactNetwork& network,
+                                                    const Teuchos::ParameterList& parameters) {
+  return std::make_unique<MultigridSolver>(system, packing, network, parameters);
+}
+
+}  // namespace granet::solvers
