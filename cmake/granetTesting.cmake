@@ -6,8 +6,9 @@
 #   runs on 1 and 2 ranks with the rank count in its name.
 find_package(GTest REQUIRED)
 
-# A test binary's time limit [s]. The sanitized Debug build runs the same tests 10-100x
-# slower (unoptimised Eigen loops under ASan), so it gets three times the limit.
+# A test binary's time limit [s]. The sanitized Debug build runs the same tests many times
+# slower (unoptimised Eigen loops under ASan; a periodicity test: 29 ms -> 24 s), so it gets
+# three times the limit.
 if(GRANET_SANITIZE)
   set(GRANET_TEST_TIMEOUT_DEFAULT 900)
 else()

@@ -12,7 +12,8 @@ packages=(build-essential cmake git ccache pkg-config
   libmumps-dev
   python3-dev pybind11-dev python3-numpy python3-matplotlib python3-pytest python3-mpi4py
   lammps liblammps-dev python3-lammps
-  clang libclang-rt-14-dev afl++)
+  clang libclang-rt-14-dev afl++
+  time)  # /usr/bin/time -v: the benchmarks' peak memory (bench/)
 missing=()
 for package in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" || missing+=("$package")
