@@ -16,6 +16,7 @@ add_library(granet_apps STATIC
   granet/progress_line.cpp
   granet/engine_options.cpp
   granet/relax_command.cpp
+  granet/checkpoint_options.cpp
   granet/probe_command.cpp
   granet/prepare_command.cpp
   granet/compress_command.cpp

@@ -5,6 +5,7 @@ configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/granet/version
 granet_add_module(NAME core
   SOURCES
     src/cell.cpp
+    src/lammps_frame.cpp
     src/material.cpp
     src/packing.cpp
     src/replicate.cpp

@@ -34,14 +34,16 @@ granet_add_gtest(NAME dynamics_tests NP 1 2
 
 # The protocols are serial DEM runs of seconds each: one rank, the two families of states in
 # two processes that ctest runs side by side.
-add_executable(preparation_tests unit/dynamics/test_preparation.cpp unit/dynamics/test_preparation_stages.cpp)
+add_executable(preparation_tests unit/dynamics/test_preparation.cpp unit/dynamics/test_preparation_stages.cpp
+  unit/dynamics/test_protocol_checkpoints.cpp)
 target_link_libraries(preparation_tests PRIVATE granet::dynamics granet::network granet_test_support
   granet_gtest_mpi_main granet_warnings)
 add_test(NAME preparation_isotropic COMMAND preparation_tests
   --gtest_filter=PreparationIsotropic.*:Preparation.*:OedometricPath.*)
 # The fingerprints of the stage tables go with the shorter family.
 add_test(NAME preparation_oedometric COMMAND preparation_tests --gtest_filter=PreparationOedometric.*:PreparationStages.*)
-set_tests_properties(preparation_isotropic preparation_oedometric PROPERTIES
+add_test(NAME protocol_checkpoints COMMAND preparation_tests --gtest_filter=ProtocolCheckpoints.*)
+set_tests_properties(preparation_isotropic preparation_oedometric protocol_checkpoints PROPERTIES
   ENVIRONMENT "${GRANET_MPI_TEST_ENV}" TIMEOUT 600)
 
 granet_add_gtest(NAME network_tests NP 1 2

@@ -2,11 +2,13 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <limits>
 #include <sstream>
 #include <string>
 
+#include "checkpoint_options.hpp"
 #include "exit_status.hpp"
 #include "granet/core/error.hpp"
 #include "granet/core/packing_io.hpp"
@@ -40,6 +42,7 @@ struct CompressCommandOptions {
   std::vector<double> sigma1;
   std::string decades;
   std::string out;
+  CheckpointOptions checkpoints;
   bool json = false;
   bool quiet = false;
 };
@@ -100,7 +103,8 @@ void print_row(const PathRow& r, const network::StateSummary& s) {
 /// The report's JSON on rank 0 (null elsewhere); printed (as JSON or a table, row by row) if `print`.
 nlohmann::json run_compress(CompressCommandOptions& o, bool root, const ReadResult* in_memory, bool print) {
   if (!root) return nullptr;  // the DEM is serial
-  require_writable_outputs({{"--out", o.out}});
+  o.checkpoints.default_path(o.out);
+  require_writable_outputs({{"--out", o.out}, {"--checkpoint", o.checkpoints.schedule.path}});
   GRANET_REQUIRE(o.sigma1.empty() || o.decades.empty(), "compress: give --sigma1 or --decades, not both");
   o.path.levels = !o.sigma1.empty() ? o.sigma1 : !o.decades.empty() ? parse_decades(o.decades) : dynamics::seed_levels();
   const ReadResult read = o.packing.read(in_memory);
@@ -126,7 +130,31 @@ nlohmann::json run_compress(CompressCommandOptions& o, bool root, const ReadResu
     if (table) print_row(row, summary);
     std::fflush(stdout);
   };
-  {
+  if (o.checkpoints.resume) {
+    // The states stored before the checkpoint's level are in OUT already (a state stored after
+    // the checkpoint was written is stored again, identically, by the resumed run).
+    const std::size_t level = dynamics::resumed_path_level(o.checkpoints.schedule.path);
+    GRANET_REQUIRE(std::filesystem::exists(o.out), o.out + ": the series to resume is missing");
+    std::vector<PackingState> stored = read_granet_hdf5(o.out);
+    GRANET_REQUIRE(stored.size() >= level + 1, o.out + ": holds " + std::to_string(stored.size()) +
+                                                    " states, fewer than the checkpoint's " +
+                                                    std::to_string(level + 1) + " (start and finished levels)");
+    stored.resize(level + 1);
+    for (std::size_t k = 0; k < stored.size(); ++k) {
+      const PackingState& state = stored[k];
+      auto number = [&](const char* name) {
+        const auto found = state.run_numbers.find(name);
+        return found == state.run_numbers.end() ? std::numeric_limits<double>::quiet_NaN() : found->second;
+      };
+      const auto equilibrium = state.run_texts.find("equilibrium");
+      const std::string met = equilibrium == state.run_texts.end() ? "unknown" : equilibrium->second;
+      const bool loading = number("loading") != 0.0;
+      store(state, {k == 0 ? "start" : loading ? "loading" : "unloading", k == 0 ? std::numeric_limits<double>::quiet_NaN() : number("sigma1"),
+                    state.strain, k == 0 ? std::numeric_limits<double>::quiet_NaN() : number("near_coulomb_fraction"),
+                    k == 0 ? 0 : static_cast<std::int64_t>(number("level_steps")), 0.0, met != "not met",
+                    k == 0 ? met : met == "met" ? "met" : "NOT met"});
+    }
+  } else {
     // The series starts with the state the path starts from (its record kept), so that its
     // tables and the moduli along the path include the starting point.
     PackingState start;
@@ -153,7 +181,8 @@ nlohmann::json run_compress(CompressCommandOptions& o, bool root, const ReadResu
         all_converged = all_converged && s.converged;
         store(s.state, {s.loading ? "loading" : "unloading", s.sigma1, s.state.strain, s.near_coulomb_fraction,
                         s.steps, s.seconds, s.converged, s.converged ? "met" : "NOT met"});
-      });
+      },
+      o.checkpoints.protocol());
   const nlohmann::json out = {{"out", o.out}, {"converged", all_converged}, {"states", rows}};
   if (print && o.json) std::cout << out.dump(2) << std::endl;
   if (!all_converged) command_exit_status() = exit_not_converged;
@@ -165,6 +194,8 @@ void declare_compress_options(CLI::App& command, CompressCommandOptions& o) {
   command.add_option("--sigma1", o.sigma1, "Comma-separated sigma1 levels of the loading branch [Pa]")->delimiter(',');
   command.add_option("--decades", o.decades, "a:b:n = levels from 10^a to 10^b Pa, n per decade");
   command.add_flag("--unload", o.path.unload, "Then unload through the same levels");
+  command.add_flag("--fixed-shear", o.path.fixed_shear,
+                   "Hold the shear strains (the cell does not tilt) instead of imposing zero shear stress");
   command.add_option("--out", o.out, "Output granet HDF5 series")->required();
   command.add_option("--inertia", o.path.inertia, "Inertia number capping the strain rate")->capture_default_str();
   command.add_option("--stabilization", o.path.stabilization_steps, "Steps at fixed stress before storing a state")
@@ -176,6 +207,7 @@ void declare_compress_options(CLI::App& command, CompressCommandOptions& o) {
       ->capture_default_str();
   command.add_option("--max-steps", o.path.max_steps_per_level, "Give up a level after this many steps")
       ->capture_default_str();
+  o.checkpoints.declare(command);
   command.add_flag("--json", o.json, "Print one JSON object with a row per state");
   command.add_flag("--quiet", o.quiet, "No progress on stderr");
 }

@@ -32,13 +32,24 @@ void EngineOptions::declare(CLI::App& command) {
 
 void ImposedState::declare(CLI::App& command) {
   auto* p = command.add_option("--pressure", pressure, "Isotropic pressure to impose [Pa]");
-  auto* s = command.add_option("--sigma", sigma, "Principal stresses s11,s22,s33 to impose [Pa]")->delimiter(',')->expected(3);
+  auto* s = command.add_option("--sigma", sigma, "Stresses to impose [Pa]: s11,s22,s33 (no shear stress) or all six, s11,s22,s33,s23,s31,s12")
+                ->delimiter(',')
+                ->expected(3, 6);
   auto* o = command.add_option("--oedometric", oedometric, "Oedometric state: s11 imposed [Pa], eps22 = eps33 = 0");
   p->excludes(s)->excludes(o);
   s->excludes(o);
+  command.add_flag("--fixed-shear", fixed_shear,
+                   "Hold the shear strains (the cell does not tilt) instead of imposing the shear stresses");
 }
 
 dynamics::CellControl ImposedState::control() const {
+  const dynamics::CellControl c = normal_control();
+  GRANET_REQUIRE(!fixed_shear || sigma.size() != 6,
+                 "option --fixed-shear: it holds the shear strains, so --sigma takes three values, not six");
+  return fixed_shear ? c.with_fixed_shear() : c;
+}
+
+dynamics::CellControl ImposedState::normal_control() const {
   auto positive = [](double v, const char* what) {
     GRANET_REQUIRE(std::isfinite(v) && v > 0.0, std::string("option ") + what + ": the stress must be positive and finite");
   };
@@ -47,15 +58,21 @@ dynamics::CellControl ImposedState::control() const {
     return dynamics::CellControl::isotropic(*pressure);
   }
   if (!sigma.empty()) {
-    GRANET_REQUIRE(sigma.size() == 3, "option --sigma: expected three values s11,s22,s33");
-    for (double v : sigma) positive(v, "--sigma");
-    return dynamics::CellControl::triaxial(Eigen::Vector3d(sigma[0], sigma[1], sigma[2]));
+    GRANET_REQUIRE(sigma.size() == 3 || sigma.size() == 6,
+                   "option --sigma: expected three values s11,s22,s33 or six, s11,s22,s33,s23,s31,s12");
+    for (std::size_t k = 0; k < 3; ++k) positive(sigma[k], "--sigma");
+    Eigen::Matrix<double, 6, 1> voigt = Eigen::Matrix<double, 6, 1>::Zero();
+    for (std::size_t k = 0; k < sigma.size(); ++k) {
+      GRANET_REQUIRE(std::isfinite(sigma[k]), "option --sigma: the stresses must be finite");
+      voigt[static_cast<Eigen::Index>(k)] = sigma[k];
+    }
+    return dynamics::CellControl::stress_tensor(voigt);
   }
   if (oedometric) {
     positive(*oedometric, "--oedometric");
     return dynamics::CellControl::oedometric(*oedometric);
   }
-  throw InputError("relax: say what to impose: --pressure P, --sigma s11,s22,s33 or --oedometric s11");
+  throw InputError("relax: say what to impose: --pressure P, --sigma s11,s22,s33[,s23,s31,s12] or --oedometric s11");
 }
 
 }  // namespace granet::apps

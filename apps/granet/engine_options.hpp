@@ -18,13 +18,18 @@ struct EngineOptions {
   void declare(CLI::App& command);
 };
 
-/// --pressure P | --sigma s11,s22,s33 | --oedometric s11 (one of them, else an error).
+/// --pressure P | --sigma s11,s22,s33[,s23,s31,s12] | --oedometric s11 (one of them, else an
+/// error); shear stresses imposed (0 unless given) unless --fixed-shear holds the shear strains.
 struct ImposedState {
   std::optional<double> pressure;
   std::vector<double> sigma;
   std::optional<double> oedometric;
+  bool fixed_shear = false;
   void declare(CLI::App& command);
   dynamics::CellControl control() const;
+
+private:
+  dynamics::CellControl normal_control() const;
 };
 
 }  // namespace granet::apps

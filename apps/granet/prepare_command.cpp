@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "checkpoint_options.hpp"
 #include "exit_status.hpp"
 #include "granet/core/error.hpp"
 #include "granet/core/packing_io.hpp"
@@ -21,6 +22,7 @@ struct PrepareCommandOptions {
   dynamics::PreparationOptions preparation;
   MaterialOverride material;
   std::string out;
+  CheckpointOptions checkpoints;
   bool json = false;
   bool quiet = false;
 };
@@ -28,7 +30,8 @@ struct PrepareCommandOptions {
 /// The report's JSON on rank 0 (null elsewhere); printed (as JSON or a table) if `print`.
 nlohmann::json run_prepare(PrepareCommandOptions& o, bool root, const ReadResult* /*prepare reads no packing*/, bool print) {
   if (!root) return nullptr;  // the DEM is serial
-  require_writable_outputs({{"--out", o.out}});
+  o.checkpoints.default_path(o.out);
+  require_writable_outputs({{"--out", o.out}, {"--checkpoint", o.checkpoints.schedule.path}});
   GRANET_REQUIRE(o.preparation.n >= 10, "prepare: --n must be at least 10");
   o.material.apply(o.preparation.material);
   o.preparation.material.validate();
@@ -42,7 +45,7 @@ nlohmann::json run_prepare(PrepareCommandOptions& o, bool root, const ReadResult
                   s(0, 0), s(1, 1), s(2, 2), 2.0 * r.contacts / static_cast<double>(e.n_grains()), r.force_imbalance,
                   progress.elapsed());
     progress.update(text);
-  });
+  }, o.checkpoints.protocol());
   progress.finish();
   write_granet_hdf5(o.out, std::vector<PackingState>{result.state});
   const network::ContactNetwork net = network::build_contact_network(result.state.packing);
@@ -90,6 +93,8 @@ void declare_prepare_options(CLI::App& command, PrepareCommandOptions& o) {
   command.add_option("--dilation", p.dilation, "DL: dilation of the frictionless dense state")->capture_default_str();
   command.add_option("--agitation", p.agitation, "DL: rms grain velocity, in <D> x the strain-rate cap")
       ->capture_default_str();
+  command.add_flag("--fixed-shear", p.fixed_shear,
+                   "Hold the shear strains (the cell does not tilt) instead of imposing zero shear stress");
   command.add_option("--d1", p.smallest_diameter, "Smallest diameter D1 [m] (diameters in [D1, 1.2 D1])")
       ->capture_default_str();
   command.add_option("--gas-fraction", p.gas_solid_fraction, "Solid fraction of the initial gas")->capture_default_str();
@@ -109,6 +114,7 @@ void declare_prepare_options(CLI::App& command, PrepareCommandOptions& o) {
   command.add_option("--nu", o.material.poisson_ratio, "Poisson's ratio (default 0.3)");
   command.add_option("--mu", o.material.friction, "Friction coefficient of the final state (default 0.3)");
   command.add_option("--density", o.material.density, "Grain density [kg/m^3] (default 2500)");
+  o.checkpoints.declare(command);
   command.add_flag("--json", o.json, "Print one JSON object");
   command.add_flag("--quiet", o.quiet, "No progress on stderr");
 }

@@ -7,6 +7,7 @@
 #include <string>
 #include <utility>
 
+#include "checkpoint_options.hpp"
 #include "engine_options.hpp"
 #include "exit_status.hpp"
 #include "granet/core/error.hpp"
@@ -30,8 +31,7 @@ struct RelaxCommandOptions {
   EngineOptions engine;
   ImposedState imposed;
   std::string out;
-  dynamics::CheckpointSchedule checkpoint;
-  bool resume = false;
+  CheckpointOptions checkpoints;
   bool json = false;
   bool quiet = false;
 };
@@ -60,16 +60,15 @@ std::string progress_text(const dynamics::Engine& e, const dynamics::Equilibrium
 /// The report's JSON on rank 0 (null elsewhere); printed (as JSON or a table) if `print`.
 nlohmann::json run_relax(RelaxCommandOptions& o, bool root, const ReadResult* in_memory, bool print) {
   GRANET_REQUIRE(!o.out.empty(), "relax: --out FILE.h5 is required");
-  dynamics::CheckpointSchedule& checkpoint = o.checkpoint;
-  if (checkpoint.path.empty() && (checkpoint.every_steps > 0 || checkpoint.every_minutes > 0.0 || o.resume))
-    checkpoint.path = o.out + ".checkpoint.h5";
+  o.checkpoints.default_path(o.out);
+  const dynamics::CheckpointSchedule& checkpoint = o.checkpoints.schedule;
   // The engine is serial: rank 0 runs it; the other ranks have nothing to do.
   if (!root) return nullptr;
   dynamics::RelaxationOptions relaxation = o.engine.relaxation;
   dynamics::RelaxationProgress progress_state;
   std::unique_ptr<dynamics::Engine> engine;
   std::string source = o.packing.path;
-  if (o.resume) {
+  if (o.checkpoints.resume) {
     dynamics::ResumedRelaxation resumed = dynamics::resume_relaxation(checkpoint.path, relaxation);
     engine = std::make_unique<dynamics::Engine>(std::move(resumed.engine));
     relaxation = resumed.options;
@@ -170,10 +169,7 @@ void declare_relax_options(CLI::App& command, RelaxCommandOptions& o) {
   o.imposed.declare(command);
   o.engine.declare(command);
   command.add_option("--out", o.out, "Output granet HDF5 file for the equilibrated state")->required();
-  command.add_option("--checkpoint", o.checkpoint.path, "Checkpoint file (default: OUT.checkpoint.h5)");
-  command.add_option("--checkpoint-every", o.checkpoint.every_steps, "Checkpoint every this many steps (0: off), written at the next neighbour rebuild");
-  command.add_option("--checkpoint-minutes", o.checkpoint.every_minutes, "Checkpoint every this many minutes (0: off)");
-  command.add_flag("--resume", o.resume, "Continue from the checkpoint file (bitwise as if never stopped)");
+  o.checkpoints.declare(command);
   command.add_flag("--json", o.json, "Print one JSON object");
   command.add_flag("--quiet", o.quiet, "No progress on stderr");
 }

@@ -40,6 +40,7 @@ struct StudyCommandOptions {
   std::optional<double> preparation_inertia, path_inertia;
   std::optional<std::int64_t> stabilization_steps;
   std::optional<std::string> solver;
+  bool fixed_shear = false;
   std::size_t jobs = 0;
   bool no_plots = false;
   std::string python = GRANET_PYTHON;
@@ -63,8 +64,15 @@ nlohmann::json read_json_file(const std::string& path) {
 StudyDescription describe_study(const StudyCommandOptions& o) {
   const std::string stored_path = (std::filesystem::path(o.out) / "study.json").string();
   const bool stored = std::filesystem::exists(stored_path);
+  // A study.json without fixed_shear was written before shear-stress control: its states were
+  // made with the shear strains held, and its rerun continues it so.
+  auto read_stored = [&](StudyDescription& into) {
+    const nlohmann::json j = read_json_file(stored_path);
+    read_study_description(j, stored_path, into);
+    if (j.is_object() && !j.contains("fixed_shear")) into.fixed_shear = true;
+  };
   StudyDescription d;
-  if (stored) read_study_description(read_json_file(stored_path), stored_path, d);
+  if (stored) read_stored(d);
   if (!o.config.empty()) read_study_description(read_json_file(o.config), o.config, d);
   if (o.states) d.states = *o.states;
   if (o.laws) d.laws = *o.laws;
@@ -77,10 +85,11 @@ StudyDescription describe_study(const StudyCommandOptions& o) {
   if (o.path_inertia) d.path_inertia = *o.path_inertia;
   if (o.stabilization_steps) d.stabilization_steps = *o.stabilization_steps;
   if (o.solver) d.solver = *o.solver;
+  if (o.fixed_shear) d.fixed_shear = true;
   d.validate();
   if (stored) {
     StudyDescription before;
-    read_study_description(read_json_file(stored_path), stored_path, before);
+    read_stored(before);
     GRANET_REQUIRE(to_json(before) == to_json(d), stored_path + " describes another study than the one asked for (" +
                                                       to_json(before).dump() + "); use another --out to make a new one");
   }
@@ -235,6 +244,8 @@ void register_study_command(CLI::App& app, const MpiSession& mpi) {
       ->delimiter(',');
   c->add_flag("--no-unload", o->no_unload, "Loading branch only");
   c->add_option("--laws", o->laws, "Comma-separated contact laws of the moduli (default: hertz,linear)")->delimiter(',');
+  c->add_flag("--fixed-shear", o->fixed_shear,
+              "Hold the shear strains instead of imposing zero shear stress (prepare --fixed-shear)");
   c->add_option("--preparation-inertia", o->preparation_inertia, "Inertia number of the preparation (default 1e-3)")->check(positive_number());
   c->add_option("--path-inertia", o->path_inertia, "Inertia number of the path (default 1e-3)")->check(positive_number());
   c->add_option("--stabilization", o->stabilization_steps, "Steps at fixed stress before a level is stored (default 2000)");

@@ -58,6 +58,7 @@ void read_study_description(const nlohmann::json& j, const std::string& source, 
       else if (key == "path_inertia") d.path_inertia = value.get<double>();
       else if (key == "stabilization_steps") d.stabilization_steps = value.get<std::int64_t>();
       else if (key == "solver") d.solver = value.get<std::string>();
+      else if (key == "fixed_shear") d.fixed_shear = value.get<bool>();
       else throw InputError(source + ": unknown field '" + key + "' (docs/study.md lists the fields)");
     }
   } catch (const nlohmann::json::exception& e) {
@@ -76,7 +77,8 @@ nlohmann::json to_json(const StudyDescription& d) {
           {"preparation_inertia", d.preparation_inertia},
           {"path_inertia", d.path_inertia},
           {"stabilization_steps", d.stabilization_steps},
-          {"solver", d.solver}};
+          {"solver", d.solver},
+          {"fixed_shear", d.fixed_shear}};
 }
 
 }  // namespace granet::apps

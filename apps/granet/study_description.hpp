@@ -22,6 +22,9 @@ struct StudyDescription {
   double path_inertia = 1e-3;         ///< inertia number of the path (granet compress --inertia)
   std::int64_t stabilization_steps = 2000;
   std::string solver = "direct";      ///< of the moduli: direct or iterative
+  /// Hold the shear strains in preparation and path instead of imposing zero shear stress (the
+  /// studies made before shear-stress control: their study.json lacks the field).
+  bool fixed_shear = false;
 
   StudyDescription();
   /// Throws InputError naming the field for a bad value.

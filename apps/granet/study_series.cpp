@@ -89,6 +89,7 @@ void run_series_dem(const StudyDescription& d, const StudySeries& s, std::mutex&
     o.seed = s.seed;
     o.sigma1 = path.front().sigma1;
     o.inertia = d.preparation_inertia;
+    o.fixed_shear = d.fixed_shear;
     const dynamics::PreparationResult made =
         dynamics::prepare(o, [&](const std::string& stage, const dynamics::Engine& e, const dynamics::EquilibriumReport& r) {
           if (!progress.running) return;
@@ -115,6 +116,7 @@ void run_series_dem(const StudyDescription& d, const StudySeries& s, std::mutex&
     dynamics::CompressionOptions o;
     o.levels = {path[k].sigma1};
     o.inertia = d.path_inertia;
+    o.fixed_shear = d.fixed_shear;
     o.stabilization_steps = d.stabilization_steps;
     const std::vector<dynamics::PathState> level = dynamics::oedometric_path(
         start.packing, o, [&](double sigma1, const dynamics::Engine& e, const dynamics::EquilibriumReport& r) {

@@ -1,5 +1,6 @@
 // LAMMPS / LIGGGHTS `dump custom` text files (https://docs.lammps.org/dump.html).
 // Each frame: ITEM: TIMESTEP, ITEM: NUMBER OF ATOMS, ITEM: BOX BOUNDS <flags>, ITEM: ATOMS <columns>.
+#include <algorithm>
 #include <array>
 #include <fstream>
 #include <iomanip>
@@ -7,6 +8,7 @@
 #include <set>
 
 #include "granet/core/error.hpp"
+#include "granet/core/lammps_frame.hpp"
 #include "granet/core/packing_io.hpp"
 #include "text_lines.hpp"
 
@@ -96,7 +98,7 @@ Cell parse_box(const TextLines& text, std::size_t header, std::size_t end) {
     GRANET_REQUIRE(flags[d] == "pp", text.where(header, "BOX BOUNDS") + ": boundary '" + std::string(flags[d]) +
                                          "' in " + axis[d] + " is not periodic; granet needs a fully periodic box (pp pp pp)");
   }
-  Eigen::Vector3d lo, hi;
+  Eigen::Vector3d lo, hi, tilt = Eigen::Vector3d::Zero();  // tilt: xy, xz, yz
   for (int d = 0; d < 3; ++d) {
     const std::size_t k = header + 1 + d;
     GRANET_REQUIRE(k < end, text.where(header, "BOX BOUNDS") + ": missing bounds line (file truncated?)");
@@ -105,13 +107,26 @@ Cell parse_box(const TextLines& text, std::size_t header, std::size_t end) {
                    text.where(k, "BOX BOUNDS") + ": expected " + (triclinic ? "'lo hi tilt'" : "'lo hi'"));
     lo[d] = parse_double(b[0], text.where(k, std::string(axis[d]) + "lo"));
     hi[d] = parse_double(b[1], text.where(k, std::string(axis[d]) + "hi"));
-    GRANET_REQUIRE(hi[d] > lo[d], text.where(k, "BOX BOUNDS") + ": " + axis[d] + "hi must exceed " + axis[d] + "lo");
-    if (triclinic) {
-      const double tilt = parse_double(b[2], text.where(k, "tilt"));
-      GRANET_REQUIRE(tilt == 0.0, text.where(k, "tilt") + ": sheared (triclinic) boxes are not supported yet");
-    }
+    if (triclinic) tilt[d] = parse_double(b[2], text.where(k, d == 0 ? "xy" : d == 1 ? "xz" : "yz"));
   }
-  return Cell::orthogonal(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2], lo);
+  // A triclinic dump gives the bounding box of the tilted cell (LAMMPS's "Triclinic
+  // (non-orthogonal) simulation boxes"): the cell's own bounds are found by removing the tilts.
+  const double xy = tilt[0], xz = tilt[1], yz = tilt[2];
+  lo[0] -= std::min({0.0, xy, xz, xy + xz});
+  hi[0] -= std::max({0.0, xy, xz, xy + xz});
+  lo[1] -= std::min(0.0, yz);
+  hi[1] -= std::max(0.0, yz);
+  for (int d = 0; d < 3; ++d)
+    GRANET_REQUIRE(hi[d] > lo[d], text.where(header + 1 + d, "BOX BOUNDS") + ": " + axis[d] + "hi must exceed " + axis[d] +
+                                      "lo (after the tilts are removed)");
+  Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
+  h(0, 0) = hi[0] - lo[0];
+  h(1, 1) = hi[1] - lo[1];
+  h(2, 2) = hi[2] - lo[2];
+  h(0, 1) = xy;
+  h(0, 2) = xz;
+  h(1, 2) = yz;
+  return Cell(h, lo);
 }
 
 Packing parse_frame(const TextLines& text, std::size_t begin, std::size_t end) {
@@ -130,7 +145,7 @@ Packing parse_frame(const TextLines& text, std::size_t begin, std::size_t end) {
   k = expect_item(text, k + 4, end, "ATOMS");
   const AtomColumns c = parse_atom_header(text, k);
   const bool has_velocity = complete(c.velocity), has_omega = complete(c.omega), has_force = complete(c.force);
-  const Eigen::Vector3d lengths = packing.cell.h().diagonal(), lo = packing.cell.origin();
+  const Eigen::Vector3d lo = packing.cell.origin();
   std::size_t line = k + 1;
   detail::IdLines ids;
   for (std::int64_t a = 0; a < n_atoms; ++a, ++line) {
@@ -143,7 +158,7 @@ Packing parse_frame(const TextLines& text, std::size_t begin, std::size_t end) {
     const std::int64_t grain_id = parse_integer(f[c.id], text.where(line, "id"));
     ids.add(grain_id, text, line);
     Eigen::Vector3d r(value(c.position[0], "x"), value(c.position[1], "y"), value(c.position[2], "z"));
-    if (c.scaled) r = lo + r.cwiseProduct(lengths);
+    if (c.scaled) r = lo + packing.cell.h() * r;  // xs ys zs: fractional coordinates
     const double diameter = c.radius >= 0 ? 2.0 * value(c.radius, "radius") : value(c.diameter, "diameter");
     GRANET_REQUIRE(diameter > 0.0, text.where(line, c.radius >= 0 ? "radius" : "diameter") + ": must be positive");
     if (c.type >= 0) parse_integer(f[c.type], text.where(line, "type"));  // one material for all types
@@ -175,16 +190,27 @@ Packing read_lammps_dump(const std::string& path, long frame) {
   return parse_frame(text, starts[index], end);
 }
 
-void write_lammps_dump(const std::string& path, const Packing& packing, std::int64_t timestep) {
-  GRANET_REQUIRE(packing.cell.is_orthogonal(), path + ": sheared cells cannot be written as LAMMPS dumps yet");
+void write_lammps_dump(const std::string& path, const Packing& original, std::int64_t timestep) {
+  // A tilted cell is written in LAMMPS's frame (a along x, b in the xy plane), rotated.
+  const Packing packing = in_lammps_frame(original);
   write_atomically(path, [&](const std::string& temporary) {
     std::ofstream out(temporary);
     GRANET_CHECK_IO(out, temporary + ": cannot open for writing");
     out << std::setprecision(17);
-    const Eigen::Vector3d lo = packing.cell.origin(), hi = lo + packing.cell.h().diagonal();
+    const Eigen::Matrix3d& h = packing.cell.h();
+    const Eigen::Vector3d lo = packing.cell.origin(), hi = lo + h.diagonal();
     out << "ITEM: TIMESTEP\n" << timestep << "\nITEM: NUMBER OF ATOMS\n" << packing.n_grains() << '\n';
-    out << "ITEM: BOX BOUNDS pp pp pp\n";
-    for (int d = 0; d < 3; ++d) out << lo[d] << ' ' << hi[d] << '\n';
+    if (packing.cell.is_orthogonal()) {
+      out << "ITEM: BOX BOUNDS pp pp pp\n";
+      for (int d = 0; d < 3; ++d) out << lo[d] << ' ' << hi[d] << '\n';
+    } else {
+      const double xy = h(0, 1), xz = h(0, 2), yz = h(1, 2);
+      out << "ITEM: BOX BOUNDS xy xz yz pp pp pp\n";
+      out << lo[0] + std::min({0.0, xy, xz, xy + xz}) << ' ' << hi[0] + std::max({0.0, xy, xz, xy + xz}) << ' ' << xy
+          << '\n';
+      out << lo[1] + std::min(0.0, yz) << ' ' << hi[1] + std::max(0.0, yz) << ' ' << xz << '\n';
+      out << lo[2] << ' ' << hi[2] << ' ' << yz << '\n';
+    }
     const bool forces = !packing.reported_force.empty();
     out << "ITEM: ATOMS id type x y z radius vx vy vz omegax omegay omegaz" << (forces ? " fx fy fz" : "") << '\n';
     for (std::size_t k = 0; k < packing.n_grains(); ++k) {

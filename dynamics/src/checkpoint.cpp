@@ -1,6 +1,8 @@
 #include "granet/dynamics/checkpoint.hpp"
 
+#include <cmath>
 #include <filesystem>
+#include <sstream>
 #include <utility>
 #include <vector>
 
@@ -42,9 +44,47 @@ Checkpointer::Annotate relaxation_records(const RelaxationOptions& options, cons
   };
 }
 
-ResumedRelaxation resume_relaxation(const std::string& path, const RelaxationOptions& options) {
+PackingState read_checkpoint(const std::string& path) {
   GRANET_REQUIRE(std::filesystem::exists(path), path + ": no checkpoint to resume from");
-  const PackingState checkpoint = read_granet_hdf5_state(path, -1);
+  return read_granet_hdf5_state(path, -1);
+}
+
+void write_options(const OptionNumbers& options, PackingState& state) {
+  for (const auto& [name, value] : options) state.run_numbers[name] = value;
+}
+
+void require_same_options(const PackingState& checkpoint, const OptionNumbers& options, const std::string& where) {
+  for (const auto& [name, value] : options) {
+    const auto found = checkpoint.run_numbers.find(name);
+    GRANET_REQUIRE(found != checkpoint.run_numbers.end(),
+                   where + ": run/" + name + ": missing (the checkpoint is not of this command)");
+    // NaN == NaN here: an unset option matches an unset option.
+    const bool same = found->second == value || (std::isnan(found->second) && std::isnan(value));
+    if (!same) {
+      std::ostringstream message;
+      message.precision(17);
+      message << where << ": run/" << name << " = " << found->second << " in the checkpoint, " << value
+              << " in this run: resume with the options of the run that wrote it";
+      throw InputError(message.str());
+    }
+  }
+}
+
+void write_prefixed_report(const EquilibriumReport& report, const std::string& prefix, PackingState& state) {
+  PackingState fields;
+  write_record(report, fields);
+  for (const auto& [name, value] : fields.run_numbers) state.run_numbers[prefix + name] = value;
+}
+
+EquilibriumReport read_prefixed_report(const PackingState& state, const std::string& prefix, const std::string& where) {
+  PackingState fields;
+  for (const auto& [name, value] : state.run_numbers)
+    if (name.rfind(prefix, 0) == 0) fields.run_numbers[name.substr(prefix.size())] = value;
+  return read_record<EquilibriumReport>(fields, where + " (" + prefix + "*)");
+}
+
+ResumedRelaxation resume_relaxation(const std::string& path, const RelaxationOptions& options) {
+  const PackingState checkpoint = read_checkpoint(path);
   return {Engine::resume(checkpoint, path), read_record(checkpoint, path, options),
           read_record<RelaxationProgress>(checkpoint, path)};
 }

@@ -3,11 +3,72 @@
 #include <chrono>
 #include <cmath>
 #include <numeric>
+#include <optional>
 #include <sstream>
 
 #include "granet/core/error.hpp"
+#include "granet/dynamics/run_record.hpp"
 
 namespace granet::dynamics {
+namespace {
+
+/// Where the path's loop is, stored in each checkpoint: the level, and within it the phase —
+/// reaching the level, the stabilization steps (until `phase_end`), equilibrium again.
+struct PathCursor {
+  enum Phase { reach = 0, stabilize = 1, settle = 2 };
+  std::size_t level = 0;
+  int phase = reach;
+  std::int64_t level_first_step = 0;
+  std::int64_t phase_end = 0;
+  RelaxationProgress relax;
+};
+
+void write_cursor(const PathCursor& c, PackingState& s) {
+  s.run_numbers["path_cursor_level"] = static_cast<double>(c.level);
+  s.run_numbers["path_cursor_phase"] = c.phase;
+  s.run_numbers["path_cursor_level_first_step"] = static_cast<double>(c.level_first_step);
+  s.run_numbers["path_cursor_phase_end"] = static_cast<double>(c.phase_end);
+  write_record(c.relax, s);
+}
+
+double required_number(const PackingState& s, const std::string& name, const std::string& where) {
+  const auto found = s.run_numbers.find(name);
+  GRANET_REQUIRE(found != s.run_numbers.end(), where + ": run/" + name + ": missing (not a checkpoint of compress)");
+  return found->second;
+}
+
+PathCursor read_cursor(const PackingState& s, const std::string& where) {
+  PathCursor c;
+  c.level = static_cast<std::size_t>(required_number(s, "path_cursor_level", where));
+  c.phase = static_cast<int>(required_number(s, "path_cursor_phase", where));
+  c.level_first_step = static_cast<std::int64_t>(required_number(s, "path_cursor_level_first_step", where));
+  c.phase_end = static_cast<std::int64_t>(required_number(s, "path_cursor_phase_end", where));
+  c.relax = read_record<RelaxationProgress>(s, where);
+  GRANET_REQUIRE(c.phase >= PathCursor::reach && c.phase <= PathCursor::settle, where + ": run/path_cursor_phase: unknown");
+  return c;
+}
+
+/// What a resumed path must share with the one that wrote the checkpoint.
+OptionNumbers path_options(const CompressionOptions& o) {
+  OptionNumbers n;
+  n["path_levels"] = static_cast<double>(o.levels.size());
+  for (std::size_t k = 0; k < o.levels.size(); ++k) n["path_level_" + std::to_string(k)] = o.levels[k];
+  n["path_unload"] = o.unload;
+  n["path_inertia"] = o.inertia;
+  n["path_stabilization_steps"] = static_cast<double>(o.stabilization_steps);
+  n["path_fixed_shear"] = o.fixed_shear;
+  n["path_max_steps_per_level"] = static_cast<double>(o.max_steps_per_level);
+  n["path_criterion_force"] = o.criteria.force;
+  n["path_criterion_torque"] = o.criteria.torque;
+  n["path_criterion_stress"] = o.criteria.stress;
+  n["path_criterion_kinetic"] = o.criteria.kinetic;
+  n["path_local_damping"] = o.parameters.local_damping;
+  n["path_normal_damping"] = o.parameters.normal_damping;
+  n["path_time_step_fraction"] = o.parameters.time_step_fraction;
+  return n;
+}
+
+}  // namespace
 
 std::vector<double> levels_by_decades(double first, double last, int per_decade) {
   GRANET_REQUIRE(per_decade >= 1 && last > first, "decades: expected first < last and at least one level per decade");
@@ -23,8 +84,12 @@ std::vector<double> seed_levels() {
   return levels;
 }
 
+std::size_t resumed_path_level(const std::string& checkpoint_path) {
+  return read_cursor(read_checkpoint(checkpoint_path), checkpoint_path).level;
+}
+
 std::vector<PathState> oedometric_path(const Packing& start, const CompressionOptions& o, const LevelProgress& progress,
-                                       const StateSink& sink) {
+                                       const StateSink& sink, const ProtocolCheckpoints& checkpoints) {
   GRANET_REQUIRE(!o.levels.empty(), "compress: no stress levels");
   for (double s : o.levels) GRANET_REQUIRE(std::isfinite(s) && s > 0.0, "compress: stress levels must be positive");
   std::vector<std::pair<double, bool>> path;
@@ -36,30 +101,67 @@ std::vector<PathState> oedometric_path(const Packing& start, const CompressionOp
   EngineParameters parameters = o.parameters;
   auto rate_cap = [&](double sigma) { return o.inertia / (mean_diameter * std::sqrt(start.material.density / sigma)); };
   parameters.max_strain_rate = rate_cap(path.front().first);
-  Engine engine(start, parameters, CellControl::oedometric(path.front().first));
+  auto control = [&](double sigma1) {
+    const CellControl c = CellControl::oedometric(sigma1);
+    return o.fixed_shear ? c.with_fixed_shear() : c;
+  };
+  const OptionNumbers options = path_options(o);
+  PathCursor cursor;
+  std::optional<Engine> resumed;
+  if (checkpoints.resume) {
+    const std::string& where = checkpoints.schedule.path;
+    const PackingState checkpoint = read_checkpoint(where);
+    require_same_options(checkpoint, options, where);
+    cursor = read_cursor(checkpoint, where);
+    GRANET_REQUIRE(cursor.level < path.size(), where + ": run/path_cursor_level: beyond the path");
+    resumed.emplace(Engine::resume(checkpoint, where));
+  }
+  Engine engine = resumed ? std::move(*resumed) : Engine(start, parameters, control(path.front().first));
+  Checkpointer checkpointer(checkpoints.schedule, [&](PackingState& s) {
+    write_options(options, s);
+    write_cursor(cursor, s);
+  });
+  checkpointer.attach(engine);
+
   std::vector<PathState> states;
   RelaxationOptions relaxation;
   relaxation.criteria = o.criteria;
-  for (const auto& [sigma1, loading] : path) {
+  bool resuming = checkpoints.resume;
+  for (std::size_t level = cursor.level; level < path.size(); ++level) {
+    const auto [sigma1, loading] = path[level];
     const auto begin = std::chrono::steady_clock::now();
-    const std::int64_t first_step = engine.step_count();
-    engine.set_control(CellControl::oedometric(sigma1));
-    engine.set_max_strain_rate(rate_cap(sigma1));
+    if (!resuming) {
+      cursor = PathCursor{level, PathCursor::reach, engine.step_count(), 0, {}};
+      engine.set_control(control(sigma1));
+      engine.set_max_strain_rate(rate_cap(sigma1));
+    }
+    resuming = false;
     auto report = [&, s = sigma1](const Engine& e, const EquilibriumReport& r) {
       if (progress) progress(s, e, r);
     };
-    relaxation.max_steps = engine.step_count() + o.max_steps_per_level;
-    RelaxationResult r = relax(engine, relaxation, report);
-    if (r.converged && o.stabilization_steps > 0) {
-      engine.run(o.stabilization_steps);
-      relaxation.max_steps = engine.step_count() + o.max_steps_per_level;
-      r = relax(engine, relaxation, report);
+    RelaxationResult r;
+    if (cursor.phase == PathCursor::reach) {
+      relaxation.max_steps = cursor.level_first_step + o.max_steps_per_level;
+      r = relax(engine, relaxation, report, &cursor.relax);
+      if (r.converged && o.stabilization_steps > 0) {
+        cursor.phase = PathCursor::stabilize;
+        cursor.phase_end = engine.step_count() + o.stabilization_steps;
+        cursor.relax = {};
+      }
+    }
+    if (cursor.phase == PathCursor::stabilize) {
+      engine.run(cursor.phase_end - engine.step_count());
+      cursor.phase = PathCursor::settle;
+    }
+    if (cursor.phase == PathCursor::settle) {
+      relaxation.max_steps = cursor.phase_end + o.max_steps_per_level;
+      r = relax(engine, relaxation, report, &cursor.relax);
     }
     PathState s;
     s.sigma1 = sigma1;
     s.loading = loading;
     s.converged = r.converged;
-    s.steps = engine.step_count() - first_step;
+    s.steps = engine.step_count() - cursor.level_first_step;
     s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
     s.near_coulomb_fraction = engine.fraction_near_coulomb(0.01);
     s.state = engine.state();
@@ -71,6 +173,7 @@ std::vector<PathState> oedometric_path(const Packing& start, const CompressionOp
     s.state.run_numbers["near_coulomb_fraction"] = s.near_coulomb_fraction;
     s.state.run_numbers["level_steps"] = static_cast<double>(s.steps);
     s.state.run_numbers["stabilization_steps"] = static_cast<double>(o.stabilization_steps);
+    s.state.run_numbers["fixed_shear"] = o.fixed_shear ? 1.0 : 0.0;
     record_equilibrium(s.state, r.report, r.converged);
     states.push_back(s);
     if (sink) sink(states.back());

@@ -19,15 +19,27 @@ const char* const kAxis[3] = {"1", "2", "3"};
 
 }  // namespace
 
+Eigen::Matrix3d CellControl::imposed_stress() const {
+  Eigen::Matrix3d s = Eigen::Matrix3d::Zero();
+  for (int a = 0; a < 3; ++a)
+    if (stress_controlled(a)) s(a, a) = stress[a];
+  for (int k = 0; k < 3; ++k)
+    if (shear_stress_controlled(k)) s(kShearAxes[k][0], kShearAxes[k][1]) = s(kShearAxes[k][1], kShearAxes[k][0]) = shear_stress[k];
+  return s;
+}
+
 std::string CellControl::describe() const {
   std::ostringstream out;
-  for (int a = 0; a < 3; ++a) {
-    if (a) out << ", ";
-    if (stress_controlled(a))
-      out << "sigma" << kAxis[a] << kAxis[a] << " = " << stress[a] << " Pa";
+  auto component = [&](bool stress_imposed, int a, int b, double target) {
+    if (a || b) out << ", ";
+    if (stress_imposed)
+      out << "sigma" << kAxis[a] << kAxis[b] << " = " << target << " Pa";
     else
-      out << "strain rate" << kAxis[a] << kAxis[a] << " = " << strain_rate(a, a) << " /s";
-  }
+      out << "strain rate" << kAxis[a] << kAxis[b] << " = " << strain_rate(a, b) << " /s";
+  };
+  for (int a = 0; a < 3; ++a) component(stress_controlled(a), a, a, stress[a]);
+  for (int k = 0; k < 3; ++k)
+    component(shear_stress_controlled(k), kShearAxes[k][0], kShearAxes[k][1], shear_stress[k]);
   return out.str();
 }
 
@@ -112,8 +124,14 @@ PackingState Engine::state() const {
   s.time = time_;
   s.strain = strain_;
   s.cell_rate = velocity_gradient_;
+  const Eigen::Matrix3d imposed = control_.imposed_stress();
   for (int a = 0; a < 3; ++a)
-    if (control_.stress_controlled(a)) s.imposed_stress(a, a) = control_.stress[a];
+    if (control_.stress_controlled(a)) s.imposed_stress(a, a) = imposed(a, a);
+  for (int k = 0; k < 3; ++k)
+    if (control_.shear_stress_controlled(k)) {
+      const int a = kShearAxes[k][0], b = kShearAxes[k][1];
+      s.imposed_stress(a, b) = s.imposed_stress(b, a) = imposed(a, b);
+    }
   write_record(parameters_, s);
   write_record(control_, s);
   write_record(EngineRunScalars{law_.friction, dt_, rebuilds_}, s);

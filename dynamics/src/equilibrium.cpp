@@ -3,6 +3,7 @@
 // the forces of the contact kernel, and the error of each imposed stress.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "granet/core/equilibrium_measures.hpp"
 #include "granet/dynamics/engine.hpp"
@@ -30,11 +31,29 @@ EquilibriumReport Engine::equilibrium(const EquilibriumCriteria& criteria) const
   report.force_imbalance = measures.force_imbalance;
   report.torque_imbalance = measures.torque_imbalance;
   report.kinetic_ratio = measures.kinetic_ratio;
+  // Each imposed component relative to its target; a shear component (its target often 0)
+  // relative to the mean imposed normal stress, or to the current pressure if none is imposed.
+  const Eigen::Matrix3d& sigma = stress();
+  double normal_scale = 0.0;
+  int normals = 0;
+  for (int a = 0; a < 3; ++a)
+    if (control_.stress_controlled(a)) {
+      normal_scale += std::abs(control_.stress[a]);
+      ++normals;
+    }
+  normal_scale = normals ? normal_scale / normals : std::abs(sigma.trace()) / 3.0;
   for (int a = 0; a < 3; ++a) {
     if (!control_.stress_controlled(a)) continue;
     const double target = control_.stress[a];
     const double scale = target != 0.0 ? std::abs(target) : 1.0;
-    report.stress_error = std::max(report.stress_error, std::abs(stress()(a, a) - target) / scale);
+    report.stress_error = std::max(report.stress_error, std::abs(sigma(a, a) - target) / scale);
+  }
+  for (int k = 0; k < 3; ++k) {
+    if (!control_.shear_stress_controlled(k)) continue;
+    const double target = control_.shear_stress[k];
+    const double scale = std::max({std::abs(target), normal_scale, std::numeric_limits<double>::min()});
+    report.stress_error =
+        std::max(report.stress_error, std::abs(sigma(kShearAxes[k][0], kShearAxes[k][1]) - target) / scale);
   }
   report.force_met = report.force_imbalance < criteria.force;
   report.torque_met = report.torque_imbalance < criteria.torque;

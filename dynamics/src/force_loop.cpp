@@ -16,11 +16,11 @@ void Engine::compute_forces() {
     torque_[k].setZero();
   }
   Eigen::Matrix3d stress = Eigen::Matrix3d::Zero();
-  Eigen::Vector3d modulus = Eigen::Vector3d::Zero();
+  Eigen::Vector3d modulus = Eigen::Vector3d::Zero(), shear_modulus = Eigen::Vector3d::Zero();
   const Eigen::Matrix3d& grad = velocity_gradient_;
   const bool deforming = !grad.isZero(0.0);
-  // The cell stiffness only serves the piston of stress-controlled directions.
-  const bool need_modulus = control_.stress_controlled(0) || control_.stress_controlled(1) || control_.stress_controlled(2);
+  // The cell stiffness only serves the piston of stress-controlled components.
+  const bool need_modulus = control_.any_stress_controlled();
   ContactConstants constants;
   constants.normal_damping = parameters_.normal_damping;
   constants.tangential_damping = parameters_.tangential_damping;
@@ -67,7 +67,14 @@ void Engine::compute_forces() {
     torque_[j] -= arm_j * moment;
     if (need_modulus) {  // the piston needs the stress and the cell stiffness at every step
       stress.noalias() += contact.force * r.transpose();
-      modulus += contact.elastic.normal_stiffness * motion.normal.cwiseProduct(r).cwiseAbs2();
+      // d sigma_aa / d eps_aa = sum K_N (n_a r_a)^2 / Omega and, for shear ab (eps_ab = eps_ba
+      // together), 2 sum K_N (n_a r_b)^2 / Omega: the normal springs' share (docs/dynamics.md).
+      const double k_n = contact.elastic.normal_stiffness;
+      modulus += k_n * motion.normal.cwiseProduct(r).cwiseAbs2();
+      for (int k = 0; k < 3; ++k) {
+        const double arm = motion.normal[kShearAxes[k][0]] * r[kShearAxes[k][1]];
+        shear_modulus[k] += 2.0 * k_n * arm * arm;
+      }
     }
   }
   sliding_ = sliding;
@@ -81,6 +88,7 @@ void Engine::compute_forces() {
     stress_valid_ = false;  // computed on demand by stress()
   }
   cell_modulus_ = modulus / omega_volume;
+  cell_shear_modulus_ = shear_modulus / omega_volume;
   if (parameters_.local_damping > 0.0) {
     const double lambda = parameters_.local_damping;
     for (std::size_t k = 0; k < n; ++k)

@@ -5,11 +5,14 @@
 #include <limits>
 #include <cmath>
 #include <numeric>
+#include <optional>
 #include <random>
 #include <sstream>
 
 #include "granet/core/error.hpp"
+#include "granet/dynamics/checkpoint.hpp"
 #include "granet/dynamics/granular_gas.hpp"
+#include "granet/dynamics/run_record.hpp"
 
 namespace granet::dynamics {
 namespace {
@@ -99,44 +102,183 @@ const std::vector<std::string>& preparation_states() {
   return names;
 }
 
-PreparationResult prepare(const PreparationOptions& o, const StageProgress& progress) {
+namespace {
+
+/// Where the protocol's loop is, stored in each checkpoint: the stage, and within it the phase —
+/// its preliminaries (DL's dilation and agitation, the stage's friction and damping) still to
+/// do, the undamped frictionless compression until jammed, or the relaxation to equilibrium.
+struct StageCursor {
+  enum Phase { begin = 0, jam = 1, settle = 2 };
+  std::size_t stage = 0;
+  int phase = begin;
+  std::int64_t stage_first_step = 0;
+  RelaxationProgress relax;
+};
+
+/// What a resumed preparation must share with the one that wrote the checkpoint.
+OptionNumbers preparation_options(const PreparationOptions& o) {
+  OptionNumbers n;
+  const auto& names = preparation_states();
+  n["prepare_state"] = static_cast<double>(std::find(names.begin(), names.end(), o.state) - names.begin());
+  n["prepare_n"] = static_cast<double>(o.n);
+  n["prepare_seed_low"] = static_cast<double>(o.seed & 0xffffffffu);  // exact, in two halves
+  n["prepare_seed_high"] = static_cast<double>(o.seed >> 32);
+  n["prepare_sigma1"] = o.sigma1;
+  n["prepare_smallest_diameter"] = o.smallest_diameter;
+  n["prepare_gas_solid_fraction"] = o.gas_solid_fraction;
+  n["prepare_youngs_modulus"] = o.material.youngs_modulus;
+  n["prepare_poisson_ratio"] = o.material.poisson_ratio;
+  n["prepare_friction"] = o.material.friction;
+  n["prepare_density"] = o.material.density;
+  n["prepare_inertia"] = o.inertia;
+  n["prepare_dilation"] = o.dilation;
+  n["prepare_agitation"] = o.agitation;
+  n["prepare_frictional_damping"] = o.frictional_damping;
+  n["prepare_settling_damping"] = o.settling_damping;
+  n["prepare_fixed_shear"] = o.fixed_shear;
+  n["prepare_criterion_force"] = o.criteria.force;
+  n["prepare_criterion_torque"] = o.criteria.torque;
+  n["prepare_criterion_stress"] = o.criteria.stress;
+  n["prepare_criterion_kinetic"] = o.criteria.kinetic;
+  n["prepare_max_steps_per_stage"] = static_cast<double>(o.max_steps_per_stage);
+  n["prepare_local_damping"] = o.parameters.local_damping;
+  n["prepare_normal_damping"] = o.parameters.normal_damping;
+  n["prepare_time_step_fraction"] = o.parameters.time_step_fraction;
+  return n;
+}
+
+std::string stage_prefix(std::size_t k) { return "prepare_done_" + std::to_string(k) + "_"; }
+
+/// The cursor, the stages finished so far and the random generator, into a checkpoint.
+void write_progress(const StageCursor& c, const std::vector<StageReport>& done, const std::mt19937_64& rng,
+                    PackingState& s) {
+  s.run_numbers["prepare_cursor_stage"] = static_cast<double>(c.stage);
+  s.run_numbers["prepare_cursor_phase"] = c.phase;
+  s.run_numbers["prepare_cursor_stage_first_step"] = static_cast<double>(c.stage_first_step);
+  write_record(c.relax, s);
+  for (std::size_t k = 0; k < done.size(); ++k) {
+    s.run_numbers[stage_prefix(k) + "steps"] = static_cast<double>(done[k].steps);
+    s.run_numbers[stage_prefix(k) + "converged"] = done[k].converged;
+    s.run_numbers[stage_prefix(k) + "solid_fraction"] = done[k].solid_fraction;
+    write_prefixed_report(done[k].report, stage_prefix(k), s);
+  }
+  std::ostringstream generator;
+  generator << rng;
+  s.run_texts["prepare_rng"] = generator.str();
+}
+
+double checkpoint_number(const PackingState& s, const std::string& name, const std::string& where) {
+  const auto found = s.run_numbers.find(name);
+  GRANET_REQUIRE(found != s.run_numbers.end(), where + ": run/" + name + ": missing (not a checkpoint of prepare)");
+  return found->second;
+}
+
+}  // namespace
+
+PreparationResult prepare(const PreparationOptions& o, const StageProgress& progress,
+                          const ProtocolCheckpoints& checkpoints) {
   const Protocol& protocol = find_protocol(o.state);
   GRANET_REQUIRE(std::isfinite(o.sigma1) && o.sigma1 > 0.0, "prepare: sigma1 must be positive");
   GRANET_REQUIRE(o.inertia > 0.0 && o.inertia <= 1.0, "prepare: the inertia number must lie in (0, 1]");
   GRANET_REQUIRE(o.dilation > 0.0 && o.dilation < 0.1, "prepare: the dilation must lie in (0, 0.1)");
   GRANET_REQUIRE(o.agitation >= 0.0 && std::isfinite(o.agitation), "prepare: the agitation must be finite and >= 0");
-  std::mt19937_64 rng(o.seed);
-  GasOptions gas;
-  gas.n = o.n;
-  gas.smallest_diameter = o.smallest_diameter;
-  gas.solid_fraction = o.gas_solid_fraction;
-  gas.material = o.material;
-  Packing start = granular_gas(gas, rng);
-  const double mean_diameter = std::accumulate(start.diameter.begin(), start.diameter.end(), 0.0) / start.n_grains();
-  const double rate_cap = o.inertia / (mean_diameter * std::sqrt(o.material.density / o.sigma1));
-
-  EngineParameters parameters = o.parameters;
-  parameters.max_strain_rate = rate_cap;
-  parameters.reference_stress = o.sigma1;
-  const double final_friction = o.material.friction;
-  const CellControl target =
-      protocol.oedometric ? CellControl::oedometric(o.sigma1) : CellControl::isotropic(o.sigma1);
-  Engine engine(start, parameters, target);
+  const OptionNumbers options = preparation_options(o);
   PreparationResult result;
+  StageCursor cursor;
+  std::mt19937_64 rng(o.seed);
+  std::optional<Engine> resumed;
+  if (checkpoints.resume) {
+    const std::string& where = checkpoints.schedule.path;
+    const PackingState checkpoint = read_checkpoint(where);
+    require_same_options(checkpoint, options, where);
+    cursor.stage = static_cast<std::size_t>(checkpoint_number(checkpoint, "prepare_cursor_stage", where));
+    cursor.phase = static_cast<int>(checkpoint_number(checkpoint, "prepare_cursor_phase", where));
+    cursor.stage_first_step =
+        static_cast<std::int64_t>(checkpoint_number(checkpoint, "prepare_cursor_stage_first_step", where));
+    cursor.relax = read_record<RelaxationProgress>(checkpoint, where);
+    GRANET_REQUIRE(cursor.stage < protocol.stages.size() && cursor.phase >= StageCursor::begin &&
+                       cursor.phase <= StageCursor::settle,
+                   where + ": run/prepare_cursor_*: outside the protocol");
+    for (std::size_t k = 0; k < cursor.stage; ++k) {
+      StageReport s;
+      const Stage& stage = protocol.stages[k];
+      s.name = stage.name;
+      s.friction = stage.friction == StageFriction::final ? o.material.friction : 0.0;
+      s.steps = static_cast<std::int64_t>(checkpoint_number(checkpoint, stage_prefix(k) + "steps", where));
+      s.converged = checkpoint_number(checkpoint, stage_prefix(k) + "converged", where) != 0.0;
+      s.solid_fraction = checkpoint_number(checkpoint, stage_prefix(k) + "solid_fraction", where);
+      s.report = read_prefixed_report(checkpoint, stage_prefix(k), where);
+      result.stages.push_back(s);
+    }
+    const auto generator = checkpoint.run_texts.find("prepare_rng");
+    GRANET_REQUIRE(generator != checkpoint.run_texts.end(), where + ": run/prepare_rng: missing");
+    std::istringstream in(generator->second);
+    in >> rng;
+    GRANET_REQUIRE(!in.fail(), where + ": run/prepare_rng: not a generator state");
+    resumed.emplace(Engine::resume(checkpoint, where));
+  }
+  const std::string how = protocol.oedometric ? "oedometric (sigma11 imposed, eps22 = eps33 = 0)" : "isotropic";
+  for (std::size_t k = 0; k < result.stages.size(); ++k)
+    result.stages[k].description = protocol.stages[k].describe(o, how);
+
+  std::optional<Engine> fresh;
+  double mean_diameter = 0.0;
+  if (!resumed) {
+    GasOptions gas;
+    gas.n = o.n;
+    gas.smallest_diameter = o.smallest_diameter;
+    gas.solid_fraction = o.gas_solid_fraction;
+    gas.material = o.material;
+    const Packing start = granular_gas(gas, rng);
+    mean_diameter = std::accumulate(start.diameter.begin(), start.diameter.end(), 0.0) / start.n_grains();
+    EngineParameters parameters = o.parameters;
+    parameters.max_strain_rate = o.inertia / (mean_diameter * std::sqrt(o.material.density / o.sigma1));
+    parameters.reference_stress = o.sigma1;
+    CellControl target = protocol.oedometric ? CellControl::oedometric(o.sigma1) : CellControl::isotropic(o.sigma1);
+    if (o.fixed_shear) target = target.with_fixed_shear();
+    fresh.emplace(start, parameters, target);
+  } else {
+    const Packing grains = resumed->packing();  // the same grains, in the same order
+    mean_diameter = std::accumulate(grains.diameter.begin(), grains.diameter.end(), 0.0) / grains.n_grains();
+  }
+  Engine& engine = resumed ? *resumed : *fresh;
+  const double rate_cap = o.inertia / (mean_diameter * std::sqrt(o.material.density / o.sigma1));
+  const double final_friction = o.material.friction;
+  Checkpointer checkpointer(checkpoints.schedule, [&](PackingState& s) {
+    write_options(options, s);
+    write_progress(cursor, result.stages, rng, s);
+  });
+  checkpointer.attach(engine);
   RelaxationOptions relaxation;
   relaxation.criteria = o.criteria;
-  relaxation.max_steps = 0;
 
-  auto run_stage = [&](const std::string& name, const std::string& description, double friction) {
-    engine.set_friction(friction);
-    engine.set_local_damping(friction > 0.0 ? o.frictional_damping : o.parameters.local_damping);
-    relaxation.max_steps = engine.step_count() + o.max_steps_per_stage;
+  bool resuming = checkpoints.resume;
+  for (std::size_t k = cursor.stage; k < protocol.stages.size(); ++k) {
+    const Stage& stage = protocol.stages[k];
+    const std::string name = stage.name;
+    const double friction = stage.friction == StageFriction::final ? final_friction : 0.0;
+    if (!resuming) cursor = StageCursor{k, StageCursor::begin, engine.step_count(), {}};
+    resuming = false;
     const auto report = [&](const Engine& e, const EquilibriumReport& r) {
       if (progress) progress(name, e, r);
     };
-    const std::int64_t first_step = engine.step_count();
     const auto begin = std::chrono::steady_clock::now();
-    if (friction == 0.0 && o.settling_damping > 0.0) {
+    if (cursor.phase == StageCursor::begin) {
+      if (stage.before == BeforeStage::dilate_and_agitate) {
+        Eigen::Matrix3d stretch = Eigen::Matrix3d::Zero();
+        stretch(0, 0) = -o.dilation;
+        if (!protocol.oedometric) stretch(1, 1) = stretch(2, 2) = -o.dilation;
+        engine.stop_motion();
+        engine.apply_strain(stretch);
+        std::normal_distribution<double> normal(0.0, o.agitation * mean_diameter * rate_cap);
+        engine.agitate([&] { return normal(rng); });
+      }
+      engine.set_friction(friction);
+      engine.set_local_damping(friction > 0.0 ? o.frictional_damping : o.parameters.local_damping);
+      cursor.phase = friction == 0.0 && o.settling_damping > 0.0 ? StageCursor::jam : StageCursor::settle;
+    }
+    relaxation.max_steps = cursor.stage_first_step + o.max_steps_per_stage;
+    if (cursor.phase == StageCursor::jam) {
       // Frictionless: compress undamped until the stress is within 10 % of the target (the
       // packing has jammed near random close packing), then let it settle with Cundall damping,
       // which shortens the slow creep of a frictionless packing to its target stress without
@@ -144,36 +286,22 @@ PreparationResult prepare(const PreparationOptions& o, const StageProgress& prog
       RelaxationOptions jam = relaxation;
       jam.criteria.force = jam.criteria.torque = jam.criteria.kinetic = std::numeric_limits<double>::infinity();
       jam.criteria.stress = 0.1;
-      relax(engine, jam, report);
+      relax(engine, jam, report, &cursor.relax);
       engine.set_local_damping(o.settling_damping);
+      cursor.phase = StageCursor::settle;
+      cursor.relax = {};
     }
-    RelaxationResult r = relax(engine, relaxation, report);
-    r.steps = engine.step_count() - first_step;
-    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    RelaxationResult r = relax(engine, relaxation, report, &cursor.relax);
     StageReport s;
     s.name = name;
-    s.description = description;
+    s.description = stage.describe(o, how);
     s.friction = friction;
-    s.steps = r.steps;
-    s.seconds = r.seconds;
+    s.steps = engine.step_count() - cursor.stage_first_step;
+    s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
     s.converged = r.converged;
     s.report = r.report;
     s.solid_fraction = engine.solid_fraction();
     result.stages.push_back(s);
-  };
-
-  const std::string how = protocol.oedometric ? "oedometric (sigma11 imposed, eps22 = eps33 = 0)" : "isotropic";
-  for (const Stage& stage : protocol.stages) {
-    if (stage.before == BeforeStage::dilate_and_agitate) {
-      Eigen::Matrix3d stretch = Eigen::Matrix3d::Zero();
-      stretch(0, 0) = -o.dilation;
-      if (!protocol.oedometric) stretch(1, 1) = stretch(2, 2) = -o.dilation;
-      engine.stop_motion();
-      engine.apply_strain(stretch);
-      std::normal_distribution<double> normal(0.0, o.agitation * mean_diameter * rate_cap);
-      engine.agitate([&] { return normal(rng); });
-    }
-    run_stage(stage.name, stage.describe(o, how), stage.friction == StageFriction::final ? final_friction : 0.0);
   }
   result.converged = std::all_of(result.stages.begin(), result.stages.end(), [](const StageReport& s) { return s.converged; });
 
@@ -198,6 +326,7 @@ PreparationResult prepare(const PreparationOptions& o, const StageProgress& prog
   state.run_numbers["strain_rate_cap"] = rate_cap;
   state.run_numbers["gas_solid_fraction"] = o.gas_solid_fraction;
   state.run_numbers["smallest_diameter"] = o.smallest_diameter;
+  state.run_numbers["fixed_shear"] = o.fixed_shear ? 1.0 : 0.0;
   if (agitates(protocol)) {
     state.run_numbers["dilation"] = o.dilation;
     state.run_numbers["agitation"] = o.agitation;

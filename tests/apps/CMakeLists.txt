@@ -21,6 +21,10 @@ granet_add_cli_test(NAME replicate_cli SOURCES test_replicate_cli.cpp test_multi
   DEFINITIONS GRANET_REGRESSION_DIR="${PROJECT_SOURCE_DIR}/tests/regression")
 set_tests_properties(replicate_cli PROPERTIES TIMEOUT 600)
 
+# prepare and compress killed (SIGKILL) and resumed: DEM runs of seconds, their own entry.
+granet_add_cli_test(NAME cli_checkpoints SOURCES test_checkpoints_cli.cpp
+  LIBS granet_test_support granet::core granet::solvers nlohmann_json::nlohmann_json)
+
 # tools/plot_study.py makes every figure from a small table (Debian's python3-matplotlib).
 include(granetPython)
 add_test(NAME plot_study COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider

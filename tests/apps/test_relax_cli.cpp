@@ -27,10 +27,11 @@ std::string start_file(const std::string& name) {
 
 /// Largest displacement between two states of the force-carrying grains of `a` (rattlers
 /// move freely and carry no force).
-double largest_displacement(const Packing& a, const Packing& b) {
+/// The largest displacement from a to b of the grains that are not rattlers of `network`.
+double largest_displacement(const Packing& a, const Packing& b, const Packing& network) {
   std::vector<std::pair<std::size_t, std::size_t>> edges;
-  for (const StoredContact& c : a.contacts) edges.emplace_back(c.i, c.j);
-  const std::vector<bool> rattler = find_rattlers(a.n_grains(), edges);
+  for (const StoredContact& c : network.contacts) edges.emplace_back(c.i, c.j);
+  const std::vector<bool> rattler = find_rattlers(network.n_grains(), edges);
   double largest = 0.0;
   for (std::size_t k = 0; k < a.n_grains(); ++k)
     if (!rattler[k]) largest = std::max(largest, a.cell.min_image(b.position[k] - a.position[k]).norm());
@@ -75,8 +76,11 @@ TEST(RelaxCli, AnEquilibratedPackingStaysWhereItIs) {
     EXPECT_LE(j["steps"].get<long>(), 200) << input;  // two checks, 200 steps apart
     // Within the motion its residual velocities allow (the kinetic criterion) and far below the
     // overlaps (~1.2e-7 m); the contact network is unchanged.
+    // The dump holds the state rotated into LAMMPS's frame if its cell has tilted (the shear
+    // stresses were relaxed, docs/dynamics.md): compare with the state as read from the input.
+    const Packing before = read_packing(input).packing;
     const Packing after = read_granet_hdf5_state(again, -1).packing;
-    EXPECT_LT(largest_displacement(relaxed, after), 1.2e-8) << input;
+    EXPECT_LT(largest_displacement(before, after, relaxed), 1.2e-8) << input;
     EXPECT_EQ(after.contacts.size(), relaxed.contacts.size()) << input;
   }
 }

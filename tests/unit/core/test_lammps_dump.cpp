@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <Eigen/LU>
+
+#include "granet/core/lammps_frame.hpp"
 #include "granet/core/packing_io.hpp"
 #include "io_helpers.hpp"
 
@@ -39,6 +42,58 @@ TEST(LammpsDump, DiameterAndScaledCoordinates) {
   EXPECT_DOUBLE_EQ(p.diameter[0], 2.0);
   EXPECT_TRUE(p.velocity[0].isZero());
   EXPECT_TRUE(p.reported_force.empty());
+}
+
+TEST(LammpsDump, ReadsATriclinicBoxFromItsBoundingBox) {
+  // LAMMPS writes the bounding box of the tilted cell: xlo_bound = xlo + min(0, xy, xz, xy + xz),
+  // xhi_bound = xhi + max(...), ylo_bound = ylo + min(0, yz), yhi_bound = yhi + max(0, yz).
+  const std::string box = "ITEM: BOX BOUNDS xy xz yz pp pp pp\n-1.5 11 1\n-2 5.5 -1.5\n0 20 0.5\n";
+  const Packing p = read_lammps_dump(text_file("tilted.dump", frame(0, "id xs ys zs radius", "1 0.5 0.5 0.5 1\n2 0 0 0 1\n", 2, box)));
+  Eigen::Matrix3d h;
+  h << 10, 1, -1.5, 0, 7, 0.5, 0, 0, 20;  // xy = 1, xz = -1.5, yz = 0.5
+  EXPECT_TRUE(p.cell.h().isApprox(h, 1e-15)) << p.cell.h();
+  EXPECT_TRUE(p.cell.origin().isApprox(Eigen::Vector3d(0, -2, 0), 1e-15)) << p.cell.origin();
+  EXPECT_TRUE(p.position[0].isApprox(p.cell.origin() + 0.5 * h.rowwise().sum(), 1e-15));  // fractional coordinates
+}
+
+TEST(LammpsDump, ATiltedCellIsWrittenRotatedIntoLammpsFrame) {
+  // A cell tilted by a symmetric shear (as shear-stress control leaves it), with motion and
+  // stored forces: written, it comes back as the same packing seen from rotated axes.
+  Packing p = testing::perturbed_fcc(2, 1e-3, 1e-4, 0.0, 1e-4, 5);
+  Eigen::Matrix3d shear = Eigen::Matrix3d::Identity();
+  shear(0, 1) = shear(1, 0) = 2e-3;
+  shear(1, 2) = shear(2, 1) = -1e-3;
+  for (auto& x : p.position) x = shear * x;
+  p.cell = Cell(shear * p.cell.h(), p.cell.origin());
+  p.velocity[3] = Eigen::Vector3d(1e-3, -2e-3, 3e-3);
+  p.angular_velocity[5] = Eigen::Vector3d(0.5, 0.1, -0.2);
+  const std::string path = testing::scratch_path("tilted-written.dump");
+  write_lammps_dump(path, p);
+  const Packing q = read_lammps_dump(path);
+  const Eigen::Matrix3d& h = q.cell.h();
+  EXPECT_EQ(h(1, 0), 0.0);
+  EXPECT_EQ(h(2, 0), 0.0);
+  EXPECT_EQ(h(2, 1), 0.0);
+  // The same lattice (its metric h^T h) and the same distances, speeds and spins.
+  EXPECT_TRUE((h.transpose() * h).isApprox(p.cell.h().transpose() * p.cell.h(), 1e-14));
+  ASSERT_EQ(q.n_grains(), p.n_grains());
+  for (std::size_t k = 1; k < p.n_grains(); ++k) {
+    const double before = p.cell.min_image(p.position[k] - p.position[0]).norm();
+    const double after = q.cell.min_image(q.position[k] - q.position[0]).norm();
+    EXPECT_NEAR(after / before, 1.0, 1e-13) << k;
+  }
+  EXPECT_NEAR(q.velocity[3].norm(), p.velocity[3].norm(), 1e-18);
+  EXPECT_NEAR(q.angular_velocity[5].norm(), p.angular_velocity[5].norm(), 1e-15);
+  // The rotation is that of h's QR decomposition: R = Q^T h, as written.
+  const Eigen::Matrix3d q_rotation = lammps_frame_rotation(p.cell);
+  EXPECT_TRUE((q_rotation.transpose() * q_rotation).isIdentity(1e-15));
+  EXPECT_NEAR(q_rotation.determinant(), 1.0, 1e-15);
+  EXPECT_TRUE((q_rotation.transpose() * p.velocity[3]).isApprox(q.velocity[3], 1e-14));
+  // And a cell already in that frame is written as it is, bit for bit.
+  write_lammps_dump(path, q);
+  const Packing again = read_lammps_dump(path);
+  EXPECT_EQ(again.cell.h(), q.cell.h());
+  EXPECT_EQ(again.position[7], q.position[7]);
 }
 
 TEST(LammpsDump, PicksFramesLastByDefault) {
@@ -98,8 +153,8 @@ TEST(LammpsDump, BadInputNamesFileLineAndField) {
       [&] { read_lammps_dump(text_file("wall.dump", frame(0, "id x y z radius", atoms, 2, "ITEM: BOX BOUNDS pp pp fm\n0 10\n0 10\n0 10\n"))); },
       {"wall.dump:5: BOX BOUNDS", "'fm'", "not periodic"});
   expect_input_error(
-      [&] { read_lammps_dump(text_file("tri.dump", frame(0, "id x y z radius", atoms, 2, "ITEM: BOX BOUNDS xy xz yz pp pp pp\n0 10 0.5\n0 10 0\n0 10 0\n"))); },
-      {"tri.dump:6: tilt", "triclinic"});
+      [&] { read_lammps_dump(text_file("tri.dump", frame(0, "id x y z radius", atoms, 2, "ITEM: BOX BOUNDS xy xz yz pp pp pp\n0 10 0.5\n0 10 x\n0 10 0\n"))); },
+      {"tri.dump:7: xz"});
   expect_input_error(
       [&] { read_lammps_dump(text_file("box.dump", frame(0, "id x y z radius", atoms, 2, "ITEM: BOX BOUNDS pp pp pp\n0 10\n5 1\n0 10\n"))); },
       {"box.dump:7", "yhi must exceed ylo"});

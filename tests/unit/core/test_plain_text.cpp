@@ -41,6 +41,29 @@ TEST(PlainText, RoundTripsExactly) {
   }
 }
 
+TEST(PlainText, ATiltedCellRoundTripsInLammpsFrame) {
+  // An upper-triangular (LAMMPS-frame) tilted cell is written as L1 L2 L3 xy xz yz, bit for bit.
+  Packing p = testing::face_centred_cubic(2, 1e-3, 1e-4);
+  Eigen::Matrix3d h = p.cell.h();
+  h(0, 1) = 3e-6;
+  h(0, 2) = -2e-6;
+  h(1, 2) = 1e-6;
+  p.cell = Cell(h);
+  const std::string path = testing::scratch_path("tilted.txt");
+  write_plain_text(path, p);
+  const Packing back = read_plain_text(path);
+  EXPECT_EQ(back.cell.h(), h);
+  for (std::size_t k = 0; k < p.n_grains(); ++k) EXPECT_EQ(back.position[k], p.position[k]);
+  // A general tilt is rotated into that frame first (docs/formats.md): the same lattice.
+  Eigen::Matrix3d general = h;
+  general(1, 0) = 3e-6;
+  p.cell = Cell(general);
+  write_plain_text(path, p);
+  const Eigen::Matrix3d r = read_plain_text(path).cell.h();
+  EXPECT_EQ(r(1, 0), 0.0);
+  EXPECT_TRUE((r.transpose() * r).isApprox(general.transpose() * general, 1e-14));
+}
+
 TEST(PlainText, WrapsGrainsOutsideTheCellWithANote) {
   const std::string path = text_file("outside.txt", "4 4 4\n1 -1 1 1 1\n2 2 2 9 1\n");
   const ReadResult r = read_packing(path);
@@ -68,6 +91,7 @@ TEST(PlainText, BadInputNamesFileLineAndField) {
   expect_input_error([] { read_plain_text(text_file("comments.txt", "# only\n\n")); }, {"empty file"});
   expect_input_error([] { read_plain_text(text_file("nogrs.txt", "1 1 1\n")); }, {"no grains"});
   expect_input_error([] { read_plain_text(text_file("cell2.txt", "1 1\n")); }, {"cell2.txt:1", "3 cell lengths"});
+  expect_input_error([] { read_plain_text(text_file("cell5.txt", "1 1 1 0 0\n")); }, {"cell5.txt:1", "'L1 L2 L3 xy xz yz'"});
   expect_input_error([] { read_plain_text(text_file("cellneg.txt", "1 -1 1\n")); }, {":1: L2", "positive"});
   expect_input_error([] { read_plain_text(text_file("fields.txt", "5 5 5\n1 1 1 1 1\n2 1 1 1\n")); },
                      {"fields.txt:3", "expected 5 fields"});

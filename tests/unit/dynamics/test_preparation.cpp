@@ -97,10 +97,17 @@ TEST(OedometricPath, LateralStrainsStayZeroAndEveryStateIsInEquilibrium) {
     EXPECT_TRUE(s.converged) << s.state.label;
     EXPECT_EQ(s.state.strain(1, 1), 0.0) << s.state.label;
     EXPECT_EQ(s.state.strain(2, 2), 0.0) << s.state.label;
-    EXPECT_EQ(s.state.packing.cell.h()(1, 1), start.cell.h()(1, 1));
-    EXPECT_EQ(s.state.packing.cell.h()(2, 2), start.cell.h()(2, 2));
     const network::ContactNetwork net = network::build_contact_network(s.state.packing);
     const network::StateSummary summary = network::summarize(s.state.packing, net);
+    // The shear stresses are relaxed too (docs/dynamics.md): the cell tilts, which changes its
+    // lateral lengths at second order in the tilt only.
+    const Eigen::Matrix3d& h = s.state.packing.cell.h();
+    const double tilt = (h - Eigen::Matrix3d(h.diagonal().asDiagonal())).cwiseAbs().maxCoeff() / h(1, 1);
+    EXPECT_LE(std::abs(h(1, 1) / start.cell.h()(1, 1) - 1.0), 2.0 * tilt * tilt) << s.state.label;
+    EXPECT_LE(std::abs(h(2, 2) / start.cell.h()(2, 2) - 1.0), 2.0 * tilt * tilt) << s.state.label;
+    EXPECT_LT(std::abs(summary.stress(0, 1)) + std::abs(summary.stress(1, 2)) + std::abs(summary.stress(0, 2)),
+              3e-4 * s.sigma1)
+        << s.state.label;
     EXPECT_NEAR(summary.stress(0, 0) / s.sigma1, 1.0, 1e-3) << s.state.label;
   }
   EXPECT_GT(path[2].state.strain(0, 0), path[1].state.strain(0, 0)) << "loading compresses";

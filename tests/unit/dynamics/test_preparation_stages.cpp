@@ -13,6 +13,12 @@
 // inverse was divided). Every position, velocity, force, step and other record is unchanged:
 // `h5dump -m %.17g` of `granet prepare --state DHi --n 60 --seed 5 --inertia 3e-2 --max-steps
 // 200000` from both commits differ in that one attribute only.
+// Since the shear stresses are imposed by default, the fingerprint is of the fixed-shear path
+// (PreparationOptions::fixed_shear), which must still be the former code's bit for bit (h5diff
+// of the six states from both codes: every dataset and attribute equal). The records that say
+// so are newer than these values and left out of the fingerprint: run/fixed_shear,
+// run/control_shear_*, and the shear components that the text run/control now names after
+// the three normal ones.
 #include <gtest/gtest.h>
 
 #include <map>
@@ -67,12 +73,13 @@ std::uint64_t fingerprint(const PackingState& s) {
   std::map<std::string, double> numbers = s.run_numbers;
   for (const auto& [name, value] : s.run_integers) numbers[name] = static_cast<double>(value);
   for (const auto& [name, value] : numbers) {
+    if (name == "fixed_shear" || name.rfind("control_shear_", 0) == 0) continue;
     f.text(name);
     f.number(value);
   }
   for (const auto& [name, value] : s.run_texts) {
     f.text(name);
-    f.text(value);
+    f.text(name == "control" ? value.substr(0, value.find(", strain rate23")) : value);
   }
   return f.value();
 }
@@ -89,6 +96,7 @@ TEST(PreparationStages, EveryProtocolGivesTheStateOfTheFormerCodeBitForBit) {
     o.seed = 5;
     o.inertia = 3e-2;
     o.max_steps_per_stage = 200'000;
+    o.fixed_shear = true;
     const PreparationResult r = prepare(o);
     EXPECT_EQ(fingerprint(r.state), value) << state << " (" << r.state.step << " steps)";
   }

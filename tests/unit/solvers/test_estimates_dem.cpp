@@ -4,6 +4,7 @@
 // seed's decoupling approximations, whose size on these states is stated with each check.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -126,8 +127,13 @@ TEST(EstimatesDem, ProportionalComplianceIsOneOverBInTheIsotropicState) {
 TEST(EstimatesDem, StressRatioOfEquation13IsThatOfTheNormalForces) {
   for (const auto& [name, e] : all_states()) {
     // Eq. (13) (docs/seed-corrections.md item 3) is the first-order expansion, in c2 + f2 ~ 0.14, of the normal forces'
-    // stress ratio: second-order terms (c2 + f2)^2 ~ 0.02.
-    EXPECT_NEAR(e.closed.k0_first_order, e.direct.k0_normal_forces, 0.02) << name;
+    // stress ratio: the rest is second order, (c2 + f2)^2 times a coefficient of order one. With
+    // the shear stresses relaxed (docs/dynamics.md) these states measure 0.037 and 0.028 at
+    // (c2 + f2)^2 = 0.018 and 0.013, a coefficient of 2; the bound allows 3. An error of first
+    // order (a wrong coefficient in eq. 13) would be c2 + f2 itself, 0.11-0.14.
+    const double second_order = std::pow(e.state.c2 + e.state.f2, 2);
+    EXPECT_NEAR(e.closed.k0_first_order, e.direct.k0_normal_forces, std::max(0.02, 3.0 * second_order))
+        << name << ": c2 " << e.state.c2 << ", f2 " << e.state.f2;
   }
   // Mobilised friction carries part of the deviator, so the whole stress is more anisotropic
   // than its normal-force part, which eq. (13) describes.

@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <string>
 
 #include "granet/core/packing.hpp"
@@ -57,5 +58,19 @@ struct ResumedRelaxation {
   RelaxationProgress progress;
 };
 ResumedRelaxation resume_relaxation(const std::string& path, const RelaxationOptions& options);
+
+/// The options a resumed protocol (prepare, compress) must share with the run that wrote its
+/// checkpoint, as named numbers (run/NAME attributes of the checkpoint).
+using OptionNumbers = std::map<std::string, double>;
+void write_options(const OptionNumbers& options, PackingState& state);
+/// Throws InputError naming the first option whose value differs from the checkpoint's (or
+/// that the checkpoint lacks), so that a run resumed with other options does not silently mix
+/// two protocols.
+void require_same_options(const PackingState& checkpoint, const OptionNumbers& options, const std::string& where);
+/// Every stored field of an EquilibriumReport, under `prefix` (protocols keep one per stage).
+void write_prefixed_report(const EquilibriumReport& report, const std::string& prefix, PackingState& state);
+EquilibriumReport read_prefixed_report(const PackingState& state, const std::string& prefix, const std::string& where);
+/// The last state of a checkpoint file, checked to be one.
+PackingState read_checkpoint(const std::string& path);
 
 }  // namespace granet::dynamics

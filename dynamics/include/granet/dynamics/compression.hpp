@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "granet/core/packing.hpp"
+#include "granet/dynamics/checkpoint.hpp"
 #include "granet/dynamics/relaxation.hpp"
 
 namespace granet::dynamics {
@@ -19,6 +20,8 @@ struct CompressionOptions {
   /// The seed's "small creep phase": after equilibrium, this many steps more at fixed stress,
   /// then equilibrium again, so that friction mobilization relaxes before the state is stored.
   std::int64_t stabilization_steps = 2000;
+  /// Hold the shear strains (the cell does not tilt) instead of imposing zero shear stress.
+  bool fixed_shear = false;
   EquilibriumCriteria criteria;
   std::int64_t max_steps_per_level = 50'000'000;
   /// Cundall damping 0.3 by default, as in the frictional stages of the preparation.
@@ -46,8 +49,23 @@ using LevelProgress = std::function<void(double sigma1, const Engine&, const Equ
 /// Called with each state as soon as it is stored (for writing the series as it grows).
 using StateSink = std::function<void(const PathState&)>;
 
-/// Runs the path from `start` (its contacts and tangential history are kept).
+/// Checkpoints of a long path or protocol, and where to resume from.
+struct ProtocolCheckpoints {
+  CheckpointSchedule schedule;  ///< inactive: none written
+  /// Continue from the last checkpoint in `schedule.path`, which a run with the same options
+  /// wrote; the run then ends bitwise where the uninterrupted one ends.
+  bool resume = false;
+};
+
+/// Runs the path from `start` (its contacts and tangential history are kept). Resumed, it
+/// starts at the checkpoint's level and returns (and sinks) the states from that level on;
+/// `first_level_of` tells which that is before the run (resumed_path_level).
 std::vector<PathState> oedometric_path(const Packing& start, const CompressionOptions& options,
-                                       const LevelProgress& progress = {}, const StateSink& sink = {});
+                                       const LevelProgress& progress = {}, const StateSink& sink = {},
+                                       const ProtocolCheckpoints& checkpoints = {});
+
+/// The index in the path (0 = the first loading level) of the level a checkpoint of
+/// `oedometric_path` resumes at; the states of the levels before it were stored before it.
+std::size_t resumed_path_level(const std::string& checkpoint_path);
 
 }  // namespace granet::dynamics

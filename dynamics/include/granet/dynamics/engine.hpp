@@ -118,6 +118,7 @@ private:
   Eigen::Matrix3d strain_ = Eigen::Matrix3d::Zero();
   double cell_mass_ = 0.0;
   Eigen::Vector3d cell_modulus_ = Eigen::Vector3d::Zero();  ///< sum K_N (n_a r_a)^2 / Omega
+  Eigen::Vector3d cell_shear_modulus_ = Eigen::Vector3d::Zero();  ///< 2 sum K_N (n_a r_b)^2 / Omega, 23 31 12
   mutable Eigen::Matrix3d stress_ = Eigen::Matrix3d::Zero();
   mutable bool stress_valid_ = false;
   // Neighbour list with the tangential history of each pair.

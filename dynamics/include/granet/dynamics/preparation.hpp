@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "granet/core/packing.hpp"
+#include "granet/dynamics/compression.hpp"
 #include "granet/dynamics/relaxation.hpp"
 
 namespace granet::dynamics {
@@ -34,6 +35,8 @@ struct PreparationOptions {
   /// Cundall damping of a frictionless stage once it has jammed (stress within 10 % of the
   /// target); 0 keeps it undamped to the end.
   double settling_damping = 0.3;
+  /// Hold the shear strains (the cell does not tilt) instead of imposing zero shear stress.
+  bool fixed_shear = false;
   EquilibriumCriteria criteria;
   std::int64_t max_steps_per_stage = 50'000'000;
   EngineParameters parameters;  ///< damping etc.; the strain-rate cap is set by `inertia`
@@ -58,8 +61,11 @@ struct PreparationResult {
 
 using StageProgress = std::function<void(const std::string& stage, const Engine&, const EquilibriumReport&)>;
 
-/// Throws InputError for an unknown state name or bad parameters.
-PreparationResult prepare(const PreparationOptions& options, const StageProgress& progress = {});
+/// Throws InputError for an unknown state name or bad parameters. With checkpoints, resumed
+/// from one written by a run of the same options, it ends bitwise where that run would have;
+/// the stages finished before the checkpoint are reported with their steps, not their seconds.
+PreparationResult prepare(const PreparationOptions& options, const StageProgress& progress = {},
+                          const ProtocolCheckpoints& checkpoints = {});
 
 /// The six names, in the seed's order.
 const std::vector<std::string>& preparation_states();

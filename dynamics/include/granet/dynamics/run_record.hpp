@@ -81,7 +81,13 @@ template <>
 struct Record<CellControl> {
   static constexpr auto fields = std::make_tuple(field("control_stress_controlled", &CellControl::mode),
                                                  field("control_stress", &CellControl::stress),
-                                                 field("control_strain_rate", &CellControl::strain_rate));
+                                                 field("control_strain_rate", &CellControl::strain_rate),
+                                                 // Optional: files written before shear-stress
+                                                 // control lack them (the shear strains held).
+                                                 field("control_shear_stress_controlled", &CellControl::shear_mode,
+                                                       Presence::optional),
+                                                 field("control_shear_stress", &CellControl::shear_stress,
+                                                       Presence::optional));
 };
 
 template <>

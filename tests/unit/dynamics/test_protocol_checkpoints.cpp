@@ -1,0 +1,141 @@
+// Checkpoints of the protocols: a preparation or an oedometric path resumed from a checkpoint
+// ends bit for bit where the uninterrupted run ends, whichever stage or level the checkpoint
+// fell in (before DL's agitation, whose random draws the checkpoint carries, or after it; in a
+// level's approach or its stabilization), and a resume with other options is refused.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <map>
+#include <string>
+
+#include "granet/core/error.hpp"
+#include "granet/core/packing_io.hpp"
+#include "granet/dynamics/compression.hpp"
+#include "granet/dynamics/preparation.hpp"
+#include "lattice_factory.hpp"
+
+namespace granet::dynamics {
+namespace {
+
+void expect_same_state(const PackingState& a, const PackingState& b, const std::string& what) {
+  ASSERT_EQ(a.step, b.step) << what;
+  EXPECT_EQ(a.time, b.time) << what;
+  const Packing &p = a.packing, &q = b.packing;
+  ASSERT_EQ(p.n_grains(), q.n_grains()) << what;
+  for (std::size_t k = 0; k < p.n_grains(); ++k)
+    for (int d = 0; d < 3; ++d) {
+      ASSERT_EQ(p.position[k][d], q.position[k][d]) << what << ": grain " << k;
+      ASSERT_EQ(p.velocity[k][d], q.velocity[k][d]) << what << ": grain " << k;
+      ASSERT_EQ(p.angular_velocity[k][d], q.angular_velocity[k][d]) << what << ": grain " << k;
+    }
+  EXPECT_EQ(p.cell.h(), q.cell.h()) << what;
+  ASSERT_EQ(p.contacts.size(), q.contacts.size()) << what;
+  for (std::size_t c = 0; c < p.contacts.size(); ++c) {
+    EXPECT_EQ(p.contacts[c].normal_force, q.contacts[c].normal_force) << what;
+    EXPECT_EQ(p.contacts[c].tangential_force, q.contacts[c].tangential_force) << what;
+  }
+  EXPECT_EQ(a.run_numbers, b.run_numbers) << what;
+  EXPECT_EQ(a.run_integers, b.run_integers) << what;
+  EXPECT_EQ(a.run_texts, b.run_texts) << what;
+}
+
+PreparationOptions small_dlo() {
+  PreparationOptions o;
+  o.state = "DLo";  // frictionless compression, then dilation, agitation and recompression
+  o.n = 60;
+  o.seed = 3;
+  o.inertia = 3e-2;
+  o.max_steps_per_stage = 200'000;
+  return o;
+}
+
+TEST(ProtocolCheckpoints, PreparationResumedInEitherStageEndsBitwiseAsUninterrupted) {
+  const std::string path = testing::scratch_path("prepare.checkpoint.h5");
+  std::filesystem::remove(path);
+  ProtocolCheckpoints checkpoints;
+  checkpoints.schedule = {path, 2000, 0.0};
+  // Keep a copy of the first checkpoint written in each stage.
+  std::map<std::string, std::string> copies;
+  const PreparationResult whole = prepare(
+      small_dlo(),
+      [&](const std::string& stage, const Engine&, const EquilibriumReport&) {
+        if (copies.count(stage) || !std::filesystem::exists(path)) return;
+        const PackingState cp = read_granet_hdf5_state(path, -1);
+        if (cp.run_numbers.at("prepare_cursor_stage") != (stage == "compress" ? 0.0 : 1.0)) return;
+        copies[stage] = testing::scratch_path("prepare-" + stage + ".checkpoint.h5");
+        std::filesystem::copy_file(path, copies[stage], std::filesystem::copy_options::overwrite_existing);
+      },
+      checkpoints);
+  ASSERT_EQ(copies.size(), 2u) << "a checkpoint in each stage";
+  for (const auto& [stage, copy] : copies) {
+    ProtocolCheckpoints resume;
+    resume.schedule = {copy, 2000, 0.0};
+    resume.resume = true;
+    const PreparationResult resumed = prepare(small_dlo(), {}, resume);
+    expect_same_state(whole.state, resumed.state, "resumed in stage " + stage);
+    ASSERT_EQ(resumed.stages.size(), whole.stages.size());
+    for (std::size_t k = 0; k < whole.stages.size(); ++k) {
+      EXPECT_EQ(resumed.stages[k].steps, whole.stages[k].steps) << stage << ", stage " << k;
+      EXPECT_EQ(resumed.stages[k].converged, whole.stages[k].converged) << stage << ", stage " << k;
+    }
+  }
+  // Other options than those the checkpoint was written with: refused, naming the option.
+  PreparationOptions other = small_dlo();
+  other.agitation = 2.0;
+  ProtocolCheckpoints resume;
+  resume.schedule = {copies.begin()->second, 2000, 0.0};
+  resume.resume = true;
+  try {
+    prepare(other, {}, resume);
+    FAIL() << "a resume with another agitation was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("run/prepare_agitation"), std::string::npos) << e.what();
+  }
+}
+
+TEST(ProtocolCheckpoints, PathResumedInAnyPhaseEndsBitwiseAsUninterrupted) {
+  const Packing start = testing::perturbed_fcc(3, 1e-3, 6e-4, 0.003, 2e-4, 11);
+  CompressionOptions o;
+  o.levels = {1e6, 2e6};
+  o.unload = true;
+  o.inertia = 3e-2;
+  o.stabilization_steps = 3000;
+  o.parameters.skin_fraction = 2e-5;  // frequent rebuilds (the crystal barely moves), so checkpoints fall everywhere
+  const std::string path = testing::scratch_path("path.checkpoint.h5");
+  std::filesystem::remove(path);
+  ProtocolCheckpoints checkpoints;
+  checkpoints.schedule = {path, 500, 0.0};
+  // The first checkpoint of each (level, phase) seen at a progress report, copied.
+  std::map<std::pair<int, int>, std::string> copies;
+  const std::vector<PathState> whole = oedometric_path(
+      start, o,
+      [&](double, const Engine&, const EquilibriumReport&) {
+        if (!std::filesystem::exists(path)) return;
+        const PackingState cp = read_granet_hdf5_state(path, -1);
+        const std::pair<int, int> key{static_cast<int>(cp.run_numbers.at("path_cursor_level")),
+                                      static_cast<int>(cp.run_numbers.at("path_cursor_phase"))};
+        if (copies.count(key)) return;
+        copies[key] = testing::scratch_path("path-" + std::to_string(key.first) + "-" + std::to_string(key.second) + ".h5");
+        std::filesystem::copy_file(path, copies[key], std::filesystem::copy_options::overwrite_existing);
+      },
+      {}, checkpoints);
+  ASSERT_EQ(whole.size(), 3u);
+  bool stabilization_seen = false;
+  for (const auto& [key, copy] : copies) stabilization_seen = stabilization_seen || key.second != 0;
+  EXPECT_TRUE(stabilization_seen) << "no checkpoint fell after a level's approach";
+  ASSERT_GE(copies.size(), 3u);
+  for (const auto& [key, copy] : copies) {
+    ASSERT_EQ(resumed_path_level(copy), static_cast<std::size_t>(key.first));
+    ProtocolCheckpoints resume;
+    resume.schedule = {copy, 500, 0.0};
+    resume.resume = true;
+    const std::vector<PathState> resumed = oedometric_path(start, o, {}, {}, resume);
+    ASSERT_EQ(resumed.size(), whole.size() - static_cast<std::size_t>(key.first));
+    for (std::size_t k = 0; k < resumed.size(); ++k)
+      expect_same_state(whole[k + static_cast<std::size_t>(key.first)].state, resumed[k].state,
+                        "resumed at level " + std::to_string(key.first) + ", phase " + std::to_string(key.second));
+  }
+}
+
+}  // namespace
+}  // namespace granet::dynamics
