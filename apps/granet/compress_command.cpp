@@ -205,6 +205,13 @@ void declare_compress_options(CLI::App& command, CompressCommandOptions& o) {
   command.add_option("--local-damping,--global-damping", o.path.parameters.local_damping,
                      "Cundall's local damping fraction")
       ->capture_default_str();
+  command.add_option("--damping", o.path.parameters.normal_damping, "Normal viscous damping, fraction of critical")
+      ->capture_default_str();
+  command.add_option("--tangential-damping", o.path.parameters.tangential_damping,
+                     "Tangential viscous damping, fraction of critical")
+      ->capture_default_str();
+  command.add_option("--dt-fraction", o.path.parameters.time_step_fraction, "Time step as a fraction of min sqrt(m*/K_N)")
+      ->capture_default_str();
   command.add_option("--max-steps", o.path.max_steps_per_level, "Give up a level after this many steps")
       ->capture_default_str();
   o.checkpoints.declare(command);

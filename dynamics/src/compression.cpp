@@ -64,6 +64,7 @@ OptionNumbers path_options(const CompressionOptions& o) {
   n["path_criterion_kinetic"] = o.criteria.kinetic;
   n["path_local_damping"] = o.parameters.local_damping;
   n["path_normal_damping"] = o.parameters.normal_damping;
+  n["path_tangential_damping"] = o.parameters.tangential_damping;
   n["path_time_step_fraction"] = o.parameters.time_step_fraction;
   return n;
 }
