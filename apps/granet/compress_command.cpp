@@ -212,6 +212,10 @@ void declare_compress_options(CLI::App& command, CompressCommandOptions& o) {
       ->capture_default_str();
   command.add_option("--dt-fraction", o.path.parameters.time_step_fraction, "Time step as a fraction of min sqrt(m*/K_N)")
       ->capture_default_str();
+  command.add_option("--cell-mass", o.path.parameters.cell_mass_factor, "Cell inertia, in units of the total grain mass")
+      ->capture_default_str();
+  command.add_option("--cell-damping", o.path.parameters.cell_damping, "Cell damping, fraction of critical")
+      ->capture_default_str();
   command.add_option("--max-steps", o.path.max_steps_per_level, "Give up a level after this many steps")
       ->capture_default_str();
   o.checkpoints.declare(command);

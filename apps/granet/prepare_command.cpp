@@ -108,6 +108,10 @@ void declare_prepare_options(CLI::App& command, PrepareCommandOptions& o) {
       ->capture_default_str();
   command.add_option("--dt-fraction", p.parameters.time_step_fraction, "Time step as a fraction of min sqrt(m*/K_N)")
       ->capture_default_str();
+  command.add_option("--cell-mass", p.parameters.cell_mass_factor, "Cell inertia, in units of the total grain mass")
+      ->capture_default_str();
+  command.add_option("--cell-damping", p.parameters.cell_damping, "Cell damping, fraction of critical")
+      ->capture_default_str();
   command.add_option("--force-tol", p.criteria.force, "Equilibrium: max |net force| / <F_N>")->capture_default_str();
   command.add_option("--max-steps", p.max_steps_per_stage, "Give up a stage after this many steps")->capture_default_str();
   command.add_option("--E", o.material.youngs_modulus, "Young's modulus of the grains [Pa] (default 70e9)");

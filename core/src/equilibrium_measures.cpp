@@ -52,13 +52,25 @@ EquilibriumMeasures measure_equilibrium(const std::vector<ContactLoad>& contacts
   }
   out.contacts = contacts.size();
   const std::vector<bool> rattler = find_rattlers(n, edges);
+  // The kinetic energy is that of the motion relative to the force-carrying grains' mean
+  // velocity: a uniform translation of a periodic packing does not take it out of equilibrium,
+  // and Cundall's damping, which does not conserve momentum, can leave one behind after the
+  // forces have vanished (docs/equilibrium.md).
+  Eigen::Vector3d momentum = Eigen::Vector3d::Zero();
+  double carried_mass = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (rattler[k]) continue;
+    momentum += grains.mass[k] * grains.velocity[k];
+    carried_mass += grains.mass[k];
+  }
+  const Eigen::Vector3d drift = carried_mass > 0.0 ? Eigen::Vector3d(momentum / carried_mass) : Eigen::Vector3d::Zero();
   double sum_diameter = 0.0, kinetic = 0.0, largest_force = 0.0, largest_torque = 0.0;
   for (std::size_t k = 0; k < n; ++k) {
     if (rattler[k]) continue;
     ++out.force_carrying_grains;
     sum_diameter += 2.0 * grains.radius[k];
     const Eigen::Vector3d resisted_spin = grains.spin[k] - grains.spin[k].dot(axis[k]) * axis[k];
-    kinetic += 0.5 * grains.mass[k] * grains.velocity[k].squaredNorm() +
+    kinetic += 0.5 * grains.mass[k] * (grains.velocity[k] - drift).squaredNorm() +
                0.5 * grains.moment_of_inertia[k] * resisted_spin.squaredNorm();
     largest_force = std::max(largest_force, net_force[k].norm());
     largest_torque = std::max(largest_torque, net_torque[k].norm());

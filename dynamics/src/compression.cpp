@@ -66,6 +66,8 @@ OptionNumbers path_options(const CompressionOptions& o) {
   n["path_normal_damping"] = o.parameters.normal_damping;
   n["path_tangential_damping"] = o.parameters.tangential_damping;
   n["path_time_step_fraction"] = o.parameters.time_step_fraction;
+  n["path_cell_mass_factor"] = o.parameters.cell_mass_factor;
+  n["path_cell_damping"] = o.parameters.cell_damping;
   return n;
 }
 

@@ -144,6 +144,8 @@ OptionNumbers preparation_options(const PreparationOptions& o) {
   n["prepare_local_damping"] = o.parameters.local_damping;
   n["prepare_normal_damping"] = o.parameters.normal_damping;
   n["prepare_time_step_fraction"] = o.parameters.time_step_fraction;
+  n["prepare_cell_mass_factor"] = o.parameters.cell_mass_factor;
+  n["prepare_cell_damping"] = o.parameters.cell_damping;
   return n;
 }
 

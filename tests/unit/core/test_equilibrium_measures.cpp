@@ -52,9 +52,11 @@ TEST(EquilibriumMeasures, TriangleWithAPendant) {
   // Torques: only the tangential force of contact 0-1 has a moment: n x F = x x y = z, 1 N.
   // On 0: -R_0 (0, 0, 1); on 1: -R_1 (0, 0, 1). <D> over 0, 1, 2 = (2 + 2 + 4) / 3.
   EXPECT_NEAR(m.torque_imbalance, 1.0 / (mean_fn * 8.0 / 3.0), 1e-14);
-  // Kinetic: grain 1 only: 1/2 2 0.1^2 + 1/2 0.8 0.5^2 (its spin about x is resisted now that
-  // grain 1's normals are x and x: still collinear, so the x spin is left out).
-  const double kinetic = 0.5 * 2.0 * 0.01 + 0.5 * 0.8 * 0.25;
+  // Kinetic: grain 1's motion relative to the mean velocity of the force-carrying grains 0, 1,
+  // 2 (masses 1, 2, 8: drift u = 2 0.1 / 11 along y), i.e. 1/2 (2 0.1^2 - 11 u^2), plus its
+  // spin 1/2 0.8 0.5^2 (its spin about x is left out: grain 1's normals are x and x, collinear).
+  const double drift = 2.0 * 0.1 / 11.0;
+  const double kinetic = 0.5 * (2.0 * 0.01 - 11.0 * drift * drift) + 0.5 * 0.8 * 0.25;
   EXPECT_NEAR(m.kinetic_ratio, kinetic / 3.0 / ((2.0 + 3.0 + 1.0 + 0.5) / 4.0), 1e-14);
 }
 

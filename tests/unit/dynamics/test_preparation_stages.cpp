@@ -14,11 +14,17 @@
 // `h5dump -m %.17g` of `granet prepare --state DHi --n 60 --seed 5 --inertia 3e-2 --max-steps
 // 200000` from both commits differ in that one attribute only.
 // Since the shear stresses are imposed by default, the fingerprint is of the fixed-shear path
-// (PreparationOptions::fixed_shear), which must still be the former code's bit for bit (h5diff
+// (PreparationOptions::fixed_shear) with the former cell damping (1; 0.3 since), which must
+// still be the former code's bit for bit (h5diff
 // of the six states from both codes: every dataset and attribute equal). The records that say
 // so are newer than these values and left out of the fingerprint: run/fixed_shear,
 // run/control_shear_*, and the shear components that the text run/control now names after
 // the three normal ones.
+// All six values were updated once more when the kinetic measure came to exclude the packing's
+// mean velocity (docs/equilibrium.md): h5diff of the six states before and after differ in
+// run/equilibrium_kinetic_ratio (and the control text above) only, every step count, position,
+// velocity, force and other record being equal (the drift had dominated some of them: DHo's
+// ratio went from 1.06e-6 to 1.7e-10).
 #include <gtest/gtest.h>
 
 #include <map>
@@ -86,8 +92,8 @@ std::uint64_t fingerprint(const PackingState& s) {
 
 TEST(PreparationStages, EveryProtocolGivesTheStateOfTheFormerCodeBitForBit) {
   const std::pair<const char*, std::uint64_t> expected[] = {
-      {"DHi", 17977559205892763862ull}, {"DHo", 5712495624325242619ull}, {"DLi", 1485946442912149583ull},
-      {"DLo", 4729140588261247586ull}, {"LLi", 4236774180113123890ull}, {"LLo", 7055573912161122014ull},
+      {"DHi", 5541549980346477617ull},  {"DHo", 15803059900387544897ull}, {"DLi", 18393655839966094370ull},
+      {"DLo", 13179738780751966853ull}, {"LLi", 580835203900527845ull},    {"LLo", 671319185372065189ull},
   };
   for (const auto& [state, value] : expected) {
     PreparationOptions o;
@@ -97,6 +103,7 @@ TEST(PreparationStages, EveryProtocolGivesTheStateOfTheFormerCodeBitForBit) {
     o.inertia = 3e-2;
     o.max_steps_per_stage = 200'000;
     o.fixed_shear = true;
+    o.parameters.cell_damping = 1.0;  // the default then
     const PreparationResult r = prepare(o);
     EXPECT_EQ(fingerprint(r.state), value) << state << " (" << r.state.step << " steps)";
   }

@@ -46,6 +46,7 @@ PreparationOptions small_dlo() {
   o.seed = 3;
   o.inertia = 3e-2;
   o.max_steps_per_stage = 200'000;
+  o.parameters.skin_fraction = 0.005;  // frequent rebuilds, so that checkpoints fall in both stages
   return o;
 }
 
@@ -53,7 +54,7 @@ TEST(ProtocolCheckpoints, PreparationResumedInEitherStageEndsBitwiseAsUninterrup
   const std::string path = testing::scratch_path("prepare.checkpoint.h5");
   std::filesystem::remove(path);
   ProtocolCheckpoints checkpoints;
-  checkpoints.schedule = {path, 2000, 0.0};
+  checkpoints.schedule = {path, 200, 0.0};
   // Keep a copy of the first checkpoint written in each stage.
   std::map<std::string, std::string> copies;
   const PreparationResult whole = prepare(
@@ -69,7 +70,7 @@ TEST(ProtocolCheckpoints, PreparationResumedInEitherStageEndsBitwiseAsUninterrup
   ASSERT_EQ(copies.size(), 2u) << "a checkpoint in each stage";
   for (const auto& [stage, copy] : copies) {
     ProtocolCheckpoints resume;
-    resume.schedule = {copy, 2000, 0.0};
+    resume.schedule = {copy, 200, 0.0};
     resume.resume = true;
     const PreparationResult resumed = prepare(small_dlo(), {}, resume);
     expect_same_state(whole.state, resumed.state, "resumed in stage " + stage);
@@ -100,11 +101,13 @@ TEST(ProtocolCheckpoints, PathResumedInAnyPhaseEndsBitwiseAsUninterrupted) {
   o.unload = true;
   o.inertia = 3e-2;
   o.stabilization_steps = 3000;
-  o.parameters.skin_fraction = 2e-5;  // frequent rebuilds (the crystal barely moves), so checkpoints fall everywhere
+  // Rebuilds (where checkpoints are taken) every few steps even once the crystal is at rest,
+  // so that checkpoints fall in every phase, the stabilization included.
+  o.parameters.skin_fraction = 1e-9;
   const std::string path = testing::scratch_path("path.checkpoint.h5");
   std::filesystem::remove(path);
   ProtocolCheckpoints checkpoints;
-  checkpoints.schedule = {path, 500, 0.0};
+  checkpoints.schedule = {path, 100, 0.0};
   // The first checkpoint of each (level, phase) seen at a progress report, copied.
   std::map<std::pair<int, int>, std::string> copies;
   const std::vector<PathState> whole = oedometric_path(
@@ -127,7 +130,7 @@ TEST(ProtocolCheckpoints, PathResumedInAnyPhaseEndsBitwiseAsUninterrupted) {
   for (const auto& [key, copy] : copies) {
     ASSERT_EQ(resumed_path_level(copy), static_cast<std::size_t>(key.first));
     ProtocolCheckpoints resume;
-    resume.schedule = {copy, 500, 0.0};
+    resume.schedule = {copy, 100, 0.0};
     resume.resume = true;
     const std::vector<PathState> resumed = oedometric_path(start, o, {}, {}, resume);
     ASSERT_EQ(resumed.size(), whole.size() - static_cast<std::size_t>(key.first));

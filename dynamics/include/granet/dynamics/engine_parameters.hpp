@@ -23,7 +23,10 @@ struct EngineParameters {
   /// mass W pushed by the face area times (internal - imposed) stress.
   double cell_mass_factor = 1.0;
   /// Damping of the cell motion, as a fraction of critical for the current cell stiffness.
-  double cell_damping = 1.0;
+  /// That stiffness is the affine one (the normal springs', cell_controller.cpp); a packing
+  /// relaxes non-affinely and is softer, so 1 would overdamp the cell: 0.3 reaches the target
+  /// stresses in 2-3 times fewer steps (docs/dynamics.md). Files written before have 1.
+  double cell_damping = 0.3;
   /// Cap on |strain rate| of stress-controlled directions [1/s]; infinity = none.
   double max_strain_rate = std::numeric_limits<double>::infinity();
   /// Stress scale [Pa] that sets the time step while there are no contacts (a gas): the
