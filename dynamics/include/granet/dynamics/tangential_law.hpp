@@ -20,16 +20,22 @@ namespace granet::dynamics {
 ///    the contact point over the step).
 ///  - Coulomb: |F_T| <= coulomb_limit (mu F_N); returns true when the contact slides.
 /// `previous_stiffness` is K_T at the last step, 0 for a new contact; it is updated.
-inline bool advance_tangential_force(Eigen::Vector3d& force, double& previous_stiffness,
+inline bool advance_tangential_force(Eigen::Vector3d& force_in_out, double& previous_stiffness,
                                      const Eigen::Vector3d& normal, double twist_angle,
                                      const Eigen::Vector3d& relative_displacement, double stiffness,
                                      double coulomb_limit) {
+  // On a local copy, written back once: the compiler keeps it in registers instead of storing
+  // and reloading the caller's (possibly aliased) vector between the operations.
+  Eigen::Vector3d force = force_in_out;
   if (previous_stiffness > 0.0) {
     const double magnitude2 = force.squaredNorm();
     if (magnitude2 > 0.0) {
       const Eigen::Vector3d turned = force - force.dot(normal) * normal + twist_angle * normal.cross(force);
       const double turned2 = turned.squaredNorm();
-      force = turned2 > 0.0 ? Eigen::Vector3d(turned * std::sqrt(magnitude2 / turned2)) : Eigen::Vector3d::Zero();
+      if (turned2 > 0.0)
+        force = turned * std::sqrt(magnitude2 / turned2);
+      else
+        force.setZero();
     }
     if (stiffness < previous_stiffness) force *= stiffness / previous_stiffness;
   } else {
@@ -38,11 +44,10 @@ inline bool advance_tangential_force(Eigen::Vector3d& force, double& previous_st
   force -= stiffness * (relative_displacement - relative_displacement.dot(normal) * normal);
   previous_stiffness = stiffness;
   const double f2 = force.squaredNorm();
-  if (f2 > coulomb_limit * coulomb_limit) {
-    force *= f2 > 0.0 ? coulomb_limit / std::sqrt(f2) : 0.0;
-    return true;
-  }
-  return false;
+  const bool sliding = f2 > coulomb_limit * coulomb_limit;
+  if (sliding) force *= f2 > 0.0 ? coulomb_limit / std::sqrt(f2) : 0.0;
+  force_in_out = force;
+  return sliding;
 }
 
 }  // namespace granet::dynamics
