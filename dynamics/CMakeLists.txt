@@ -5,6 +5,7 @@ granet_add_module(NAME dynamics
     src/engine.cpp
     src/neighbour_list.cpp
     src/force_loop.cpp
+    src/slice_team.cpp
     src/cell_controller.cpp
     src/verlet_step.cpp
     src/blow_up_check.cpp
@@ -21,3 +22,6 @@ granet_add_module(NAME dynamics
 # sqrt without errno: the force loop's square roots become single instructions (their arguments
 # are never negative), results unchanged.
 target_compile_options(granet_dynamics PRIVATE -fno-math-errno)
+# The force loop's helper threads (slice_team.cpp).
+find_package(Threads REQUIRED)
+target_link_libraries(granet_dynamics PRIVATE Threads::Threads)

@@ -205,6 +205,8 @@ void declare_compress_options(CLI::App& command, CompressCommandOptions& o) {
   command.add_option("--local-damping,--global-damping", o.path.parameters.local_damping,
                      "Cundall's local damping fraction")
       ->capture_default_str();
+  command.add_option("--threads", o.path.parameters.threads, "Threads of the force loop; 0 = 1 below 4000 grains, 2 from there on (bitwise reproducible for a given count)")
+      ->capture_default_str();
   command.add_option("--max-steps", o.path.max_steps_per_level, "Give up a level after this many steps")
       ->capture_default_str();
   o.checkpoints.declare(command);

@@ -108,6 +108,8 @@ void declare_prepare_options(CLI::App& command, PrepareCommandOptions& o) {
       ->capture_default_str();
   command.add_option("--dt-fraction", p.parameters.time_step_fraction, "Time step as a fraction of min sqrt(m*/K_N)")
       ->capture_default_str();
+  command.add_option("--threads", p.parameters.threads, "Threads of the force loop; 0 = 1 below 4000 grains, 2 from there on (bitwise reproducible for a given count)")
+      ->capture_default_str();
   command.add_option("--force-tol", p.criteria.force, "Equilibrium: max |net force| / <F_N>")->capture_default_str();
   command.add_option("--max-steps", p.max_steps_per_stage, "Give up a stage after this many steps")->capture_default_str();
   command.add_option("--E", o.material.youngs_modulus, "Young's modulus of the grains [Pa] (default 70e9)");

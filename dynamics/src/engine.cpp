@@ -102,6 +102,7 @@ void Engine::initialise(const Packing& packing) {
   smallest_radius_ = *std::min_element(radius_.begin(), radius_.end());
   skin_ = parameters_.skin_fraction * 2.0 * smallest_radius_;
   cell_mass_ = parameters_.cell_mass_factor * total_mass;
+  allocate_threads();
 }
 
 void Engine::set_control(const CellControl& control) { control_ = control; }

@@ -54,6 +54,7 @@ void EngineParameters::validate() const {
   check(cell_damping >= 0.0 && std::isfinite(cell_damping), "cell damping must be finite and >= 0");
   check(max_strain_rate > 0.0, "maximum strain rate must be > 0");
   check(reference_stress >= 0.0 && std::isfinite(reference_stress), "reference stress must be finite and >= 0");
+  check(threads <= 256, "threads must lie in [0, 256] (0 = automatic)");
 }
 
 Engine::Engine(const PackingState& checkpoint, const std::string& where, ResumeTag)

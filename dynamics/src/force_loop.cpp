@@ -2,32 +2,57 @@
 // (contact_force.hpp), the forces and torques summed onto the grains in pair order (so a run
 // is bitwise reproducible), the stress and cell stiffness the piston needs, and Cundall's
 // local damping.
+//
+// Threads (EngineParameters::threads = T > 1): the pairs are cut into T fixed slices of equal
+// length in list order; slice s sums its pairs, in order, into its own force, torque and cell
+// accumulators (slice 0 into the grains' own), and the slices are then added grain by grain in
+// slice order. Every sum therefore has a fixed order for a given T, whichever thread ran which
+// slice: a run is bitwise reproducible at a fixed T, and T = 1 is the serial loop itself.
+// Between thread counts the sums differ in round-off (docs/dynamics.md).
 #include <cmath>
 
 #include "granet/dynamics/contact_force.hpp"
 #include "granet/dynamics/engine.hpp"
+#include "slice_team.hpp"
 
 namespace granet::dynamics {
 
-void Engine::compute_forces() {
+namespace detail {
+SliceTeamHandle::SliceTeamHandle() = default;
+SliceTeamHandle::~SliceTeamHandle() = default;
+SliceTeamHandle::SliceTeamHandle(const SliceTeamHandle&) {}
+SliceTeamHandle& SliceTeamHandle::operator=(const SliceTeamHandle& other) {
+  if (this != &other) team.reset();
+  return *this;
+}
+SliceTeamHandle::SliceTeamHandle(SliceTeamHandle&&) noexcept = default;
+SliceTeamHandle& SliceTeamHandle::operator=(SliceTeamHandle&&) noexcept = default;
+}  // namespace detail
+
+void Engine::allocate_threads() {
+  threads_ = parameters_.resolved_threads(position_.size());
+  slice_force_.assign(threads_ - 1, std::vector<Eigen::Vector3d>(position_.size()));
+  slice_torque_.assign(threads_ - 1, std::vector<Eigen::Vector3d>(position_.size()));
+  slice_sums_.assign(threads_, PairSums{});
+  team_.team.reset();
+}
+
+void Engine::accumulate_pairs(std::size_t begin, std::size_t end, bool need_modulus, Eigen::Vector3d* force,
+                              Eigen::Vector3d* torque, PairSums& sums) {
   const std::size_t n = position_.size();
   for (std::size_t k = 0; k < n; ++k) {
-    force_[k].setZero();
-    torque_[k].setZero();
+    force[k].setZero();
+    torque[k].setZero();
   }
-  Eigen::Matrix3d stress = Eigen::Matrix3d::Zero();
-  Eigen::Vector3d modulus = Eigen::Vector3d::Zero(), shear_modulus = Eigen::Vector3d::Zero();
+  sums = PairSums{};
   const Eigen::Matrix3d& grad = velocity_gradient_;
   const bool deforming = !grad.isZero(0.0);
-  // The cell stiffness only serves the piston of stress-controlled components.
-  const bool need_modulus = control_.any_stress_controlled();
   ContactConstants constants;
   constants.normal_damping = parameters_.normal_damping;
   constants.tangential_damping = parameters_.tangential_damping;
   ContactKinematics motion;
   motion.dt = dt_;
-  std::size_t sliding = 0;
-  for (std::size_t p = 0; p < pairs_.size(); ++p) {
+  for (std::size_t p = begin; p < end; ++p) {
     const std::size_t i = pairs_[p].i, j = pairs_[p].j;
     const Eigen::Vector3i& image = pairs_[p].image;
     Eigen::Vector3d r = position_[j] - position_[i];
@@ -58,24 +83,79 @@ void Engine::compute_forces() {
     constants.contact_diameter = pair_diameter_[p];
     constants.reduced_mass = pair_reduced_mass_[p];
     const ContactForce contact = contact_force(law_, constants, motion, pair_force_[p], pair_stiffness_[p]);
-    if (contact.sliding) ++sliding;
+    if (contact.sliding) ++sums.sliding;
     pair_normal_force_[p] = contact.elastic.normal_force;
-    force_[j] += contact.force;
-    force_[i] -= contact.force;
+    force[j] += contact.force;
+    force[i] -= contact.force;
     const Eigen::Vector3d moment = motion.normal.cross(contact.force);
-    torque_[i] -= arm_i * moment;
-    torque_[j] -= arm_j * moment;
+    torque[i] -= arm_i * moment;
+    torque[j] -= arm_j * moment;
     if (need_modulus) {  // the piston needs the stress and the cell stiffness at every step
-      stress.noalias() += contact.force * r.transpose();
+      sums.stress.noalias() += contact.force * r.transpose();
       // d sigma_aa / d eps_aa = sum K_N (n_a r_a)^2 / Omega and, for shear ab (eps_ab = eps_ba
       // together), 2 sum K_N (n_a r_b)^2 / Omega: the normal springs' share (docs/dynamics.md).
       const double k_n = contact.elastic.normal_stiffness;
-      modulus += k_n * motion.normal.cwiseProduct(r).cwiseAbs2();
+      sums.modulus += k_n * motion.normal.cwiseProduct(r).cwiseAbs2();
       for (int k = 0; k < 3; ++k) {
         const double arm = motion.normal[kShearAxes[k][0]] * r[kShearAxes[k][1]];
-        shear_modulus[k] += 2.0 * k_n * arm * arm;
+        sums.shear_modulus[k] += 2.0 * k_n * arm * arm;
       }
     }
+  }
+}
+
+void Engine::damp_locally(std::size_t k) {
+  const double lambda = parameters_.local_damping;
+  for (int a = 0; a < 3; ++a) {
+    // Cundall's local damping: oppose the force where it accelerates the grain.
+    const double v = velocity_[k][a] + 0.5 * dt_ * force_[k][a] * inverse_mass_[k];
+    const double w = spin_[k][a] + 0.5 * dt_ * torque_[k][a] * inverse_inertia_[k];
+    force_[k][a] -= lambda * std::abs(force_[k][a]) * (v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0));
+    torque_[k][a] -= lambda * std::abs(torque_[k][a]) * (w > 0.0 ? 1.0 : (w < 0.0 ? -1.0 : 0.0));
+  }
+}
+
+void Engine::compute_forces() {
+  const std::size_t n = position_.size();
+  // The cell stiffness only serves the piston of stress-controlled components.
+  const bool need_modulus = control_.any_stress_controlled();
+  const bool damping = parameters_.local_damping > 0.0;
+  if (threads_ == 1) {
+    accumulate_pairs(0, pairs_.size(), need_modulus, force_.data(), torque_.data(), slice_sums_[0]);
+    if (damping)
+      for (std::size_t k = 0; k < n; ++k) damp_locally(k);
+  } else {
+    // Slice s of the pairs into its own accumulators (slice 0 into the grains' own): the result
+    // does not depend on which thread runs it.
+    const std::size_t n_pairs = pairs_.size();
+    if (!team_.team) team_.team = std::make_unique<detail::SliceTeam>(threads_ - 1);
+    detail::SliceTeam& team = *team_.team;
+    team.run(threads_, [&](std::size_t slice) {
+      const std::size_t begin = n_pairs * slice / threads_, end = n_pairs * (slice + 1) / threads_;
+      Eigen::Vector3d* force = slice == 0 ? force_.data() : slice_force_[slice - 1].data();
+      Eigen::Vector3d* torque = slice == 0 ? torque_.data() : slice_torque_[slice - 1].data();
+      accumulate_pairs(begin, end, need_modulus, force, torque, slice_sums_[slice]);
+    });
+    // Each grain's slices added in slice order, then its damping; grains in threads_ blocks.
+    team.run(threads_, [&](std::size_t block) {
+      const std::size_t end = n * (block + 1) / threads_;
+      for (std::size_t k = n * block / threads_; k < end; ++k) {
+        for (std::size_t s = 1; s < threads_; ++s) {
+          force_[k] += slice_force_[s - 1][k];
+          torque_[k] += slice_torque_[s - 1][k];
+        }
+        if (damping) damp_locally(k);
+      }
+    });
+  }
+  Eigen::Matrix3d stress = slice_sums_[0].stress;
+  Eigen::Vector3d modulus = slice_sums_[0].modulus, shear_modulus = slice_sums_[0].shear_modulus;
+  std::size_t sliding = slice_sums_[0].sliding;
+  for (std::size_t s = 1; s < threads_; ++s) {
+    stress += slice_sums_[s].stress;
+    modulus += slice_sums_[s].modulus;
+    shear_modulus += slice_sums_[s].shear_modulus;
+    sliding += slice_sums_[s].sliding;
   }
   sliding_ = sliding;
   const double omega_volume = volume();
@@ -89,17 +169,6 @@ void Engine::compute_forces() {
   }
   cell_modulus_ = modulus / omega_volume;
   cell_shear_modulus_ = shear_modulus / omega_volume;
-  if (parameters_.local_damping > 0.0) {
-    const double lambda = parameters_.local_damping;
-    for (std::size_t k = 0; k < n; ++k)
-      for (int a = 0; a < 3; ++a) {
-        // Cundall's local damping: oppose the force where it accelerates the grain.
-        const double v = velocity_[k][a] + 0.5 * dt_ * force_[k][a] * inverse_mass_[k];
-        const double w = spin_[k][a] + 0.5 * dt_ * torque_[k][a] * inverse_inertia_[k];
-        force_[k][a] -= lambda * std::abs(force_[k][a]) * (v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0));
-        torque_[k][a] -= lambda * std::abs(torque_[k][a]) * (w > 0.0 ? 1.0 : (w < 0.0 ? -1.0 : 0.0));
-      }
-  }
 }
 
 }  // namespace granet::dynamics

@@ -2,6 +2,7 @@
 // run resumed from a checkpoint file ends where the uninterrupted run ends.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <optional>
 
@@ -43,6 +44,86 @@ TEST(Determinism, SameInputSameTrajectoryBitForBit) {
   Engine b(start(), EngineParameters{}, CellControl::isotropic(1e6));
   a.run(3000);
   b.run(3000);
+  expect_identical(a, b);
+}
+
+TEST(Determinism, TwoRunsWithTwoThreadsAreBitwiseIdentical) {
+  // Also 3 threads on this 2-core machine: the slices' sums do not depend on which thread
+  // runs which slice, nor on whether a helper thread was scheduled at all.
+  for (unsigned threads : {2u, 3u}) {
+    EngineParameters parameters;
+    parameters.threads = threads;
+    parameters.local_damping = 0.1;  // the damping runs per grain block in the threaded loop
+    Engine a(start(), parameters, CellControl::isotropic(1e6));
+    Engine b(start(), parameters, CellControl::isotropic(1e6));
+    ASSERT_EQ(a.n_threads(), threads);
+    a.run(3000);
+    b.run(3000);
+    expect_identical(a, b);
+  }
+}
+
+TEST(Determinism, OneAndTwoThreadsDifferOnlyInRoundOffAtFirst) {
+  // The slices are added in another order than the serial loop's: the forces differ in their
+  // last bits, and after a few steps the positions by round-off only (the trajectories diverge
+  // later, chaotically; docs/dynamics.md).
+  EngineParameters one, two;
+  two.threads = 2;
+  Engine a(start(), one, CellControl::isotropic(1e6));
+  Engine b(start(), two, CellControl::isotropic(1e6));
+  EXPECT_EQ(a.n_threads(), 1u);
+  a.run(50);
+  b.run(50);
+  const Packing pa = a.packing(), pb = b.packing();
+  const double size = a.cell_matrix().norm();
+  for (std::size_t k = 0; k < pa.n_grains(); ++k)
+    ASSERT_LE((pa.position[k] - pb.position[k]).norm(), 1e-12 * size) << "grain " << k;
+  EXPECT_NEAR(a.stress().trace(), b.stress().trace(), 1e-10 * std::abs(a.stress().trace()));
+}
+
+TEST(Determinism, TheAutomaticThreadCountFollowsTheGrainCount) {
+  EngineParameters automatic;
+  EXPECT_EQ(automatic.resolved_threads(3999), 1u);
+  EXPECT_EQ(automatic.resolved_threads(4000), 2u);
+  automatic.threads = 3;
+  EXPECT_EQ(automatic.resolved_threads(10), 3u);
+  EngineParameters too_many;
+  too_many.threads = 1000;
+  EXPECT_THROW(too_many.validate(), InputError);
+}
+
+TEST(Checkpoint, ResumedRunWithTwoThreadsEndsBitwise) {
+  const std::int64_t total = 6000;
+  EngineParameters parameters;
+  parameters.skin_fraction = 0.002;
+  parameters.threads = 2;
+  Engine uninterrupted(start(), parameters, CellControl::isotropic(1e6));
+  uninterrupted.set_friction(0.4);  // as above: a rebuild then falls after step 2000
+  const std::string path = testing::scratch_path("checkpoint-threads.h5");
+  std::int64_t checkpoint_step = -1;
+  uninterrupted.set_rebuild_hook([&](const Engine& e) {
+    if (checkpoint_step < 0 && e.step_count() >= 2000) {
+      write_granet_hdf5(path, std::vector<PackingState>{e.state()});
+      checkpoint_step = e.step_count();
+    }
+  });
+  uninterrupted.run(total);
+  ASSERT_GE(checkpoint_step, 2000) << "no neighbour rebuild after step 2000";
+  ASSERT_LT(checkpoint_step, total);
+  Engine resumed = Engine::resume(read_granet_hdf5_state(path, 0));
+  EXPECT_EQ(resumed.n_threads(), 2u) << "the thread count comes from the checkpoint";
+  resumed.run(total - resumed.step_count());
+  expect_identical(uninterrupted, resumed);
+}
+
+TEST(Checkpoint, ACopiedEngineRunsOnItsOwnThreads) {
+  EngineParameters parameters;
+  parameters.threads = 2;
+  Engine a(start(), parameters, CellControl::isotropic(1e6));
+  a.run(100);
+  Engine b = a;  // the copy starts its own helper thread
+  a.run(500);
+  b.run(500);
   expect_identical(a, b);
 }
 

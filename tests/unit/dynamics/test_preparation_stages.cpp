@@ -18,7 +18,8 @@
 // of the six states from both codes: every dataset and attribute equal). The records that say
 // so are newer than these values and left out of the fingerprint: run/fixed_shear,
 // run/control_shear_*, and the shear components that the text run/control now names after
-// the three normal ones.
+// the three normal ones. Likewise run/threads (the force loop's thread count, newer than these
+// values; 0, automatic, which is one thread at these sizes: the trajectory is the serial one).
 #include <gtest/gtest.h>
 
 #include <map>
@@ -73,7 +74,7 @@ std::uint64_t fingerprint(const PackingState& s) {
   std::map<std::string, double> numbers = s.run_numbers;
   for (const auto& [name, value] : s.run_integers) numbers[name] = static_cast<double>(value);
   for (const auto& [name, value] : numbers) {
-    if (name == "fixed_shear" || name.rfind("control_shear_", 0) == 0) continue;
+    if (name == "fixed_shear" || name == "threads" || name.rfind("control_shear_", 0) == 0) continue;
     f.text(name);
     f.number(value);
   }

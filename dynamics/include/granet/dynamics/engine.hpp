@@ -1,10 +1,11 @@
 #pragma once
 // The DEM engine: frictional Hertz-Mindlin spheres in a periodic, homogeneously deforming
-// cell, integrated by velocity Verlet (docs/dynamics.md). Serial and deterministic: the same
-// state and parameters give a bitwise-identical trajectory.
+// cell, integrated by velocity Verlet (docs/dynamics.md). Deterministic: the same state and
+// parameters (the thread count among them) give a bitwise-identical trajectory.
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,21 @@
 #include "granet/dynamics/engine_parameters.hpp"
 
 namespace granet::dynamics {
+
+namespace detail {
+class SliceTeam;
+/// The force loop's helper threads (force_loop.cpp), started at the first threaded step. A copy
+/// of an engine starts its own: copying a handle gives an empty one.
+struct SliceTeamHandle {
+  SliceTeamHandle();
+  ~SliceTeamHandle();
+  SliceTeamHandle(const SliceTeamHandle&);
+  SliceTeamHandle& operator=(const SliceTeamHandle&);
+  SliceTeamHandle(SliceTeamHandle&&) noexcept;
+  SliceTeamHandle& operator=(SliceTeamHandle&&) noexcept;
+  std::unique_ptr<SliceTeam> team;
+};
+}  // namespace detail
 
 class Engine {
 public:
@@ -78,6 +94,8 @@ public:
   std::size_t n_contacts() const;
   std::size_t n_sliding() const { return sliding_; }
   std::size_t n_neighbour_rebuilds() const { return rebuilds_; }
+  /// Threads of the force loop (EngineParameters::threads resolved for this packing).
+  unsigned n_threads() const { return threads_; }
   /// Fraction of contacts whose |F_T| is within `margin` of mu F_N.
   double fraction_near_coulomb(double margin = 0.01) const;
 
@@ -87,12 +105,26 @@ private:
     Eigen::Vector3i image;  ///< r_ij = x_j + h image - x_i
   };
 
+  /// What one slice of the pairs adds to the cell's sums (reduced in slice order).
+  struct PairSums {
+    Eigen::Matrix3d stress = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d modulus = Eigen::Vector3d::Zero(), shear_modulus = Eigen::Vector3d::Zero();
+    std::size_t sliding = 0;
+  };
+
   struct ResumeTag {};
   Engine(const PackingState& checkpoint, const std::string& where, ResumeTag);
   void initialise(const Packing& packing);
   void rebuild_neighbours(bool wrap);
   bool neighbours_stale() const;
   void compute_forces();
+  /// The pairs [begin, end) through the contact kernel: forces and torques summed into
+  /// `force` and `torque` (zeroed first) in pair order, the cell's sums into `sums`.
+  void accumulate_pairs(std::size_t begin, std::size_t end, bool need_modulus, Eigen::Vector3d* force,
+                        Eigen::Vector3d* torque, PairSums& sums);
+  /// Cundall's local damping of grain k.
+  void damp_locally(std::size_t k);
+  void allocate_threads();
   void compute_forces_without_history();
   void finish_step();
   void update_cell_rate();
@@ -135,6 +167,11 @@ private:
   double smallest_radius_ = 0.0;
   bool inside_rebuild_hook_ = false;
   RebuildHook rebuild_hook_;
+  // Threads: slice s > 0 of the pairs sums into slice_force_[s - 1] (slice 0 into force_).
+  unsigned threads_ = 1;
+  std::vector<std::vector<Eigen::Vector3d>> slice_force_, slice_torque_;
+  std::vector<PairSums> slice_sums_;
+  detail::SliceTeamHandle team_;  ///< the threads_ - 1 helpers; none for one thread
   // Time.
   double dt_ = 0.0;
   double pending_dt_ = 0.0;  ///< step to use from the next step on (set at rebuilds)

@@ -29,6 +29,17 @@ struct EngineParameters {
   /// Stress scale [Pa] that sets the time step while there are no contacts (a gas): the
   /// stiffness of a contact under that stress. 0 = use the imposed stress (or 10 kPa).
   double reference_stress = 0.0;
+  /// Threads of the force loop: its pairs are cut into this many fixed slices, each summed
+  /// into its own accumulators, which are added in slice order, so a run is bitwise
+  /// reproducible for a given count (and differs in round-off between counts). 0 = automatic:
+  /// 1 below kAutoThreadsFrom grains, 2 from there on.
+  unsigned threads = 0;
+  /// The grain count from which `threads = 0` means 2 threads.
+  static constexpr std::size_t kAutoThreadsFrom = 4000;
+  /// The thread count for n grains.
+  unsigned resolved_threads(std::size_t n_grains) const {
+    return threads > 0 ? threads : (n_grains >= kAutoThreadsFrom ? 2u : 1u);
+  }
   void validate() const;
 };
 

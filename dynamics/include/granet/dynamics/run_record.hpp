@@ -74,7 +74,9 @@ struct Record<EngineParameters> {
       field("cell_mass_factor", &EngineParameters::cell_mass_factor),
       field("cell_damping", &EngineParameters::cell_damping),
       field("max_strain_rate", &EngineParameters::max_strain_rate),
-      field("reference_stress", &EngineParameters::reference_stress));
+      field("reference_stress", &EngineParameters::reference_stress),
+      // Optional: files written before the threaded force loop lack it (automatic then).
+      field("threads", &EngineParameters::threads, Presence::optional));
 };
 
 template <>
