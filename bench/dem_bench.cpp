@@ -1,10 +1,12 @@
 // The DEM benchmark of docs/benchmarks.md (driven by bench/run_dem_bench.sh):
-//   dem_bench prepare OUT.h5 OUT.lmp  a dense 4000-grain packing in equilibrium (the shipped
-//                                     500-grain packing relaxed without friction at 100 kPa,
-//                                     replicated 2x2x2) and the same grains as a LAMMPS data file
-//   dem_bench run PACKING.h5 STEPS    granet's engine on it for STEPS steps at fixed cell: one
-//                                     JSON line with the rate and the time step and skin used,
-//                                     which the script hands to LAMMPS
+//   dem_bench prepare SMALL OUT.h5 OUT.lmp [TIMES]
+//       a dense packing in equilibrium (the shipped 500-grain packing relaxed without friction
+//       at 100 kPa, replicated TIMES^3 times: 2 gives 4000 grains, the default, 4 gives 32 000)
+//       and the same grains as a LAMMPS data file
+//   dem_bench run PACKING.h5 STEPS [THREADS]
+//       granet's engine on it for STEPS steps at fixed cell with THREADS force-loop threads
+//       (default 0, automatic): one JSON line with the rate and the time step and skin used,
+//       which the script hands to LAMMPS
 #include <sys/resource.h>
 
 #include <chrono>
@@ -59,7 +61,8 @@ double peak_mb() {
 int main(int argc, char** argv) {
   try {
     const std::string mode = argc > 1 ? argv[1] : "";
-    if (mode == "prepare" && argc == 5) {
+    if (mode == "prepare" && (argc == 5 || argc == 6)) {
+      const int times = argc == 6 ? std::stoi(argv[5]) : 2;
       Packing small = read_packing(argv[2]).packing;
       small.material.friction = 0.0;  // frictionless: no tangential history to replicate
       dynamics::Engine engine(small, dynamics::EngineParameters{}, dynamics::CellControl::isotropic(1e5));
@@ -67,7 +70,7 @@ int main(int argc, char** argv) {
       options.criteria.force = options.criteria.torque = 1e-6;
       const auto result = dynamics::relax(engine, options);
       if (!result.converged) throw std::runtime_error("prepare: the 500-grain packing did not equilibrate");
-      Packing big = replicate(engine.packing(), 2);
+      Packing big = replicate(engine.packing(), times);
       big.material.friction = 0.3;
       write_granet_hdf5(argv[3], big);
       write_lammps_data(argv[4], big);
@@ -75,10 +78,12 @@ int main(int argc, char** argv) {
                    static_cast<long long>(result.steps));
       return 0;
     }
-    if (mode == "run" && argc == 4) {
+    if (mode == "run" && (argc == 4 || argc == 5)) {
       const Packing p = read_packing(argv[2]).packing;
       const long steps = std::stol(argv[3]);
-      dynamics::Engine engine(p, dynamics::EngineParameters{}, dynamics::CellControl::fixed());
+      dynamics::EngineParameters parameters;
+      if (argc == 5) parameters.threads = static_cast<unsigned>(std::stoul(argv[4]));
+      dynamics::Engine engine(p, parameters, dynamics::CellControl::fixed());
       const double dt = engine.time_step();
       const auto start = std::chrono::steady_clock::now();
       engine.run(steps);
@@ -93,12 +98,13 @@ int main(int argc, char** argv) {
                                   {"time_step", dt},
                                   {"skin", engine.parameters().skin_fraction * smallest},
                                   {"contacts", engine.n_contacts()},
+                                  {"threads", engine.n_threads()},
                                   {"rebuilds", engine.n_neighbour_rebuilds()},
                                   {"peak_memory_mb", peak_mb()}};
       std::cout << out.dump() << std::endl;
       return 0;
     }
-    std::cerr << "usage: dem_bench prepare SMALL OUT.h5 OUT.lmp | dem_bench run PACKING.h5 STEPS\n";
+    std::cerr << "usage: dem_bench prepare SMALL OUT.h5 OUT.lmp [TIMES] | dem_bench run PACKING.h5 STEPS [THREADS]\n";
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "dem_bench: " << e.what() << '\n';
