@@ -31,12 +31,14 @@ field_of() { echo "$1" | sed -E "s/.*\"$2\":([0-9.e+-]+).*/\1/"; }
 median() { printf '%s\n' "$@" | sort -g | sed -n 2p; }
 
 # One repetition of a code, appended to rates[NAME] and memory[NAME]:
-#   run_granet NAME BINARY THREADS PACKING STEPS; run_lammps NAME RANKS INPUT GRAINS STEPS
+#   run_granet NAME BINARY THREADS|- PACKING STEPS; run_lammps NAME RANKS INPUT GRAINS STEPS
 declare -A rates memory
 record() { rates[$1]="${rates[$1]:-} $2"; memory[$1]="${memory[$1]:-} $3"; }
 run_granet() {
   local line
-  line=$(/usr/bin/time -v -o "$work/time.txt" "$2" run "$4" "$5" "$3")
+  local threads=("$3")
+  [ "$3" = - ] && threads=()  # a baseline from before --threads: one thread, unasked
+  line=$(/usr/bin/time -v -o "$work/time.txt" "$2" run "$4" "$5" "${threads[@]}")
   record "$1" "$(rate_of "$line")" "$(peak_kb "$work/time.txt")"
   last_line=$line
 }
@@ -58,7 +60,7 @@ for n in $sizes; do
     "$packing.h5" "$packing.lmp" "$times"
   rates=() memory=()
   for repetition in 1 2 3; do
-    if [ -n "$baseline" ]; then run_granet baseline "$baseline" 1 "$packing.h5" "$run_steps"; fi
+    if [ -n "$baseline" ]; then run_granet baseline "$baseline" - "$packing.h5" "$run_steps"; fi
     run_granet granet1 "$build/bench/dem_bench" 1 "$packing.h5" "$run_steps"
     run_granet granet2 "$build/bench/dem_bench" 2 "$packing.h5" "$run_steps"
     dt=$(field_of "$last_line" time_step) skin=$(field_of "$last_line" skin) contacts=$(field_of "$last_line" contacts)
@@ -94,7 +96,10 @@ LMP
     local r m
     r=$(median ${rates[$1]}) m=$(median ${memory[$1]})
     awk -v label="$2" -v count="$3" -v r="$r" -v m="$m" -v runs="${rates[$1]}" -v l1="$l1" -v same="$4" 'BEGIN {
-      printf "| %s | %s | %.3g | %s | %.0f | %.2f | %.2f |\n", label, count, r, runs, m / 1024, r / l1, r / same
+      n = split(runs, each, " ")
+      list = ""
+      for (k = 1; k <= n; ++k) list = list (k > 1 ? ", " : "") sprintf("%.2f", each[k] / 1e6)
+      printf "| %s | %s | %.2f M | %s M | %.0f | %.2f | %.2f |\n", label, count, r / 1e6, list, m / 1024, r / l1, r / same
     }'
   }
   row granet1 granet 1 "$l1"
