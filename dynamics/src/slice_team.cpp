@@ -2,16 +2,6 @@
 #include "slice_team.hpp"
 
 namespace granet::dynamics::detail {
-namespace {
-
-/// A short wait in a spin loop: the CPU's pause hint, without giving the core away.
-inline void relax_cpu() {
-#if defined(__x86_64__) || defined(__i386__)
-  __builtin_ia32_pause();
-#endif
-}
-
-}  // namespace
 
 SliceTeam::SliceTeam(unsigned helpers) {
   helpers_.reserve(helpers);
@@ -47,22 +37,14 @@ void SliceTeam::run(std::size_t count, const std::function<void(std::size_t)>& t
   }
   wake_.notify_all();
   work_on(*job);
-  // Only tasks a helper has claimed remain; wait for them (they are running): spin first, as
-  // a yield would hand the core to any other runnable process for a whole quantum.
-  for (int k = 0; job->done.load(std::memory_order_acquire) < count; ++k) {
-    if (k < 100000)
-      relax_cpu();
-    else
-      std::this_thread::yield();
-  }
+  // Only tasks a helper has claimed remain; wait for them (they are running).
+  while (job->done.load(std::memory_order_acquire) < count) std::this_thread::yield();
 }
 
 void SliceTeam::help() {
   std::uint64_t seen = 0;
   for (;;) {
-    // Spin for the next job (the engine posts two per step, with the serial part of a step in
-    // between), then yield for a while, then sleep.
-    for (int k = 0; k < 20000 && generation_.load(std::memory_order_acquire) == seen; ++k) relax_cpu();
+    // Spin briefly for the next job (the engine posts two per step), then sleep.
     for (int k = 0; k < 2000 && generation_.load(std::memory_order_acquire) == seen; ++k) std::this_thread::yield();
     std::shared_ptr<Job> job;
     {
