@@ -54,10 +54,23 @@ void EngineParameters::validate() const {
   check(cell_damping >= 0.0 && std::isfinite(cell_damping), "cell damping must be finite and >= 0");
   check(max_strain_rate > 0.0, "maximum strain rate must be > 0");
   check(reference_stress >= 0.0 && std::isfinite(reference_stress), "reference stress must be finite and >= 0");
+  check(threads <= 256, "threads must lie in [0, 256] (0 = automatic)");
 }
 
+namespace {
+
+/// A checkpoint written before the force loop had threads lacks run/threads: it was serial, and
+/// resumes so, bitwise.
+EngineParameters serial_parameters() {
+  EngineParameters p;
+  p.threads = 1;
+  return p;
+}
+
+}  // namespace
+
 Engine::Engine(const PackingState& checkpoint, const std::string& where, ResumeTag)
-    : parameters_(read_record<EngineParameters>(checkpoint, where)),
+    : parameters_(read_record<EngineParameters>(checkpoint, where, serial_parameters())),
       control_(read_record<CellControl>(checkpoint, where)),
       law_(checkpoint.packing.material),
       material_(checkpoint.packing.material) {
