@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """How the stress ratio K0 = (s22 + s33) / (2 s11) along the seed's oedometric loading follows the
 DEM's settings (docs/preparation.md, "K0 against the protocol"): one stored state taken through
 the seed's loading levels by `granet compress` once per variant of its options, side by side,

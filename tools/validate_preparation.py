@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """The validation of docs/preparation.md: every state of the seed prepared from SAMPLES gases
 (`granet prepare --state S --n N --seed K --json`), the sample means and spreads of Phi, z, z*,
 x0, K0, c2, f2 and the wall time, and the seed-1 state of each taken through the seed's path
