@@ -5,7 +5,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "granet/dynamics/compression.hpp"
+#include "granet/dynamics/checkpoint.hpp"
 
 namespace granet::apps {
 

@@ -118,14 +118,15 @@ nlohmann::json run_compress(CompressCommandOptions& o, bool root, const ReadResu
   if (table) std::printf("%-9s %-12s %9s %7s %6s %6s %6s %6s %7s %7s %6s %8s %s\n", "branch", "sigma1 Pa", "eps11",
                            "phi", "z", "z*", "x0", "K0", "c2", "f2", "slip", "seconds", "equilibrium");
   // Every stored state: its summary into its run/ record, the series rewritten (atomically, so
-  // a killed path keeps its states), and a row of the table and the JSON.
-  auto store = [&](PackingState state, PathRow row) {
+  // a killed path keeps its states; `write` false defers that to a later state), and a row of
+  // the table and the JSON.
+  auto store = [&](PackingState state, PathRow row, bool write = true) {
     const network::ContactNetwork net = network::build_contact_network(state.packing);
     const network::StateSummary summary = network::summarize(state.packing, net);
     if (!std::isfinite(row.sigma1)) row.sigma1 = summary.stress(0, 0);  // the start: as measured
     describe_state(state, summary);
     series.push_back(std::move(state));
-    write_granet_hdf5(o.out, series);
+    if (write) write_granet_hdf5(o.out, series);
     rows.push_back(row_json(series.size() - 1, row, summary));
     if (table) print_row(row, summary);
     std::fflush(stdout);
@@ -149,10 +150,17 @@ nlohmann::json run_compress(CompressCommandOptions& o, bool root, const ReadResu
       const auto equilibrium = state.run_texts.find("equilibrium");
       const std::string met = equilibrium == state.run_texts.end() ? "unknown" : equilibrium->second;
       const bool loading = number("loading") != 0.0;
-      store(state, {k == 0 ? "start" : loading ? "loading" : "unloading", k == 0 ? std::numeric_limits<double>::quiet_NaN() : number("sigma1"),
-                    state.strain, k == 0 ? std::numeric_limits<double>::quiet_NaN() : number("near_coulomb_fraction"),
-                    k == 0 ? 0 : static_cast<std::int64_t>(number("level_steps")), 0.0, met != "not met",
-                    k == 0 ? met : met == "met" ? "met" : "NOT met"});
+      const bool start = k == 0;
+      const double unknown = std::numeric_limits<double>::quiet_NaN();
+      const PathRow row{start ? "start" : loading ? "loading" : "unloading",
+                        start ? unknown : number("sigma1"),
+                        state.strain,
+                        start ? unknown : number("near_coulomb_fraction"),
+                        start ? 0 : static_cast<std::int64_t>(number("level_steps")),
+                        0.0,
+                        met != "not met",
+                        start ? met : met == "met" ? "met" : "NOT met"};
+      store(state, row, /*write=*/k + 1 == stored.size());  // the series once, not once per state
     }
   } else {
     // The series starts with the state the path starts from (its record kept), so that its

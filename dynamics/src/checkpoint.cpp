@@ -49,6 +49,29 @@ PackingState read_checkpoint(const std::string& path) {
   return read_granet_hdf5_state(path, -1);
 }
 
+void add_engine_options(const std::string& prefix, const EquilibriumCriteria& criteria,
+                        const EngineParameters& parameters, OptionNumbers& options) {
+  options[prefix + "criterion_force"] = criteria.force;
+  options[prefix + "criterion_torque"] = criteria.torque;
+  options[prefix + "criterion_stress"] = criteria.stress;
+  options[prefix + "criterion_kinetic"] = criteria.kinetic;
+  options[prefix + "local_damping"] = parameters.local_damping;
+  options[prefix + "normal_damping"] = parameters.normal_damping;
+  options[prefix + "tangential_damping"] = parameters.tangential_damping;
+  options[prefix + "time_step_fraction"] = parameters.time_step_fraction;
+  options[prefix + "skin_fraction"] = parameters.skin_fraction;
+  options[prefix + "cell_mass_factor"] = parameters.cell_mass_factor;
+  options[prefix + "cell_damping"] = parameters.cell_damping;
+}
+
+double checkpoint_number(const PackingState& checkpoint, const std::string& name, const std::string& where,
+                         const std::string& command) {
+  const auto found = checkpoint.run_numbers.find(name);
+  GRANET_REQUIRE(found != checkpoint.run_numbers.end(),
+                 where + ": run/" + name + ": missing (not a checkpoint of " + command + ")");
+  return found->second;
+}
+
 void write_options(const OptionNumbers& options, PackingState& state) {
   for (const auto& [name, value] : options) state.run_numbers[name] = value;
 }

@@ -31,18 +31,13 @@ void write_cursor(const PathCursor& c, PackingState& s) {
   write_record(c.relax, s);
 }
 
-double required_number(const PackingState& s, const std::string& name, const std::string& where) {
-  const auto found = s.run_numbers.find(name);
-  GRANET_REQUIRE(found != s.run_numbers.end(), where + ": run/" + name + ": missing (not a checkpoint of compress)");
-  return found->second;
-}
-
 PathCursor read_cursor(const PackingState& s, const std::string& where) {
+  const auto number = [&](const char* name) { return checkpoint_number(s, name, where, "compress"); };
   PathCursor c;
-  c.level = static_cast<std::size_t>(required_number(s, "path_cursor_level", where));
-  c.phase = static_cast<int>(required_number(s, "path_cursor_phase", where));
-  c.level_first_step = static_cast<std::int64_t>(required_number(s, "path_cursor_level_first_step", where));
-  c.phase_end = static_cast<std::int64_t>(required_number(s, "path_cursor_phase_end", where));
+  c.level = static_cast<std::size_t>(number("path_cursor_level"));
+  c.phase = static_cast<int>(number("path_cursor_phase"));
+  c.level_first_step = static_cast<std::int64_t>(number("path_cursor_level_first_step"));
+  c.phase_end = static_cast<std::int64_t>(number("path_cursor_phase_end"));
   c.relax = read_record<RelaxationProgress>(s, where);
   GRANET_REQUIRE(c.phase >= PathCursor::reach && c.phase <= PathCursor::settle, where + ": run/path_cursor_phase: unknown");
   return c;
@@ -58,16 +53,7 @@ OptionNumbers path_options(const CompressionOptions& o) {
   n["path_stabilization_steps"] = static_cast<double>(o.stabilization_steps);
   n["path_fixed_shear"] = o.fixed_shear;
   n["path_max_steps_per_level"] = static_cast<double>(o.max_steps_per_level);
-  n["path_criterion_force"] = o.criteria.force;
-  n["path_criterion_torque"] = o.criteria.torque;
-  n["path_criterion_stress"] = o.criteria.stress;
-  n["path_criterion_kinetic"] = o.criteria.kinetic;
-  n["path_local_damping"] = o.parameters.local_damping;
-  n["path_normal_damping"] = o.parameters.normal_damping;
-  n["path_tangential_damping"] = o.parameters.tangential_damping;
-  n["path_time_step_fraction"] = o.parameters.time_step_fraction;
-  n["path_cell_mass_factor"] = o.parameters.cell_mass_factor;
-  n["path_cell_damping"] = o.parameters.cell_damping;
+  add_engine_options("path_", o.criteria, o.parameters, n);
   return n;
 }
 

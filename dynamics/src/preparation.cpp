@@ -136,16 +136,8 @@ OptionNumbers preparation_options(const PreparationOptions& o) {
   n["prepare_frictional_damping"] = o.frictional_damping;
   n["prepare_settling_damping"] = o.settling_damping;
   n["prepare_fixed_shear"] = o.fixed_shear;
-  n["prepare_criterion_force"] = o.criteria.force;
-  n["prepare_criterion_torque"] = o.criteria.torque;
-  n["prepare_criterion_stress"] = o.criteria.stress;
-  n["prepare_criterion_kinetic"] = o.criteria.kinetic;
   n["prepare_max_steps_per_stage"] = static_cast<double>(o.max_steps_per_stage);
-  n["prepare_local_damping"] = o.parameters.local_damping;
-  n["prepare_normal_damping"] = o.parameters.normal_damping;
-  n["prepare_time_step_fraction"] = o.parameters.time_step_fraction;
-  n["prepare_cell_mass_factor"] = o.parameters.cell_mass_factor;
-  n["prepare_cell_damping"] = o.parameters.cell_damping;
+  add_engine_options("prepare_", o.criteria, o.parameters, n);
   return n;
 }
 
@@ -169,12 +161,6 @@ void write_progress(const StageCursor& c, const std::vector<StageReport>& done, 
   s.run_texts["prepare_rng"] = generator.str();
 }
 
-double checkpoint_number(const PackingState& s, const std::string& name, const std::string& where) {
-  const auto found = s.run_numbers.find(name);
-  GRANET_REQUIRE(found != s.run_numbers.end(), where + ": run/" + name + ": missing (not a checkpoint of prepare)");
-  return found->second;
-}
-
 }  // namespace
 
 PreparationResult prepare(const PreparationOptions& o, const StageProgress& progress,
@@ -193,10 +179,10 @@ PreparationResult prepare(const PreparationOptions& o, const StageProgress& prog
     const std::string& where = checkpoints.schedule.path;
     const PackingState checkpoint = read_checkpoint(where);
     require_same_options(checkpoint, options, where);
-    cursor.stage = static_cast<std::size_t>(checkpoint_number(checkpoint, "prepare_cursor_stage", where));
-    cursor.phase = static_cast<int>(checkpoint_number(checkpoint, "prepare_cursor_phase", where));
-    cursor.stage_first_step =
-        static_cast<std::int64_t>(checkpoint_number(checkpoint, "prepare_cursor_stage_first_step", where));
+    const auto number = [&](const std::string& name) { return checkpoint_number(checkpoint, name, where, "prepare"); };
+    cursor.stage = static_cast<std::size_t>(number("prepare_cursor_stage"));
+    cursor.phase = static_cast<int>(number("prepare_cursor_phase"));
+    cursor.stage_first_step = static_cast<std::int64_t>(number("prepare_cursor_stage_first_step"));
     cursor.relax = read_record<RelaxationProgress>(checkpoint, where);
     GRANET_REQUIRE(cursor.stage < protocol.stages.size() && cursor.phase >= StageCursor::begin &&
                        cursor.phase <= StageCursor::settle,
@@ -206,9 +192,9 @@ PreparationResult prepare(const PreparationOptions& o, const StageProgress& prog
       const Stage& stage = protocol.stages[k];
       s.name = stage.name;
       s.friction = stage.friction == StageFriction::final ? o.material.friction : 0.0;
-      s.steps = static_cast<std::int64_t>(checkpoint_number(checkpoint, stage_prefix(k) + "steps", where));
-      s.converged = checkpoint_number(checkpoint, stage_prefix(k) + "converged", where) != 0.0;
-      s.solid_fraction = checkpoint_number(checkpoint, stage_prefix(k) + "solid_fraction", where);
+      s.steps = static_cast<std::int64_t>(number(stage_prefix(k) + "steps"));
+      s.converged = number(stage_prefix(k) + "converged") != 0.0;
+      s.solid_fraction = number(stage_prefix(k) + "solid_fraction");
       s.report = read_prefixed_report(checkpoint, stage_prefix(k), where);
       result.stages.push_back(s);
     }
@@ -223,28 +209,29 @@ PreparationResult prepare(const PreparationOptions& o, const StageProgress& prog
   for (std::size_t k = 0; k < result.stages.size(); ++k)
     result.stages[k].description = protocol.stages[k].describe(o, how);
 
-  std::optional<Engine> fresh;
-  double mean_diameter = 0.0;
+  // The grains: a new gas, or the checkpoint's (the same grains in the same order).
+  std::optional<Packing> gas_start;
   if (!resumed) {
     GasOptions gas;
     gas.n = o.n;
     gas.smallest_diameter = o.smallest_diameter;
     gas.solid_fraction = o.gas_solid_fraction;
     gas.material = o.material;
-    const Packing start = granular_gas(gas, rng);
-    mean_diameter = std::accumulate(start.diameter.begin(), start.diameter.end(), 0.0) / start.n_grains();
+    gas_start = granular_gas(gas, rng);
+  }
+  const std::vector<double> diameters = resumed ? resumed->packing().diameter : gas_start->diameter;
+  const double mean_diameter = std::accumulate(diameters.begin(), diameters.end(), 0.0) / diameters.size();
+  const double rate_cap = o.inertia / (mean_diameter * std::sqrt(o.material.density / o.sigma1));
+  std::optional<Engine> fresh;
+  if (!resumed) {
     EngineParameters parameters = o.parameters;
-    parameters.max_strain_rate = o.inertia / (mean_diameter * std::sqrt(o.material.density / o.sigma1));
+    parameters.max_strain_rate = rate_cap;
     parameters.reference_stress = o.sigma1;
     CellControl target = protocol.oedometric ? CellControl::oedometric(o.sigma1) : CellControl::isotropic(o.sigma1);
     if (o.fixed_shear) target = target.with_fixed_shear();
-    fresh.emplace(start, parameters, target);
-  } else {
-    const Packing grains = resumed->packing();  // the same grains, in the same order
-    mean_diameter = std::accumulate(grains.diameter.begin(), grains.diameter.end(), 0.0) / grains.n_grains();
+    fresh.emplace(*gas_start, parameters, target);
   }
   Engine& engine = resumed ? *resumed : *fresh;
-  const double rate_cap = o.inertia / (mean_diameter * std::sqrt(o.material.density / o.sigma1));
   const double final_friction = o.material.friction;
   Checkpointer checkpointer(checkpoints.schedule, [&](PackingState& s) {
     write_options(options, s);

@@ -36,8 +36,7 @@ void expect_same_series(const std::string& a_path, const std::string& b_path) {
     for (std::size_t c = 0; c < x.packing.contacts.size(); ++c)
       ASSERT_EQ(x.packing.contacts[c].tangential_force, y.packing.contacts[c].tangential_force) << "state " << s;
     // The run/ records, but the source (the file names differ).
-    auto numbers = x.run_numbers;
-    EXPECT_EQ(numbers, y.run_numbers) << "state " << s;
+    EXPECT_EQ(x.run_numbers, y.run_numbers) << "state " << s;
     auto texts_x = x.run_texts, texts_y = y.run_texts;
     texts_x.erase("source");
     texts_y.erase("source");
@@ -61,12 +60,22 @@ bool kill_after_first_checkpoint(const std::string& command, const std::string& 
 
 const std::string prepare_options = "prepare --quiet --state DLo --n 60 --seed 4 --inertia 3e-2 ";
 
+/// The outputs of an uninterrupted run (`whole`) and of one to kill and resume (`part`, with its
+/// default checkpoint file), the latter two removed.
+struct Outputs {
+  std::string whole, part, checkpoint;
+  explicit Outputs(const std::string& name)
+      : whole(testing::scratch_path(name + "-whole.h5")),
+        part(testing::scratch_path(name + "-part.h5")),
+        checkpoint(part + ".checkpoint.h5") {
+    std::filesystem::remove(part);
+    std::filesystem::remove(checkpoint);
+  }
+};
+
 TEST(CheckpointsCli, PrepareKilledAndResumedEndsBitwiseAsUninterrupted) {
-  const std::string whole = testing::scratch_path("prepare-whole.h5");
-  const std::string part = testing::scratch_path("prepare-part.h5");
-  const std::string checkpoint = part + ".checkpoint.h5";
-  std::filesystem::remove(part);
-  std::filesystem::remove(checkpoint);
+  const Outputs out("prepare");
+  const std::string &whole = out.whole, &part = out.part, &checkpoint = out.checkpoint;
   const CommandResult uninterrupted = run(granet_command(prepare_options + "--out " + whole));
   ASSERT_EQ(uninterrupted.exit_code, 0) << uninterrupted.out;
   ASSERT_TRUE(kill_after_first_checkpoint(granet_command(prepare_options + "--checkpoint-every 3000 --out " + part),
@@ -92,11 +101,8 @@ TEST(CheckpointsCli, CompressKilledAndResumedEndsBitwiseAsUninterrupted) {
   ASSERT_EQ(run(granet_command("prepare --quiet --state LLo --n 60 --seed 2 --inertia 3e-2 --out " + start)).exit_code, 0);
   const std::string path_options =
       "compress --quiet --sigma1 1e4,3e5,1e6 --unload --inertia 3e-2 --stabilization 2000 " + start + " ";
-  const std::string whole = testing::scratch_path("compress-whole.h5");
-  const std::string part = testing::scratch_path("compress-part.h5");
-  const std::string checkpoint = part + ".checkpoint.h5";
-  std::filesystem::remove(part);
-  std::filesystem::remove(checkpoint);
+  const Outputs out("compress");
+  const std::string &whole = out.whole, &part = out.part, &checkpoint = out.checkpoint;
   const CommandResult uninterrupted = run(granet_command(path_options + "--out " + whole));
   ASSERT_EQ(uninterrupted.exit_code, 0) << uninterrupted.out;
   // Checkpoints only from the third level on (by steps since the start), so that the kill falls

@@ -39,6 +39,35 @@ void expect_identical(const Engine& a, const Engine& b) {
     for (int d = 0; d < 3; ++d) ASSERT_EQ(pa.contacts[c].tangential_force[d], pb.contacts[c].tangential_force[d]);
 }
 
+/// 6000 steps with friction, a checkpoint written at the first neighbour rebuild after step
+/// 2000, and a run resumed from it: it ends bitwise where the uninterrupted one ends, with the
+/// checkpoint's friction and thread count (`threads` as asked, `expected_threads` as resolved).
+void expect_resumed_run_ends_bitwise(unsigned threads, const std::string& file, unsigned expected_threads) {
+  const std::int64_t total = 6000;
+  EngineParameters parameters;
+  parameters.skin_fraction = 0.002;  // frequent rebuilds, so that one falls after step 2000
+  parameters.threads = threads;
+  Engine uninterrupted(start(), parameters, CellControl::isotropic(1e6));
+  uninterrupted.set_friction(0.4);
+  const std::string path = testing::scratch_path(file);
+  std::int64_t checkpoint_step = -1;
+  uninterrupted.set_rebuild_hook([&](const Engine& e) {
+    if (checkpoint_step < 0 && e.step_count() >= 2000) {
+      write_granet_hdf5(path, std::vector<PackingState>{e.state()});
+      checkpoint_step = e.step_count();
+    }
+  });
+  uninterrupted.run(total);
+  ASSERT_GE(checkpoint_step, 2000) << "no neighbour rebuild after step 2000";
+  ASSERT_LT(checkpoint_step, total);
+
+  Engine resumed = Engine::resume(read_granet_hdf5_state(path, 0));
+  EXPECT_EQ(resumed.friction(), 0.4);
+  EXPECT_EQ(resumed.n_threads(), expected_threads) << "the thread count comes from the checkpoint";
+  resumed.run(total - resumed.step_count());
+  expect_identical(uninterrupted, resumed);
+}
+
 TEST(Determinism, SameInputSameTrajectoryBitForBit) {
   Engine a(start(), EngineParameters{}, CellControl::isotropic(1e6));
   Engine b(start(), EngineParameters{}, CellControl::isotropic(1e6));
@@ -93,27 +122,7 @@ TEST(Determinism, TheAutomaticThreadCountFollowsTheGrainCount) {
 }
 
 TEST(Checkpoint, ResumedRunWithTwoThreadsEndsBitwise) {
-  const std::int64_t total = 6000;
-  EngineParameters parameters;
-  parameters.skin_fraction = 0.002;
-  parameters.threads = 2;
-  Engine uninterrupted(start(), parameters, CellControl::isotropic(1e6));
-  uninterrupted.set_friction(0.4);  // as above: a rebuild then falls after step 2000
-  const std::string path = testing::scratch_path("checkpoint-threads.h5");
-  std::int64_t checkpoint_step = -1;
-  uninterrupted.set_rebuild_hook([&](const Engine& e) {
-    if (checkpoint_step < 0 && e.step_count() >= 2000) {
-      write_granet_hdf5(path, std::vector<PackingState>{e.state()});
-      checkpoint_step = e.step_count();
-    }
-  });
-  uninterrupted.run(total);
-  ASSERT_GE(checkpoint_step, 2000) << "no neighbour rebuild after step 2000";
-  ASSERT_LT(checkpoint_step, total);
-  Engine resumed = Engine::resume(read_granet_hdf5_state(path, 0));
-  EXPECT_EQ(resumed.n_threads(), 2u) << "the thread count comes from the checkpoint";
-  resumed.run(total - resumed.step_count());
-  expect_identical(uninterrupted, resumed);
+  expect_resumed_run_ends_bitwise(2, "checkpoint-threads.h5", 2u);
 }
 
 TEST(Checkpoint, ACopiedEngineRunsOnItsOwnThreads) {
@@ -128,27 +137,7 @@ TEST(Checkpoint, ACopiedEngineRunsOnItsOwnThreads) {
 }
 
 TEST(Checkpoint, ResumedRunEndsBitwiseWhereTheUninterruptedRunEnds) {
-  const std::int64_t total = 6000;
-  EngineParameters parameters;
-  parameters.skin_fraction = 0.002;  // frequent rebuilds, so that one falls after step 2000
-  Engine uninterrupted(start(), parameters, CellControl::isotropic(1e6));
-  uninterrupted.set_friction(0.4);
-  const std::string path = testing::scratch_path("checkpoint.h5");
-  std::int64_t checkpoint_step = -1;
-  uninterrupted.set_rebuild_hook([&](const Engine& e) {
-    if (checkpoint_step < 0 && e.step_count() >= 2000) {
-      write_granet_hdf5(path, std::vector<PackingState>{e.state()});
-      checkpoint_step = e.step_count();
-    }
-  });
-  uninterrupted.run(total);
-  ASSERT_GE(checkpoint_step, 2000) << "no neighbour rebuild after step 2000";
-  ASSERT_LT(checkpoint_step, total);
-
-  Engine resumed = Engine::resume(read_granet_hdf5_state(path, 0));
-  EXPECT_EQ(resumed.friction(), 0.4);
-  resumed.run(total - resumed.step_count());
-  expect_identical(uninterrupted, resumed);
+  expect_resumed_run_ends_bitwise(0, "checkpoint.h5", 1u);  // 108 grains: one thread
 }
 
 TEST(Checkpoint, AResumedRelaxationStopsBitwiseWhereTheUninterruptedOneStops) {

@@ -59,10 +59,26 @@ struct ResumedRelaxation {
 };
 ResumedRelaxation resume_relaxation(const std::string& path, const RelaxationOptions& options);
 
+/// Checkpoints of a long protocol (prepare, compress), and where to resume from.
+struct ProtocolCheckpoints {
+  CheckpointSchedule schedule;  ///< inactive: none written
+  /// Continue from the last checkpoint in `schedule.path`, which a run with the same options
+  /// wrote; the run then ends bitwise where the uninterrupted one ends.
+  bool resume = false;
+};
+
 /// The options a resumed protocol (prepare, compress) must share with the run that wrote its
 /// checkpoint, as named numbers (run/NAME attributes of the checkpoint).
 using OptionNumbers = std::map<std::string, double>;
+/// The criteria and the engine parameters a protocol takes from its caller, under `prefix`
+/// (the strain-rate cap and reference stress, which the protocol sets, and the thread count,
+/// which the checkpoint's engine keeps, are left out).
+void add_engine_options(const std::string& prefix, const EquilibriumCriteria& criteria,
+                        const EngineParameters& parameters, OptionNumbers& options);
 void write_options(const OptionNumbers& options, PackingState& state);
+/// A protocol's record in a checkpoint; InputError naming it (and `command`) when absent.
+double checkpoint_number(const PackingState& checkpoint, const std::string& name, const std::string& where,
+                         const std::string& command);
 /// Throws InputError naming the first option whose value differs from the checkpoint's (or
 /// that the checkpoint lacks), so that a run resumed with other options does not silently mix
 /// two protocols.

@@ -49,14 +49,6 @@ using LevelProgress = std::function<void(double sigma1, const Engine&, const Equ
 /// Called with each state as soon as it is stored (for writing the series as it grows).
 using StateSink = std::function<void(const PathState&)>;
 
-/// Checkpoints of a long path or protocol, and where to resume from.
-struct ProtocolCheckpoints {
-  CheckpointSchedule schedule;  ///< inactive: none written
-  /// Continue from the last checkpoint in `schedule.path`, which a run with the same options
-  /// wrote; the run then ends bitwise where the uninterrupted one ends.
-  bool resume = false;
-};
-
 /// Runs the path from `start` (its contacts and tangential history are kept). Resumed, it
 /// starts at the checkpoint's level and returns (and sinks) the states from that level on;
 /// `first_level_of` tells which that is before the run (resumed_path_level).

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "granet/core/packing.hpp"
-#include "granet/dynamics/compression.hpp"
+#include "granet/dynamics/checkpoint.hpp"
 #include "granet/dynamics/relaxation.hpp"
 
 namespace granet::dynamics {
