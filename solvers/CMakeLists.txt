@@ -12,6 +12,7 @@ granet_add_module(NAME solvers
     src/iterative_solver.cpp
     src/muelu_preconditioner.cpp
     src/structural_reduction.cpp
+    src/block_scaling.cpp
     src/rigid_body_modes.cpp
     src/multigrid_solver.cpp
     src/solver_choice.cpp

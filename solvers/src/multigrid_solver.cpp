@@ -8,11 +8,13 @@
 
 #include <chrono>
 #include <functional>
+#include <optional>
 #include <iostream>
 #include <sstream>
 
 #include "granet/core/error.hpp"
 #include "granet/solvers/rank_agreement.hpp"
+#include "block_scaling.hpp"
 #include "rigid_body_modes.hpp"
 #include "solver_internals.hpp"
 #include "structural_reduction.hpp"
@@ -22,6 +24,7 @@ namespace granet::solvers {
 Teuchos::ParameterList default_multigrid_parameters() {
   Teuchos::ParameterList p("Multigrid");
   p.set("Belos Solver", "Block CG", "any Belos::SolverFactory name; Block CG solves the six columns together");
+  p.set("Block Scaling", true, "solve D^T K D y = D^T b with D_i = L_i^-T, K_ii = L_i L_i^T: unit diagonal blocks");
   Teuchos::ParameterList& belos = p.sublist("Belos");
   belos.set("Convergence Tolerance", 1e-12);
   belos.set("Maximum Iterations", 5000);
@@ -35,15 +38,17 @@ Teuchos::ParameterList default_multigrid_parameters() {
   muelu.set("multigrid algorithm", "sa");
   muelu.set("aggregation: type", "uncoupled");
   muelu.set("aggregation: drop tol", 0.0);
-  // The smoother relaxes each grain's 6 unknowns together (a 6x6 block per grain, symmetric
-  // Gauss-Seidel between them): a grain's translations and rotations are strongly coupled,
-  // which point smoothers (Chebyshev on the diagonal, point Gauss-Seidel) do not see. On the
-  // frictional LLi replicas this cut the iterations from 439 to 85 (2000 grains).
-  muelu.set("smoother: type", "BLOCK RELAXATION");
+  // Chebyshev on the block-scaled matrix (Block Scaling above): a polynomial in D^T K D, i.e.
+  // in (block-diag K)^-1 K, so each grain's 6 unknowns are relaxed together — a grain's
+  // translations and rotations are strongly coupled through its lever arms, which a point
+  // smoother on K does not see (439 iterations against 85 with block Gauss-Seidel on LLi, 2000
+  // grains). Chebyshev needs only sparse products on the six columns at once, where Ifpack2's
+  // block Gauss-Seidel works block by block through its containers: at 16 000 grains degree 3
+  // took 90 iterations in 16 s where block Gauss-Seidel took 142 in 31 s (LLi), 17 in 3.5 s
+  // against 27 in 6.7 s (DHi; docs/benchmarks.md, "Block scaling").
+  muelu.set("smoother: type", "CHEBYSHEV");
   Teuchos::ParameterList& smoother = muelu.sublist("smoother: params");
-  smoother.set("relaxation: type", "Symmetric Gauss-Seidel");
-  smoother.set("relaxation: sweeps", 1);
-  smoother.set("partitioner: type", "linear");  // MueLu then makes blocks of the level's block size
+  smoother.set("chebyshev: degree", 3);
   // The coarsest level small, gathered onto one rank and factored there: Amesos2 KLU2 on a
   // matrix distributed over 2 ranks solves wrongly in Trilinos 13.2 (docs/solvers.md), on one
   // rank it is exact. MueLu moves a level to fewer ranks where it has fewer than "min rows per
@@ -124,6 +129,11 @@ public:
     reduced_ = reduction_.reduce(*k_tilde_);
     detail::RigidBodyModes modes = detail::rigid_body_modes(packing, system);
     reduction_.to_reduced(*modes.null_space);
+    if (parameters.get<bool>("Block Scaling")) {
+      scaling_.emplace(*reduced_);
+      scaling_->scale(*reduced_);
+      scaling_->to_scaled_solution(*modes.null_space);
+    }
     setup_seconds_ = std::chrono::duration<double>(Clock::now() - start).count();  // MueLu's own is inner_'s
     // The generic Belos driver with MueLu, given what MueLu cannot find itself.
     Teuchos::ParameterList iterative = parameters;
@@ -148,9 +158,11 @@ public:
   SolveReport solve(const tpetra::MultiVector& b, tpetra::MultiVector& x) override {
     tpetra::MultiVector reduced_b(b, Teuchos::Copy);
     reduction_.to_reduced(reduced_b);
+    if (scaling_) scaling_->to_scaled_rhs(reduced_b);
     SolveReport report;
     agreed_collective(*k_tilde_->getComm(), "Multigrid (Belos " + belos_solver_ + ")", true,
                       [&] { report = inner_->solve(reduced_b, x); });
+    if (scaling_) scaling_->from_scaled(x);
     reduction_.from_reduced(x);
     report.name = "multigrid:" + report.name.substr(report.name.find(':') + 1) + ", " +
                   std::to_string(reduction_.removed_modes()) + " structural modes removed";
@@ -163,6 +175,7 @@ private:
   Teuchos::RCP<const tpetra::CrsMatrix> k_tilde_;
   detail::StructuralReduction reduction_;
   Teuchos::RCP<tpetra::CrsMatrix> reduced_;
+  std::optional<detail::BlockScaling> scaling_;
   std::unique_ptr<LinearSolver> inner_;
   std::string belos_solver_;
   double setup_seconds_ = 0.0;

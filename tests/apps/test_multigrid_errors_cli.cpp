@@ -43,7 +43,7 @@ TEST(MultigridErrorsCli, EachFailureIsOneMessageWithItsStatusOnOneAndTwoRanks) {
   const std::vector<Case> cases = {
       {"key", "    <Parameter name=\"Belos Solvr\" type=\"string\" value=\"Block CG\"/>\n", 2,
        "granet: error: " + testing::scratch_path("key.xml") +
-           ": solver parameters: unknown key 'Belos Solvr' in 'Multigrid' (valid keys: 'Belos Solver', 'Belos', 'MueLu')"},
+           ": solver parameters: unknown key 'Belos Solvr' in 'Multigrid' (valid keys: 'Belos Solver', 'Block Scaling', 'Belos', 'MueLu')"},
       {"muelu",
        "    <ParameterList name=\"MueLu\">\n      <Parameter name=\"smoother: tpye\" type=\"string\" "
        "value=\"CHEBYSHEV\"/>\n    </ParameterList>\n",

@@ -7,7 +7,9 @@
 //    it: K~' z_C vanishes on every grain of C whose contacts stay inside C (to round-off for
 //    translations, to the overlaps' term for rotations, G's lever arms being the radii), and
 //    not at C's border, where the rest of the network holds the cluster;
-//  - the translations are zero modes of K~' away from the grounded grain.
+//  - the translations are zero modes of K~' away from the grounded grain;
+//  - the block scaling (block_scaling.hpp) gives K~'' = D^T K~' D unit diagonal blocks and the
+//    same system: D^T K~' D y = K~'' y, and its vector maps are each other's inverses.
 #include <gtest/gtest.h>
 
 #include <Teuchos_DefaultMpiComm.hpp>
@@ -15,6 +17,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <limits>
 #include <set>
 
 #include "granet/core/packing_io.hpp"
@@ -22,6 +25,7 @@
 #include "granet/network/contact_network.hpp"
 #include "granet/network/contact_stiffness.hpp"
 #include "granet/network/elastic_system.hpp"
+#include "block_scaling.hpp"
 #include "rigid_body_modes.hpp"
 #include "structural_reduction.hpp"
 #include "tpetra_dense.hpp"
@@ -269,6 +273,74 @@ TEST(MultigridModes, TranslationsAreZeroModesAwayFromTheGroundedGrain) {
           << "translation " << column << ", node " << n;
     }
   }
+}
+
+TEST(MultigridModes, BlockScalingGivesUnitDiagonalBlocksAndTheSameSystem) {
+  const System s = stored_frictional();
+  const StructuralReduction reduction(s.packing, s.network, s.elastic);
+  const auto reduced = reduction.reduce(*s.elastic.k_tilde);
+  auto scaled = Teuchos::rcp(new tpetra::CrsMatrix(*reduced, Teuchos::Copy));
+  const BlockScaling scaling(*scaled);
+  EXPECT_EQ(scaling.indefinite_blocks(), 0u) << "the reduction leaves every diagonal block positive definite";
+  scaling.scale(*scaled);
+  const MatrixXd ks = testing::to_dense(*scaled, n_dofs(s), n_dofs(s));
+  const MatrixXd kr = testing::to_dense(*reduced, n_dofs(s), n_dofs(s));
+  // D itself, column by column: D e_k.
+  tpetra::MultiVector unit(s.elastic.map, static_cast<std::size_t>(n_dofs(s)));
+  {
+    auto view = unit.getLocalViewHost(Tpetra::Access::OverwriteAll);
+    const auto first = static_cast<long>(6 * s.elastic.layout.owned_nodes().begin);
+    for (std::size_t r = 0; r < view.extent(0); ++r) view(r, static_cast<std::size_t>(first) + r) = 1.0;
+  }
+  tpetra::MultiVector inverse_unit(unit, Teuchos::Copy);
+  scaling.from_scaled(unit);
+  scaling.to_scaled_solution(inverse_unit);
+  const MatrixXd d = testing::to_dense(unit, n_dofs(s));                  // D = L^-T
+  const MatrixXd l = testing::to_dense(inverse_unit, n_dofs(s)).transpose();  // (D^-1)^T = L
+  // The round-off of D^T K~' D applied to a vector (Higham, Accuracy and Stability, Thms 10.3
+  // and 3.5): the factor is exact for K_ii + dK with |dK| <= c eps |L||L^T|, and each product's
+  // sums round within c eps |D|^T |K~'| |D|. D is large where a grain's block is nearly singular
+  // and the sums cancel, so the bound is entry by entry, not against the size of K~''.
+  const double eps = std::numeric_limits<double>::epsilon();
+  const MatrixXd bound = 64.0 * eps * (d.cwiseAbs().transpose() * (kr.cwiseAbs() + l.cwiseAbs() * l.cwiseAbs().transpose()) * d.cwiseAbs());
+  // Unit diagonal blocks and symmetric, to the round-off of a Cholesky factor: eps times the
+  // condition number of the grain's block once equilibrated (van der Sluis: the factor does not
+  // see a diagonal scaling), here up to about 1e6 for grains held by a few nearly aligned
+  // contacts.
+  const auto n_nodes = static_cast<long>(s.elastic.dofs.n_nodes());
+  std::vector<double> tolerance(static_cast<std::size_t>(n_nodes));
+  for (long n = 0; n < n_nodes; ++n) {
+    const MatrixXd block = kr.block(6 * n, 6 * n, 6, 6);
+    const VectorXd equilibrate = block.diagonal().cwiseSqrt().cwiseInverse();
+    const VectorXd lambda = Eigen::SelfAdjointEigenSolver<MatrixXd>(equilibrate.asDiagonal() * block * equilibrate.asDiagonal()).eigenvalues();
+    tolerance[static_cast<std::size_t>(n)] = 64.0 * eps * lambda.maxCoeff() / lambda.minCoeff();
+    EXPECT_LE((ks.block(6 * n, 6 * n, 6, 6) - MatrixXd::Identity(6, 6)).cwiseAbs().maxCoeff(), tolerance[static_cast<std::size_t>(n)])
+        << "node " << n;
+  }
+  for (long i = 0; i < n_nodes; ++i)
+    for (long j = 0; j < n_nodes; ++j) {
+      const MatrixXd b_ij = ks.block(6 * i, 6 * j, 6, 6), b_ji = ks.block(6 * j, 6 * i, 6, 6);
+      const double size = std::max(1.0, b_ij.cwiseAbs().maxCoeff());
+      ASSERT_LE((b_ij - b_ji.transpose()).cwiseAbs().maxCoeff(),
+                (tolerance[static_cast<std::size_t>(i)] + tolerance[static_cast<std::size_t>(j)]) * size)
+          << "blocks " << i << ", " << j;
+    }
+  EXPECT_LT(*std::max_element(tolerance.begin(), tolerance.end()), 1e-6) << "the check is not empty";
+  // The same system: for y of every size, D^T (K~' (D y)) = K~'' y, row by row to that
+  // round-off applied to |y|.
+  tpetra::MultiVector y(s.elastic.map, 3);
+  y.randomize();
+  tpetra::MultiVector x(y, Teuchos::Copy), force(s.elastic.map, 3);
+  scaling.from_scaled(x);                // x = D y
+  reduced->apply(x, force);              // K~' x
+  scaling.to_scaled_rhs(force);          // D^T K~' x
+  const MatrixXd yd = testing::to_dense(y, n_dofs(s));
+  const MatrixXd difference = testing::to_dense(force, n_dofs(s)) - ks * yd;
+  const MatrixXd allowed = bound * yd.cwiseAbs();
+  for (long j = 0; j < 3; ++j)
+    for (long r = 0; r < n_dofs(s); ++r) EXPECT_LE(std::abs(difference(r, j)), allowed(r, j)) << "column " << j << ", row " << r;
+  scaling.to_scaled_solution(x);  // D^-1 D y
+  EXPECT_LT((testing::to_dense(x, n_dofs(s)) - yd).cwiseAbs().maxCoeff(), 1e-12);
 }
 
 }  // namespace

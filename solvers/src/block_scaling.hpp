@@ -1,0 +1,45 @@
+#pragma once
+// Private to solvers/. The symmetric block-diagonal scaling of the multigrid path: per grain
+// the 6x6 diagonal block K_ii = L_i L_i^T (Cholesky) and D_i = L_i^-T, so that
+// K'' = D^T K D has the identity as every diagonal block. A point smoother on K'' (Chebyshev on
+// its unit diagonal, point Gauss-Seidel) is then a block smoother on K: a grain's translations
+// and rotations, strongly coupled through its lever arms, are relaxed together, at the cost of
+// a sparse product instead of Ifpack2's per-block containers (docs/benchmarks.md, "Block
+// scaling"). The systems are equivalent: K x = b  <=>  K'' y = D^T b,  x = D y.
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "granet/network/tpetra_types.hpp"
+
+namespace granet::solvers::detail {
+
+class BlockScaling {
+public:
+  using Matrix6 = Eigen::Matrix<double, 6, 6>;
+  /// The factors of the diagonal blocks of `a`, whose rows on each rank are whole grains (six
+  /// consecutive rows each). A block that is not positive definite (a mode the structural
+  /// reduction did not remove) keeps D_i = diag(K_ii)^-1/2 where that is positive, 1 elsewhere.
+  explicit BlockScaling(const tpetra::CrsMatrix& a);
+
+  /// a <- D^T a D in place (collective: the column grains' D_j come from their owners).
+  void scale(tpetra::CrsMatrix& a) const;
+  /// b <- D^T b (right-hand sides).
+  void to_scaled_rhs(tpetra::MultiVector& b) const;
+  /// x <- D^-1 x (solutions and near-null vectors into the scaled unknowns).
+  void to_scaled_solution(tpetra::MultiVector& x) const;
+  /// y <- D y (scaled solutions back).
+  void from_scaled(tpetra::MultiVector& y) const;
+  /// Grains whose diagonal block was not positive definite.
+  std::size_t indefinite_blocks() const { return indefinite_; }
+
+private:
+  void apply(tpetra::MultiVector& v, const std::vector<Matrix6>& m) const;
+
+  std::vector<Matrix6> d_;          ///< D_i per owned grain (local block order)
+  std::vector<Matrix6> d_t_;        ///< D_i^T
+  std::vector<Matrix6> d_inverse_;  ///< D_i^-1 = L_i^T
+  std::size_t indefinite_ = 0;
+};
+
+}  // namespace granet::solvers::detail
