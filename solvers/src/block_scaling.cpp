@@ -47,25 +47,23 @@ Matrix6 diagonal_block(const tpetra::CrsMatrix& a, LocalOrdinal first) {
 
 BlockScaling::BlockScaling(const tpetra::CrsMatrix& a) {
   const std::size_t grains = owned_grains(a);
-  d_.resize(grains);
-  d_t_.resize(grains);
-  d_inverse_.resize(grains);
+  factor_.resize(grains);
   for (std::size_t g = 0; g < grains; ++g) {
     const Matrix6 block = diagonal_block(a, static_cast<LocalOrdinal>(6 * g));
     const Eigen::LLT<Matrix6> llt(block);
     if (llt.info() == Eigen::Success) {
-      const Matrix6 l = llt.matrixL();
-      d_inverse_[g] = l.transpose();
-      d_[g] = d_inverse_[g].triangularView<Eigen::Upper>().solve(Matrix6::Identity());
+      factor_[g] = llt.matrixU();
     } else {
       ++indefinite_;
-      d_[g].setIdentity();
-      d_inverse_[g].setIdentity();
+      factor_[g].setIdentity();
       for (int c = 0; c < 6; ++c)
-        if (block(c, c) > 0.0) d_[g](c, c) = 1.0 / std::sqrt(block(c, c)), d_inverse_[g](c, c) = std::sqrt(block(c, c));
+        if (block(c, c) > 0.0) factor_[g](c, c) = std::sqrt(block(c, c));
     }
-    d_t_[g] = d_[g].transpose();
   }
+}
+
+BlockScaling::Matrix6 BlockScaling::d(std::size_t grain) const {
+  return factor_[grain].triangularView<Eigen::Upper>().solve(Matrix6::Identity());
 }
 
 void BlockScaling::scale(tpetra::CrsMatrix& a) const {
@@ -74,9 +72,11 @@ void BlockScaling::scale(tpetra::CrsMatrix& a) const {
   tpetra::MultiVector d_rows(a.getDomainMap(), 6);
   {
     auto view = d_rows.getLocalViewHost(Tpetra::Access::OverwriteAll);
-    for (std::size_t g = 0; g < d_.size(); ++g)
+    for (std::size_t g = 0; g < factor_.size(); ++g) {
+      const Matrix6 d_g = d(g);
       for (int r = 0; r < 6; ++r)
-        for (int c = 0; c < 6; ++c) view(6 * g + r, c) = d_[g](r, c);
+        for (int c = 0; c < 6; ++c) view(6 * g + r, c) = d_g(r, c);
+    }
   }
   tpetra::MultiVector d_columns(a.getColMap(), 6);
   if (const auto importer = a.getGraph()->getImporter(); importer.is_null())
@@ -89,8 +89,9 @@ void BlockScaling::scale(tpetra::CrsMatrix& a) const {
   std::unordered_map<long long, std::size_t> block_of_node;
   std::vector<Matrix6> blocks;
   std::vector<double> scaled;
-  for (std::size_t g = 0; g < d_.size(); ++g) {
+  for (std::size_t g = 0; g < factor_.size(); ++g) {
     const auto first = static_cast<LocalOrdinal>(6 * g);
+    const Matrix6 d_i_transpose = d(g).transpose();
     // The grain's six rows as 6x6 blocks by column grain, and where each block's D_j is.
     block_of_node.clear();
     blocks.clear();
@@ -122,7 +123,7 @@ void BlockScaling::scale(tpetra::CrsMatrix& a) const {
         if (lc < 0) continue;
         for (int k = 0; k < 6; ++k) d_j(c, k) = dc(lc, k);
       }
-      blocks[b] = d_t_[g] * blocks[b] * d_j;
+      blocks[b] = d_i_transpose * blocks[b] * d_j;
       for (int c = 0; c < 6; ++c)
         GRANET_ASSERT(local_columns[b][c] >= 0 || blocks[b].col(c).isZero(0.0),
                       "block scaling: a scaled entry falls outside the matrix's graph");
@@ -144,20 +145,25 @@ void BlockScaling::scale(tpetra::CrsMatrix& a) const {
   a.fillComplete(a.getDomainMap(), a.getRangeMap());
 }
 
-void BlockScaling::apply(tpetra::MultiVector& v, const std::vector<Matrix6>& m) const {
+void BlockScaling::apply(tpetra::MultiVector& v, Action action) const {
   auto view = v.getLocalViewHost(Tpetra::Access::ReadWrite);
-  GRANET_ASSERT(view.extent(0) == 6 * m.size(), "block scaling: the vector is not on the matrix's rows");
+  GRANET_ASSERT(view.extent(0) == 6 * factor_.size(), "block scaling: the vector is not on the matrix's rows");
   Eigen::Matrix<double, 6, 1> x;
   for (std::size_t j = 0; j < view.extent(1); ++j)
-    for (std::size_t g = 0; g < m.size(); ++g) {
+    for (std::size_t g = 0; g < factor_.size(); ++g) {
       for (int c = 0; c < 6; ++c) x[c] = view(6 * g + c, j);
-      x = m[g] * x;
+      const auto u = factor_[g].triangularView<Eigen::Upper>();  // L^T
+      switch (action) {
+        case Action::rhs: u.transpose().solveInPlace(x); break;  // D^T b = L^-1 b
+        case Action::to_scaled: x = u * x; break;                // D^-1 x = L^T x
+        case Action::from_scaled: u.solveInPlace(x); break;      // D y = L^-T y
+      }
       for (int c = 0; c < 6; ++c) view(6 * g + c, j) = x[c];
     }
 }
 
-void BlockScaling::to_scaled_rhs(tpetra::MultiVector& b) const { apply(b, d_t_); }
-void BlockScaling::to_scaled_solution(tpetra::MultiVector& x) const { apply(x, d_inverse_); }
-void BlockScaling::from_scaled(tpetra::MultiVector& y) const { apply(y, d_); }
+void BlockScaling::to_scaled_rhs(tpetra::MultiVector& b) const { apply(b, Action::rhs); }
+void BlockScaling::to_scaled_solution(tpetra::MultiVector& x) const { apply(x, Action::to_scaled); }
+void BlockScaling::from_scaled(tpetra::MultiVector& y) const { apply(y, Action::from_scaled); }
 
 }  // namespace granet::solvers::detail

@@ -34,11 +34,11 @@ public:
   std::size_t indefinite_blocks() const { return indefinite_; }
 
 private:
-  void apply(tpetra::MultiVector& v, const std::vector<Matrix6>& m) const;
+  enum class Action { rhs, to_scaled, from_scaled };
+  void apply(tpetra::MultiVector& v, Action action) const;
+  Matrix6 d(std::size_t grain) const;  ///< D_i = L_i^-T
 
-  std::vector<Matrix6> d_;          ///< D_i per owned grain (local block order)
-  std::vector<Matrix6> d_t_;        ///< D_i^T
-  std::vector<Matrix6> d_inverse_;  ///< D_i^-1 = L_i^T
+  std::vector<Matrix6> factor_;  ///< L_i^T per owned grain (local block order): D_i^-1, upper triangular
   std::size_t indefinite_ = 0;
 };
 

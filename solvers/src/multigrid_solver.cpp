@@ -35,7 +35,12 @@ Teuchos::ParameterList default_multigrid_parameters() {
   muelu.set("verbosity", "none");
   muelu.set("number of equations", 6);
   muelu.set("problem: symmetric", true);
-  muelu.set("multigrid algorithm", "sa");
+  // Unsmoothed aggregation: the tentative prolongator, six columns per aggregate and one entry
+  // per row and column, without smoothed aggregation's product A P, whose fill made the
+  // set-up's memory peak. At 10^5 grains it took 28 % less memory (13.7 against 18.9 kB per
+  // grain, DHi) and on the loose LLi replica fewer seconds (85 s against 127 s, 90 iterations
+  // each); on the dense DHi one more iterations (39 against 19, 51 s against 45 s).
+  muelu.set("multigrid algorithm", "unsmoothed");
   muelu.set("aggregation: type", "uncoupled");
   muelu.set("aggregation: drop tol", 0.0);
   // Chebyshev on the block-scaled matrix (Block Scaling above): a polynomial in D^T K D, i.e.
