@@ -65,6 +65,7 @@ granet_add_gtest(NAME solver_tests NP 1 2 MAIN granet_gtest_trilinos_main
           unit/solvers/test_elastic_analysis.cpp
           unit/solvers/test_estimates.cpp
           unit/solvers/test_rank_agreement.cpp
+          unit/solvers/test_solver_choice.cpp
   LIBS granet::solvers granet::trilinos)
 
 # The multigrid path's near-null space and structural reduction: private to solvers/, tested

@@ -13,6 +13,13 @@ namespace {
 constexpr double kDirectBytesAt4000 = 216e6;
 constexpr double kDirectMemoryExponent = 1.4;
 
+/// From this many backbone grains on, multigrid is the quicker (docs/benchmarks.md, "Block
+/// scaling and the largest networks"): at 4000 grains CHOLMOD took 1.5 s against 2.7 s on the
+/// loose LLi replica (multigrid 1.6 s against 2.1 s on the dense DHi one), at 32 000 grains
+/// multigrid 26 s against 32 s (LLi) and 13 s against 60 s (DHi), in a sixth of the memory or
+/// less. Times grew like N^1.46 (CHOLMOD) and N^1.09 (multigrid) on LLi: they cross near 2e4.
+constexpr std::size_t kMultigridFromGrains = 20000;
+
 std::string gigabytes(double bytes) {
   char text[32];
   std::snprintf(text, sizeof text, "%.2g GB", bytes / 1e9);
@@ -43,14 +50,16 @@ SolverChoice choose_solver(std::size_t backbone_grains, double available_bytes) 
   choice.available_bytes = available_bytes;
   const std::string memory = "direct solve needs about " + gigabytes(choice.estimated_direct_bytes) + " of " +
                              gigabytes(available_bytes) + " available";
+  const std::string grains = std::to_string(backbone_grains) + " backbone grains: ";
   if (choice.estimated_direct_bytes > 0.5 * available_bytes) {
     choice.solver = "multigrid";
-    choice.reason = std::to_string(backbone_grains) + " backbone grains: " + memory + ", more than half: multigrid";
+    choice.reason = grains + memory + ", more than half: multigrid";
+  } else if (backbone_grains >= kMultigridFromGrains) {
+    choice.solver = "multigrid";
+    choice.reason = grains + "multigrid is the quicker from " + std::to_string(kMultigridFromGrains) + " on (" + memory + ")";
   } else {
-    // CHOLMOD was the quicker up to 4000 grains and on loose networks at 3.2e4; dense ones at
-    // 3.2e4 grains were quicker by multigrid, which memory alone does not tell (docs/benchmarks.md).
     choice.solver = "direct";
-    choice.reason = std::to_string(backbone_grains) + " backbone grains: " + memory + ", it fits: CHOLMOD";
+    choice.reason = grains + memory + ", fewer than " + std::to_string(kMultigridFromGrains) + ": CHOLMOD";
   }
   return choice;
 }

@@ -1,6 +1,6 @@
 #pragma once
-// `--solver auto`: CHOLMOD on rank 0 where its factor fits in memory, the multigrid-preconditioned
-// block CG beyond. Trilinos-free.
+// `--solver auto`: CHOLMOD on rank 0 for small networks where its factor fits in memory, the
+// multigrid-preconditioned block CG beyond. Trilinos-free.
 #include <cstddef>
 #include <string>
 
@@ -21,7 +21,8 @@ double estimated_direct_bytes(std::size_t backbone_grains);
 /// MemAvailable of /proc/meminfo [bytes]; 0 if it cannot be read.
 double available_memory_bytes();
 
-/// Direct while its estimated memory stays below half of `available_bytes`, multigrid beyond.
+/// Direct below 20 000 backbone grains while its estimated memory stays below half of
+/// `available_bytes`, multigrid otherwise.
 SolverChoice choose_solver(std::size_t backbone_grains, double available_bytes);
 
 }  // namespace granet::solvers
