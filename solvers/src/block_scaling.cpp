@@ -8,7 +8,6 @@
 #include <Eigen/Cholesky>
 #include <array>
 #include <cmath>
-#include <unordered_map>
 
 #include "granet/core/error.hpp"
 
@@ -17,6 +16,9 @@ namespace {
 
 using Matrix6 = BlockScaling::Matrix6;
 using LocalOrdinal = tpetra::LocalOrdinal;
+
+/// The smallest pivot of a grain's block, as a part of its diagonal entry, taken as definite.
+constexpr double kPivotFloor = 1e-12;
 
 std::size_t owned_grains(const tpetra::CrsMatrix& a) {
   const std::size_t rows = a.getRowMap()->getNodeNumElements();
@@ -46,14 +48,20 @@ Matrix6 diagonal_block(const tpetra::CrsMatrix& a, LocalOrdinal first) {
 }  // namespace
 
 BlockScaling::BlockScaling(const tpetra::CrsMatrix& a) {
+  GRANET_ASSERT(a.getDomainMap()->isSameAs(*a.getRowMap()), "block scaling: the domain map is not the row map");
   const std::size_t grains = owned_grains(a);
   factor_.resize(grains);
   for (std::size_t g = 0; g < grains; ++g) {
     const Matrix6 block = diagonal_block(a, static_cast<LocalOrdinal>(6 * g));
     const Eigen::LLT<Matrix6> llt(block);
-    if (llt.info() == Eigen::Success) {
+    // A pivot L_kk^2 that is a tiny part of its K_kk is a nearly dependent direction (a mode the
+    // reduction missed leaves a small positive pivot, not a failure): D would be huge there.
+    bool definite = llt.info() == Eigen::Success;
+    if (definite) {
       factor_[g] = llt.matrixU();
-    } else {
+      for (int k = 0; k < 6; ++k) definite = definite && factor_[g](k, k) * factor_[g](k, k) > kPivotFloor * block(k, k);
+    }
+    if (!definite) {
       ++indefinite_;
       factor_[g].setIdentity();
       for (int c = 0; c < 6; ++c)
@@ -69,13 +77,14 @@ BlockScaling::Matrix6 BlockScaling::d(std::size_t grain) const {
 void BlockScaling::scale(tpetra::CrsMatrix& a) const {
   const auto& cols = *a.getColMap();
   // D by rows (row 6i + r holds D_i(r, :)), brought to the column map: each entry's column grain.
+  std::vector<Matrix6> d_owned(factor_.size());
   tpetra::MultiVector d_rows(a.getDomainMap(), 6);
   {
     auto view = d_rows.getLocalViewHost(Tpetra::Access::OverwriteAll);
     for (std::size_t g = 0; g < factor_.size(); ++g) {
-      const Matrix6 d_g = d(g);
+      d_owned[g] = d(g);
       for (int r = 0; r < 6; ++r)
-        for (int c = 0; c < 6; ++c) view(6 * g + r, c) = d_g(r, c);
+        for (int c = 0; c < 6; ++c) view(6 * g + r, c) = d_owned[g](r, c);
     }
   }
   tpetra::MultiVector d_columns(a.getColMap(), 6);
@@ -85,61 +94,69 @@ void BlockScaling::scale(tpetra::CrsMatrix& a) const {
     d_columns.doImport(d_rows, *importer, Tpetra::INSERT);
   const auto dc = d_columns.getLocalViewHost(Tpetra::Access::ReadOnly);
 
-  a.resumeFill();
-  std::unordered_map<long long, std::size_t> block_of_node;
-  std::vector<Matrix6> blocks;
+  // Per grain: its six rows as 6x6 blocks by column grain (a grain has some 10-20 neighbours,
+  // found by a linear search), which entries the graph holds, and each entry's block.
+  struct Block {
+    long long node;
+    Matrix6 values;
+    Eigen::Matrix<bool, 6, 6> present;
+    std::array<LocalOrdinal, 6> local_column;  ///< of each component, -1 if in none of the rows
+  };
+  std::vector<Block> blocks;
+  std::array<std::vector<std::size_t>, 6> block_of_entry;
   std::vector<double> scaled;
+  a.resumeFill();
   for (std::size_t g = 0; g < factor_.size(); ++g) {
     const auto first = static_cast<LocalOrdinal>(6 * g);
-    const Matrix6 d_i_transpose = d(g).transpose();
-    // The grain's six rows as 6x6 blocks by column grain, and where each block's D_j is.
-    block_of_node.clear();
+    const Matrix6 d_i_transpose = d_owned[g].transpose();
     blocks.clear();
-    std::vector<std::array<LocalOrdinal, 6>> local_columns;
     for (int r = 0; r < 6; ++r) {
       tpetra::CrsMatrix::local_inds_host_view_type indices;
       tpetra::CrsMatrix::values_host_view_type values;
       a.getLocalRowView(first + r, indices, values);
+      block_of_entry[r].resize(indices.extent(0));
       for (std::size_t e = 0; e < indices.extent(0); ++e) {
         const long long column = cols.getGlobalElement(indices(e));
-        const auto [it, fresh] = block_of_node.try_emplace(column / 6, blocks.size());
-        if (fresh) {
-          blocks.push_back(Matrix6::Zero());
-          local_columns.push_back({-1, -1, -1, -1, -1, -1});
-        }
-        blocks[it->second](r, static_cast<int>(column % 6)) = values(e);
-        local_columns[it->second][column % 6] = indices(e);
+        const int c = static_cast<int>(column % 6);
+        std::size_t b = 0;
+        while (b < blocks.size() && blocks[b].node != column / 6) ++b;
+        if (b == blocks.size())
+          blocks.push_back({column / 6, Matrix6::Zero(), Eigen::Matrix<bool, 6, 6>::Constant(false), {-1, -1, -1, -1, -1, -1}});
+        blocks[b].values(r, c) = values(e);
+        blocks[b].present(r, c) = true;
+        blocks[b].local_column[static_cast<std::size_t>(c)] = indices(e);
+        block_of_entry[r][e] = b;
       }
     }
     // B_ij = D_i^T A_ij D_j. D_j's row c is the column-map row of grain j's component c; where
-    // the graph has no column c in these rows (a grounded translation), A_ij's column c is zero
-    // and that row of D_j is not needed. B_ij's column c must then be zero too, as it is when
-    // D_j does not couple the missing components to the others (the grounded grain's block is
-    // block-diagonal): checked, since the graph could not hold a non-zero there.
-    for (std::size_t b = 0; b < blocks.size(); ++b) {
+    // no row holds column c (a grounded translation of a neighbour), A_ij's column c is zero and
+    // that row of D_j is not needed. The graph may lack entries of B_ij too (the grounded
+    // grain's translation rows hold only their diagonal); the scaled value there must be zero,
+    // which it is because those components come first and D is upper triangular — checked,
+    // since the graph could not hold anything else.
+    for (Block& block : blocks) {
       Matrix6 d_j = Matrix6::Zero();
-      for (int c = 0; c < 6; ++c) {
-        const LocalOrdinal lc = local_columns[b][c];
-        if (lc < 0) continue;
-        for (int k = 0; k < 6; ++k) d_j(c, k) = dc(lc, k);
-      }
-      blocks[b] = d_i_transpose * blocks[b] * d_j;
       for (int c = 0; c < 6; ++c)
-        GRANET_ASSERT(local_columns[b][c] >= 0 || blocks[b].col(c).isZero(0.0),
-                      "block scaling: a scaled entry falls outside the matrix's graph");
+        if (const LocalOrdinal lc = block.local_column[static_cast<std::size_t>(c)]; lc >= 0)
+          for (int k = 0; k < 6; ++k) d_j(c, k) = dc(lc, k);
+      block.values = d_i_transpose * block.values * d_j;
+      for (int r = 0; r < 6; ++r)
+        for (int c = 0; c < 6; ++c)
+          GRANET_ASSERT(block.present(r, c) || block.values(r, c) == 0.0,
+                        "block scaling: a scaled entry falls outside the matrix's graph");
     }
     for (int r = 0; r < 6; ++r) {
       tpetra::CrsMatrix::local_inds_host_view_type indices;
       tpetra::CrsMatrix::values_host_view_type values;
       a.getLocalRowView(first + r, indices, values);
       scaled.resize(indices.extent(0));
-      std::vector<LocalOrdinal> columns(indices.extent(0));
       for (std::size_t e = 0; e < indices.extent(0); ++e) {
         const long long column = cols.getGlobalElement(indices(e));
-        scaled[e] = blocks[block_of_node.at(column / 6)](r, static_cast<int>(column % 6));
-        columns[e] = indices(e);
+        scaled[e] = blocks[block_of_entry[r][e]].values(r, static_cast<int>(column % 6));
       }
-      a.replaceLocalValues(first + r, Teuchos::ArrayView<const LocalOrdinal>(columns), Teuchos::ArrayView<const double>(scaled));
+      const auto n = static_cast<LocalOrdinal>(indices.extent(0));
+      GRANET_ASSERT(a.replaceLocalValues(first + r, n, scaled.data(), indices.data()) == n,
+                    "block scaling: an entry could not be replaced");
     }
   }
   a.fillComplete(a.getDomainMap(), a.getRangeMap());

@@ -5,7 +5,8 @@
 // its unit diagonal, point Gauss-Seidel) is then a block smoother on K: a grain's translations
 // and rotations, strongly coupled through its lever arms, are relaxed together, at the cost of
 // a sparse product instead of Ifpack2's per-block containers (docs/benchmarks.md, "Block
-// scaling"). The systems are equivalent: K x = b  <=>  K'' y = D^T b,  x = D y.
+// scaling and the largest networks"). The systems are equivalent: K x = b  <=>
+// K'' y = D^T b,  x = D y; Belos's stopping test is then on the scaled residual D^T r.
 #include <vector>
 
 #include <Eigen/Core>
@@ -18,8 +19,10 @@ class BlockScaling {
 public:
   using Matrix6 = Eigen::Matrix<double, 6, 6>;
   /// The factors of the diagonal blocks of `a`, whose rows on each rank are whole grains (six
-  /// consecutive rows each). A block that is not positive definite (a mode the structural
-  /// reduction did not remove) keeps D_i = diag(K_ii)^-1/2 where that is positive, 1 elsewhere.
+  /// consecutive rows each) and whose domain map is its row map. A block that is not positive
+  /// definite, or whose Cholesky pivot somewhere falls below 1e-12 of its diagonal entry (a
+  /// nearly dependent direction: a mode the structural reduction did not remove), keeps
+  /// D_i = diag(K_ii)^-1/2 where that is positive, 1 elsewhere.
   explicit BlockScaling(const tpetra::CrsMatrix& a);
 
   /// a <- D^T a D in place (collective: the column grains' D_j come from their owners).
@@ -30,7 +33,7 @@ public:
   void to_scaled_solution(tpetra::MultiVector& x) const;
   /// y <- D y (scaled solutions back).
   void from_scaled(tpetra::MultiVector& y) const;
-  /// Grains whose diagonal block was not positive definite.
+  /// Grains of this rank whose diagonal block was not (clearly) positive definite.
   std::size_t indefinite_blocks() const { return indefinite_; }
 
 private:

@@ -1,6 +1,7 @@
 #include "multigrid_solver.hpp"
 
 #include <BelosTypes.hpp>
+#include <Teuchos_CommHelpers.hpp>
 #include <Teuchos_DefaultMpiComm.hpp>
 #include <Teuchos_Exceptions.hpp>
 #include <Tpetra_CrsMatrix.hpp>
@@ -29,17 +30,17 @@ Teuchos::ParameterList default_multigrid_parameters() {
   belos.set("Convergence Tolerance", 1e-12);
   belos.set("Maximum Iterations", 5000);
   belos.set("Block Size", 6);
-  // Smoothed aggregation tuned on replicated DHi and LLi packings (docs/benchmarks.md, "Tuning
-  // the multigrid path").
+  // Aggregation multigrid tuned on replicated DHi and LLi packings (docs/benchmarks.md, "Tuning
+  // the multigrid path" and "Block scaling and the largest networks").
   Teuchos::ParameterList& muelu = p.sublist("MueLu");
   muelu.set("verbosity", "none");
   muelu.set("number of equations", 6);
   muelu.set("problem: symmetric", true);
-  // Unsmoothed aggregation: the tentative prolongator, six columns per aggregate and one entry
-  // per row and column, without smoothed aggregation's product A P, whose fill made the
-  // set-up's memory peak. At 10^5 grains it took 28 % less memory (13.7 against 18.9 kB per
-  // grain, DHi) and on the loose LLi replica fewer seconds (85 s against 127 s, 90 iterations
-  // each); on the dense DHi one more iterations (39 against 19, 51 s against 45 s).
+  // Unsmoothed aggregation: the tentative prolongator (six columns per aggregate, six entries a
+  // row), without smoothed aggregation's product A P, whose fill made the set-up's memory
+  // peak. At 10^5 grains it took a third less memory (12.8 against 18.9 kB a grain, DHi) and on
+  // the loose LLi replica fewer seconds (84 s against 127 s, 90 iterations each); on the dense
+  // DHi one more iterations (39 against 19, 51 s against 45 s).
   muelu.set("multigrid algorithm", "unsmoothed");
   muelu.set("aggregation: type", "uncoupled");
   muelu.set("aggregation: drop tol", 0.0);
@@ -48,9 +49,11 @@ Teuchos::ParameterList default_multigrid_parameters() {
   // translations and rotations are strongly coupled through its lever arms, which a point
   // smoother on K does not see (439 iterations against 85 with block Gauss-Seidel on LLi, 2000
   // grains). Chebyshev needs only sparse products on the six columns at once, where Ifpack2's
-  // block Gauss-Seidel works block by block through its containers: at 16 000 grains degree 3
-  // took 90 iterations in 16 s where block Gauss-Seidel took 142 in 31 s (LLi), 17 in 3.5 s
-  // against 27 in 6.7 s (DHi; docs/benchmarks.md, "Block scaling").
+  // block Gauss-Seidel works block by block through its containers: at 16 000 grains (with
+  // smoothed aggregation) degree 3 took 90 iterations in 16 s where block Gauss-Seidel took 142
+  // in 31 s (LLi), 17 in 3.5 s against 27 in 6.7 s (DHi); with unsmoothed aggregation 87 in
+  // 10.4 s and 29 in 4.4 s (docs/benchmarks.md, "Block scaling and the largest networks").
+  // Without the block scaling this is a point smoother: set another with "Block Scaling" false.
   muelu.set("smoother: type", "CHEBYSHEV");
   Teuchos::ParameterList& smoother = muelu.sublist("smoother: params");
   smoother.set("chebyshev: degree", 3);
@@ -136,6 +139,8 @@ public:
     reduction_.to_reduced(*modes.null_space);
     if (parameters.get<bool>("Block Scaling")) {
       scaling_.emplace(*reduced_);
+      const auto mine = static_cast<long long>(scaling_->indefinite_blocks());
+      Teuchos::reduceAll<int, long long>(*k_tilde_->getComm(), Teuchos::REDUCE_SUM, mine, Teuchos::outArg(indefinite_blocks_));
       scaling_->scale(*reduced_);
       scaling_->to_scaled_solution(*modes.null_space);
     }
@@ -171,6 +176,7 @@ public:
     reduction_.from_reduced(x);
     report.name = "multigrid:" + report.name.substr(report.name.find(':') + 1) + ", " +
                   std::to_string(reduction_.removed_modes()) + " structural modes removed";
+    if (indefinite_blocks_ > 0) report.name += ", " + std::to_string(indefinite_blocks_) + " grain blocks not definite";
     report.setup_seconds += setup_seconds_;
     report.residual = relative_residual(*k_tilde_, x, b);  // of the answer, on the original system
     return report;
@@ -181,6 +187,7 @@ private:
   detail::StructuralReduction reduction_;
   Teuchos::RCP<tpetra::CrsMatrix> reduced_;
   std::optional<detail::BlockScaling> scaling_;
+  long long indefinite_blocks_ = 0;  ///< over all ranks: grains scaled by their diagonal only
   std::unique_ptr<LinearSolver> inner_;
   std::string belos_solver_;
   double setup_seconds_ = 0.0;

@@ -1,7 +1,8 @@
 #pragma once
 // Private to solvers/. The scalable path for K~ X = L^T: the structural zero modes removed
-// (structural_reduction.hpp), Belos block CG on the six right-hand sides at once, preconditioned
-// by MueLu smoothed aggregation with 6 equations per grain, the rigid-body near-null space and
+// (structural_reduction.hpp), each grain's diagonal block scaled to the identity
+// (block_scaling.hpp), Belos block CG on the six right-hand sides at once, preconditioned by
+// MueLu aggregation multigrid with 6 equations per grain, the rigid-body near-null space and
 // the grain coordinates (rigid_body_modes.hpp). The residual it reports is that of the returned
 // X on the original K~ and L^T.
 #include <memory>

@@ -1,5 +1,5 @@
 #pragma once
-// Private to solvers/. What MueLu's smoothed aggregation needs to know about K~ and cannot
+// Private to solvers/. What MueLu's aggregation multigrid needs to know about K~ and cannot
 // build itself for 6 unknowns per grain (MueLu 13.2 makes the near-null space only for
 // 1-3 dofs per node): the near-null space of the rigid motions and the grain coordinates.
 //

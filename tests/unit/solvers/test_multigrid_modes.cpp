@@ -9,9 +9,11 @@
 //    not at C's border, where the rest of the network holds the cluster;
 //  - the translations are zero modes of K~' away from the grounded grain;
 //  - the block scaling (block_scaling.hpp) gives K~'' = D^T K~' D unit diagonal blocks and the
-//    same system: D^T K~' D y = K~'' y, and its vector maps are each other's inverses.
+//    same system: D^T K~' D y = K~'' y, and its vector maps are each other's inverses; blocks
+//    with a zero mode (K~ before the reduction) fall back to their diagonal, consistently.
 #include <gtest/gtest.h>
 
+#include <Teuchos_CommHelpers.hpp>
 #include <Teuchos_DefaultMpiComm.hpp>
 #include <Tpetra_Core.hpp>
 
@@ -275,6 +277,55 @@ TEST(MultigridModes, TranslationsAreZeroModesAwayFromTheGroundedGrain) {
   }
 }
 
+/// D and D^-1 = L^T of a scaling, as dense matrices, from its vector maps applied to e_k.
+std::pair<MatrixXd, MatrixXd> dense_scaling(const System& s, const BlockScaling& scaling) {
+  tpetra::MultiVector unit(s.elastic.map, static_cast<std::size_t>(n_dofs(s)));
+  unit.putScalar(0.0);
+  {
+    auto view = unit.getLocalViewHost(Tpetra::Access::ReadWrite);
+    const auto first = 6 * s.elastic.layout.owned_nodes().begin;
+    for (std::size_t r = 0; r < view.extent(0); ++r) view(r, first + r) = 1.0;
+  }
+  tpetra::MultiVector inverse_unit(unit, Teuchos::Copy);
+  scaling.from_scaled(unit);
+  scaling.to_scaled_solution(inverse_unit);
+  return {testing::to_dense(unit, n_dofs(s)), testing::to_dense(inverse_unit, n_dofs(s))};
+}
+
+/// The scaled matrix is the same system as `original`: for y of every size,
+/// D^T (K (D y)) = K'' y, and D^-1 (D y) = y, entry by entry to their round-off. Two evaluations
+/// of one product differ by the rounding of each (Higham, Accuracy and Stability, ch. 3 and 8):
+/// the sums of the products, within c eps |D|^T |K| |D| |y|, and the scaled matrix's explicit D
+/// against the vector maps' triangular solves with L^T, within c eps |D|^T |L| |L^T| |D| |y|;
+/// c = 64 covers the longest sums (6 (1 + z) terms a row, z below 10). D is large where a
+/// grain's block is nearly singular and the sums cancel, so the bound is entry by entry, not
+/// against the size of K''.
+void expect_same_system(const System& s, const tpetra::CrsMatrix& original, const BlockScaling& scaling,
+                        const tpetra::CrsMatrix& scaled) {
+  const MatrixXd k = testing::to_dense(original, n_dofs(s), n_dofs(s));
+  const MatrixXd ks = testing::to_dense(scaled, n_dofs(s), n_dofs(s));
+  const auto [d, l_transpose] = dense_scaling(s, scaling);
+  const double c = 64.0 * std::numeric_limits<double>::epsilon();
+  const MatrixXd bound =
+      c * (d.cwiseAbs().transpose() * (k.cwiseAbs() + l_transpose.cwiseAbs().transpose() * l_transpose.cwiseAbs()) * d.cwiseAbs());
+  tpetra::MultiVector y(s.elastic.map, 3);
+  y.randomize();
+  tpetra::MultiVector x(y, Teuchos::Copy), force(s.elastic.map, 3);
+  scaling.from_scaled(x);          // x = D y
+  original.apply(x, force);        // K x
+  scaling.to_scaled_rhs(force);    // D^T K x
+  const MatrixXd yd = testing::to_dense(y, n_dofs(s));
+  const MatrixXd difference = testing::to_dense(force, n_dofs(s)) - ks * yd;
+  const MatrixXd allowed = bound * yd.cwiseAbs();
+  for (long j = 0; j < 3; ++j)
+    for (long r = 0; r < n_dofs(s); ++r) EXPECT_LE(std::abs(difference(r, j)), allowed(r, j)) << "column " << j << ", row " << r;
+  scaling.to_scaled_solution(x);  // D^-1 D y = L^T (L^-T y)
+  const MatrixXd back = testing::to_dense(x, n_dofs(s)) - yd;
+  const MatrixXd back_allowed = c * l_transpose.cwiseAbs() * d.cwiseAbs() * yd.cwiseAbs();
+  for (long j = 0; j < 3; ++j)
+    for (long r = 0; r < n_dofs(s); ++r) EXPECT_LE(std::abs(back(r, j)), back_allowed(r, j)) << "column " << j << ", row " << r;
+}
+
 TEST(MultigridModes, BlockScalingGivesUnitDiagonalBlocksAndTheSameSystem) {
   const System s = stored_frictional();
   const StructuralReduction reduction(s.packing, s.network, s.elastic);
@@ -285,28 +336,11 @@ TEST(MultigridModes, BlockScalingGivesUnitDiagonalBlocksAndTheSameSystem) {
   scaling.scale(*scaled);
   const MatrixXd ks = testing::to_dense(*scaled, n_dofs(s), n_dofs(s));
   const MatrixXd kr = testing::to_dense(*reduced, n_dofs(s), n_dofs(s));
-  // D itself, column by column: D e_k.
-  tpetra::MultiVector unit(s.elastic.map, static_cast<std::size_t>(n_dofs(s)));
-  {
-    auto view = unit.getLocalViewHost(Tpetra::Access::OverwriteAll);
-    const auto first = static_cast<long>(6 * s.elastic.layout.owned_nodes().begin);
-    for (std::size_t r = 0; r < view.extent(0); ++r) view(r, static_cast<std::size_t>(first) + r) = 1.0;
-  }
-  tpetra::MultiVector inverse_unit(unit, Teuchos::Copy);
-  scaling.from_scaled(unit);
-  scaling.to_scaled_solution(inverse_unit);
-  const MatrixXd d = testing::to_dense(unit, n_dofs(s));                  // D = L^-T
-  const MatrixXd l = testing::to_dense(inverse_unit, n_dofs(s)).transpose();  // (D^-1)^T = L
-  // The round-off of D^T K~' D applied to a vector (Higham, Accuracy and Stability, Thms 10.3
-  // and 3.5): the factor is exact for K_ii + dK with |dK| <= c eps |L||L^T|, and each product's
-  // sums round within c eps |D|^T |K~'| |D|. D is large where a grain's block is nearly singular
-  // and the sums cancel, so the bound is entry by entry, not against the size of K~''.
-  const double eps = std::numeric_limits<double>::epsilon();
-  const MatrixXd bound = 64.0 * eps * (d.cwiseAbs().transpose() * (kr.cwiseAbs() + l.cwiseAbs() * l.cwiseAbs().transpose()) * d.cwiseAbs());
   // Unit diagonal blocks and symmetric, to the round-off of a Cholesky factor: eps times the
   // condition number of the grain's block once equilibrated (van der Sluis: the factor does not
   // see a diagonal scaling), here up to about 1e6 for grains held by a few nearly aligned
   // contacts.
+  const double eps = std::numeric_limits<double>::epsilon();
   const auto n_nodes = static_cast<long>(s.elastic.dofs.n_nodes());
   std::vector<double> tolerance(static_cast<std::size_t>(n_nodes));
   for (long n = 0; n < n_nodes; ++n) {
@@ -326,21 +360,20 @@ TEST(MultigridModes, BlockScalingGivesUnitDiagonalBlocksAndTheSameSystem) {
           << "blocks " << i << ", " << j;
     }
   EXPECT_LT(*std::max_element(tolerance.begin(), tolerance.end()), 1e-6) << "the check is not empty";
-  // The same system: for y of every size, D^T (K~' (D y)) = K~'' y, row by row to that
-  // round-off applied to |y|.
-  tpetra::MultiVector y(s.elastic.map, 3);
-  y.randomize();
-  tpetra::MultiVector x(y, Teuchos::Copy), force(s.elastic.map, 3);
-  scaling.from_scaled(x);                // x = D y
-  reduced->apply(x, force);              // K~' x
-  scaling.to_scaled_rhs(force);          // D^T K~' x
-  const MatrixXd yd = testing::to_dense(y, n_dofs(s));
-  const MatrixXd difference = testing::to_dense(force, n_dofs(s)) - ks * yd;
-  const MatrixXd allowed = bound * yd.cwiseAbs();
-  for (long j = 0; j < 3; ++j)
-    for (long r = 0; r < n_dofs(s); ++r) EXPECT_LE(std::abs(difference(r, j)), allowed(r, j)) << "column " << j << ", row " << r;
-  scaling.to_scaled_solution(x);  // D^-1 D y
-  EXPECT_LT((testing::to_dense(x, n_dofs(s)) - yd).cwiseAbs().maxCoeff(), 1e-12);
+  expect_same_system(s, *reduced, scaling, *scaled);
+}
+
+TEST(MultigridModes, BlocksWithAZeroModeAreScaledByTheirDiagonalAndStayConsistent) {
+  // K~ itself, before the structural reduction: every two-coordinated grain's block is singular
+  // (its spin about the chord), so it gets the diagonal fallback.
+  const System s = stored_frictional();
+  auto scaled = Teuchos::rcp(new tpetra::CrsMatrix(*s.elastic.k_tilde, Teuchos::Copy));
+  const BlockScaling scaling(*scaled);
+  long long mine = static_cast<long long>(scaling.indefinite_blocks()), all = 0;
+  Teuchos::reduceAll<int, long long>(*s.elastic.map->getComm(), Teuchos::REDUCE_SUM, mine, Teuchos::outArg(all));
+  EXPECT_GE(all, static_cast<long long>(s.elastic.n_two_coordinated));
+  scaling.scale(*scaled);
+  expect_same_system(s, *s.elastic.k_tilde, scaling, *scaled);
 }
 
 }  // namespace
