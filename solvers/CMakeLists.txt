@@ -11,6 +11,7 @@ granet_add_module(NAME solvers
     src/amesos2_factorization.cpp
     src/iterative_solver.cpp
     src/muelu_preconditioner.cpp
+    src/grain_rows.cpp
     src/structural_reduction.cpp
     src/block_scaling.cpp
     src/rigid_body_modes.cpp

@@ -6,10 +6,10 @@
 #include <Tpetra_MultiVector.hpp>
 
 #include <Eigen/Cholesky>
-#include <array>
 #include <cmath>
 
 #include "granet/core/error.hpp"
+#include "grain_rows.hpp"
 
 namespace granet::solvers::detail {
 namespace {
@@ -26,23 +26,11 @@ std::size_t owned_grains(const tpetra::CrsMatrix& a) {
   return rows / 6;
 }
 
-/// The diagonal block of the grain whose first local row is `first`.
-Matrix6 diagonal_block(const tpetra::CrsMatrix& a, LocalOrdinal first) {
-  const auto& rows = *a.getRowMap();
-  const auto& cols = *a.getColMap();
-  const long long node = rows.getGlobalElement(first) / 6;
-  Matrix6 block = Matrix6::Zero();
-  for (int r = 0; r < 6; ++r) {
-    GRANET_ASSERT(rows.getGlobalElement(first + r) == 6 * node + r, "block scaling: a grain's six rows are not consecutive");
-    tpetra::CrsMatrix::local_inds_host_view_type indices;
-    tpetra::CrsMatrix::values_host_view_type values;
-    a.getLocalRowView(first + r, indices, values);
-    for (std::size_t e = 0; e < indices.extent(0); ++e) {
-      const long long column = cols.getGlobalElement(indices(e));
-      if (column / 6 == node) block(r, static_cast<int>(column % 6)) = values(e);
-    }
-  }
-  return block;
+/// The block of `rows` on their own grain.
+Matrix6 diagonal_block(const GrainRows& rows) {
+  for (const GrainRows::Block& block : rows.blocks())
+    if (block.node == rows.node()) return block.values;
+  return Matrix6::Zero();
 }
 
 }  // namespace
@@ -51,8 +39,10 @@ BlockScaling::BlockScaling(const tpetra::CrsMatrix& a) {
   GRANET_ASSERT(a.getDomainMap()->isSameAs(*a.getRowMap()), "block scaling: the domain map is not the row map");
   const std::size_t grains = owned_grains(a);
   factor_.resize(grains);
+  GrainRows rows;
   for (std::size_t g = 0; g < grains; ++g) {
-    const Matrix6 block = diagonal_block(a, static_cast<LocalOrdinal>(6 * g));
+    rows.read(a, static_cast<LocalOrdinal>(6 * g));
+    const Matrix6 block = diagonal_block(rows);
     const Eigen::LLT<Matrix6> llt(block);
     // A pivot L_kk^2 that is a tiny part of its K_kk is a nearly dependent direction (a mode the
     // reduction missed leaves a small positive pivot, not a failure): D would be huge there.
@@ -75,7 +65,6 @@ BlockScaling::Matrix6 BlockScaling::d(std::size_t grain) const {
 }
 
 void BlockScaling::scale(tpetra::CrsMatrix& a) const {
-  const auto& cols = *a.getColMap();
   // D by rows (row 6i + r holds D_i(r, :)), brought to the column map: each entry's column grain.
   std::vector<Matrix6> d_owned(factor_.size());
   tpetra::MultiVector d_rows(a.getDomainMap(), 6);
@@ -94,70 +83,24 @@ void BlockScaling::scale(tpetra::CrsMatrix& a) const {
     d_columns.doImport(d_rows, *importer, Tpetra::INSERT);
   const auto dc = d_columns.getLocalViewHost(Tpetra::Access::ReadOnly);
 
-  // Per grain: its six rows as 6x6 blocks by column grain (a grain has some 10-20 neighbours,
-  // found by a linear search), which entries the graph holds, and each entry's block.
-  struct Block {
-    long long node;
-    Matrix6 values;
-    Eigen::Matrix<bool, 6, 6> present;
-    std::array<LocalOrdinal, 6> local_column;  ///< of each component, -1 if in none of the rows
-  };
-  std::vector<Block> blocks;
-  std::array<std::vector<std::size_t>, 6> block_of_entry;
-  std::vector<double> scaled;
+  GrainRows rows;
   a.resumeFill();
   for (std::size_t g = 0; g < factor_.size(); ++g) {
-    const auto first = static_cast<LocalOrdinal>(6 * g);
+    rows.read(a, static_cast<LocalOrdinal>(6 * g));
     const Matrix6 d_i_transpose = d_owned[g].transpose();
-    blocks.clear();
-    for (int r = 0; r < 6; ++r) {
-      tpetra::CrsMatrix::local_inds_host_view_type indices;
-      tpetra::CrsMatrix::values_host_view_type values;
-      a.getLocalRowView(first + r, indices, values);
-      block_of_entry[r].resize(indices.extent(0));
-      for (std::size_t e = 0; e < indices.extent(0); ++e) {
-        const long long column = cols.getGlobalElement(indices(e));
-        const int c = static_cast<int>(column % 6);
-        std::size_t b = 0;
-        while (b < blocks.size() && blocks[b].node != column / 6) ++b;
-        if (b == blocks.size())
-          blocks.push_back({column / 6, Matrix6::Zero(), Eigen::Matrix<bool, 6, 6>::Constant(false), {-1, -1, -1, -1, -1, -1}});
-        blocks[b].values(r, c) = values(e);
-        blocks[b].present(r, c) = true;
-        blocks[b].local_column[static_cast<std::size_t>(c)] = indices(e);
-        block_of_entry[r][e] = b;
-      }
-    }
     // B_ij = D_i^T A_ij D_j. D_j's row c is the column-map row of grain j's component c; where
     // no row holds column c (a grounded translation of a neighbour), A_ij's column c is zero and
     // that row of D_j is not needed. The graph may lack entries of B_ij too (the grounded
-    // grain's translation rows hold only their diagonal); the scaled value there must be zero,
-    // which it is because those components come first and D is upper triangular — checked,
-    // since the graph could not hold anything else.
-    for (Block& block : blocks) {
+    // grain's translation rows hold only their diagonal); the scaled value there is zero
+    // because those components come first and D is upper triangular (GrainRows::write checks).
+    for (GrainRows::Block& block : rows.blocks()) {
       Matrix6 d_j = Matrix6::Zero();
       for (int c = 0; c < 6; ++c)
         if (const LocalOrdinal lc = block.local_column[static_cast<std::size_t>(c)]; lc >= 0)
           for (int k = 0; k < 6; ++k) d_j(c, k) = dc(lc, k);
       block.values = d_i_transpose * block.values * d_j;
-      for (int r = 0; r < 6; ++r)
-        for (int c = 0; c < 6; ++c)
-          GRANET_ASSERT(block.present(r, c) || block.values(r, c) == 0.0,
-                        "block scaling: a scaled entry falls outside the matrix's graph");
     }
-    for (int r = 0; r < 6; ++r) {
-      tpetra::CrsMatrix::local_inds_host_view_type indices;
-      tpetra::CrsMatrix::values_host_view_type values;
-      a.getLocalRowView(first + r, indices, values);
-      scaled.resize(indices.extent(0));
-      for (std::size_t e = 0; e < indices.extent(0); ++e) {
-        const long long column = cols.getGlobalElement(indices(e));
-        scaled[e] = blocks[block_of_entry[r][e]].values(r, static_cast<int>(column % 6));
-      }
-      const auto n = static_cast<LocalOrdinal>(indices.extent(0));
-      GRANET_ASSERT(a.replaceLocalValues(first + r, n, scaled.data(), indices.data()) == n,
-                    "block scaling: an entry could not be replaced");
-    }
+    rows.write(a);
   }
   a.fillComplete(a.getDomainMap(), a.getRangeMap());
 }

@@ -1,10 +1,10 @@
 #pragma once
 // Private to solvers/. The symmetric block-diagonal scaling of the multigrid path: per grain
 // the 6x6 diagonal block K_ii = L_i L_i^T (Cholesky) and D_i = L_i^-T, so that
-// K'' = D^T K D has the identity as every diagonal block. A point smoother on K'' (Chebyshev on
-// its unit diagonal, point Gauss-Seidel) is then a block smoother on K: a grain's translations
-// and rotations, strongly coupled through its lever arms, are relaxed together, at the cost of
-// a sparse product instead of Ifpack2's per-block containers (docs/benchmarks.md, "Block
+// K'' = D^T K D has the identity as every diagonal block. A polynomial smoother on K''
+// (Chebyshev on its unit diagonal) is then a block-Jacobi one on K: a grain's translations and
+// rotations, strongly coupled through its lever arms, are relaxed together, at the cost of
+// sparse products instead of Ifpack2's per-block containers (docs/benchmarks.md, "Block
 // scaling and the largest networks"). The systems are equivalent: K x = b  <=>
 // K'' y = D^T b,  x = D y; Belos's stopping test is then on the scaled residual D^T r.
 #include <vector>

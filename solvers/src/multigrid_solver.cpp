@@ -9,8 +9,8 @@
 
 #include <chrono>
 #include <functional>
-#include <optional>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "granet/core/error.hpp"

@@ -5,11 +5,11 @@
 #include <Tpetra_MultiVector.hpp>
 
 #include <Eigen/QR>
-#include <map>
 
 #include "granet/core/error.hpp"
 #include "granet/network/structural_kernel.hpp"
 #include "granet/network/vibration_network.hpp"
+#include "grain_rows.hpp"
 
 namespace granet::solvers::detail {
 
@@ -50,31 +50,18 @@ Teuchos::RCP<tpetra::CrsMatrix> StructuralReduction::reduce(const tpetra::CrsMat
   auto out = Teuchos::rcp(new tpetra::CrsMatrix(k_tilde, Teuchos::Copy));
   if (bases_.empty()) return out;
   out->resumeFill();
-  const auto& rows = *k_tilde.getRowMap();
-  const auto& cols = *k_tilde.getColMap();
-  const std::size_t n_rows = rows.getNodeNumElements();
+  const std::size_t n_rows = k_tilde.getRowMap()->getNodeNumElements();
   GRANET_REQUIRE(n_rows % 6 == 0, "structural reduction: K~ must hold whole grains on each rank");
+  GrainRows rows;
   for (std::size_t first = 0; first < n_rows; first += 6) {
-    const auto node = static_cast<std::size_t>(rows.getGlobalElement(static_cast<int>(first)) / 6);
-    // The node's 6 rows as 6x6 blocks by column node.
-    std::map<std::size_t, Matrix6> blocks;
-    std::map<std::size_t, std::vector<std::pair<int, int>>> where;  // (row in node, local column)
+    rows.read(k_tilde, static_cast<tpetra::LocalOrdinal>(first));
+    const auto node = static_cast<std::size_t>(rows.node());
     bool touched = basis(node) != nullptr;
-    for (int i = 0; i < 6; ++i) {
-      tpetra::CrsMatrix::local_inds_host_view_type indices;
-      tpetra::CrsMatrix::values_host_view_type values;
-      k_tilde.getLocalRowView(static_cast<int>(first) + i, indices, values);
-      for (std::size_t e = 0; e < indices.extent(0); ++e) {
-        const long long column = cols.getGlobalElement(indices(e));
-        const auto other = static_cast<std::size_t>(column / 6);
-        auto [block, fresh] = blocks.try_emplace(other, Matrix6::Zero());
-        block->second(i, static_cast<int>(column % 6)) = values(e);
-        where[other].push_back({i, indices(e)});
-        touched = touched || basis(other) != nullptr;
-      }
-    }
+    for (const GrainRows::Block& block : rows.blocks()) touched = touched || basis(static_cast<std::size_t>(block.node)) != nullptr;
     if (!touched) continue;
-    for (auto& [other, block] : blocks) {
+    for (GrainRows::Block& b : rows.blocks()) {
+      const auto other = static_cast<std::size_t>(b.node);
+      Matrix6& block = b.values;
       if (const Matrix6* q = basis(node)) block = q->transpose() * block;
       if (const Matrix6* q = basis(other)) block = block * *q;
       // The kernel rows and columns are zero up to round-off: make them exactly zero.
@@ -91,12 +78,8 @@ Teuchos::RCP<tpetra::CrsMatrix> StructuralReduction::reduce(const tpetra::CrsMat
         for (int c = 0; c < 6; ++c)
           if (is_removed(node, c)) block(c, c) = trace / kept;
       }
-      for (const auto& [i, local_column] : where[other]) {
-        const long long column = cols.getGlobalElement(local_column);
-        const double value = block(i, static_cast<int>(column % 6));
-        out->replaceLocalValues(static_cast<int>(first) + i, Teuchos::tuple<int>(local_column), Teuchos::tuple<double>(value));
-      }
     }
+    rows.write(*out);
   }
   out->fillComplete(k_tilde.getDomainMap(), k_tilde.getRangeMap());
   return out;
