@@ -32,6 +32,7 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.9 REQUIRED)
 include(granetTrilinos)
 include(granetCholmod)
+include(granetMumps)
 
 # Common warning flags for our own targets only.
 add_library(granet_warnings INTERFACE)
@@ -70,5 +71,5 @@ write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/granetConfigVersio
   COMPATIBILITY SameMajorVersion)
 install(FILES "${CMAKE_CURRENT_BINARY_DIR}/granetConfig.cmake"
               "${CMAKE_CURRENT_BINARY_DIR}/granetConfigVersion.cmake"
-              cmake/granetTrilinos.cmake cmake/granetCholmod.cmake
+              cmake/granetTrilinos.cmake cmake/granetCholmod.cmake cmake/granetMumps.cmake
         DESTINATION "${GRANET_CMAKE_DIR}")

@@ -1,4 +1,4 @@
-# granet::solvers — moduli by the Schur complement, linear solvers (CHOLMOD, Amesos2, Belos with
+# granet::solvers — moduli by the Schur complement, linear solvers (CHOLMOD, MUMPS, Amesos2, Belos with
 # Ifpack2 or MueLu), estimates, eigenmodes and the mode file. Trilinos appears only in the .cpp files and in
 # linear_solver.hpp / schur_complement.hpp (forward declarations and ParameterList).
 find_package(LAPACK REQUIRED)
@@ -8,6 +8,7 @@ granet_add_module(NAME solvers
     src/linear_solver.cpp
     src/direct_solver.cpp
     src/cholmod_factorization.cpp
+    src/mumps_factorization.cpp
     src/amesos2_factorization.cpp
     src/iterative_solver.cpp
     src/muelu_preconditioner.cpp
@@ -36,4 +37,4 @@ granet_add_module(NAME solvers
     src/mode_file.cpp
     src/rank_agreement.cpp
   PUBLIC_DEPS granet::network MPI::MPI_CXX
-  PRIVATE_DEPS granet::trilinos granet::cholmod LAPACK::LAPACK $<BUILD_INTERFACE:granet_core_hdf5>)
+  PRIVATE_DEPS granet::trilinos granet::cholmod granet::mumps LAPACK::LAPACK $<BUILD_INTERFACE:granet_core_hdf5>)

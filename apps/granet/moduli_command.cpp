@@ -120,9 +120,10 @@ void declare_moduli_options(CLI::App& command, ModuliCommandOptions& options) {
   command.add_option("--kn", options.analysis.linear_normal_stiffness,
                      "K_N of the linear law [N/m] (default: backbone mean of the Hertz K_N)");
   command.add_option("--solver", options.analysis.moduli.method,
-                     "auto (CHOLMOD where it fits, else multigrid), direct (CHOLMOD on rank 0), multigrid (block CG "
-                     "with rigid-body MueLu, distributed) or iterative (Belos as the XML file sets it)")
-      ->check(CLI::IsMember({"auto", "direct", "iterative", "multigrid"}))
+                     "auto (CHOLMOD where it fits, else multigrid), direct (CHOLMOD on rank 0), mumps (MUMPS, "
+                     "distributed), multigrid (block CG with rigid-body MueLu, distributed) or iterative (Belos as "
+                     "the XML file sets it)")
+      ->check(CLI::IsMember({"auto", "direct", "iterative", "multigrid", "mumps"}))
       ->capture_default_str();
   command.add_option("--solver-params", options.analysis.moduli.parameter_file,
                      "Teuchos XML ParameterList merged over the defaults (docs/solvers.md)");

@@ -1,19 +1,25 @@
-// Direct solution of K~ X = B: K~ is gathered onto rank 0, regularised as K~ + alpha diag(K~),
-// factored once, and the factorization is used in iterative refinement on the exact K~ until
-// the residual reaches the requested tolerance. The regularisation makes the factorization
-// exist when K~ has floppy modes; the refinement removes its effect on the solution (on the
-// range of K~, each step multiplies the error by alpha d / (lambda + alpha d) per mode).
+// Direct solution of K~ X = B: K~ is regularised as K~ + alpha diag(K~), factored once, and the
+// factorization is used in iterative refinement on the exact K~ until the residual reaches the
+// requested tolerance. The regularisation makes the factorization exist when K~ has floppy
+// modes; the refinement removes its effect on the solution (on the range of K~, each step
+// multiplies the error by alpha d / (lambda + alpha d) per mode). CHOLMOD, KLU2 and Tacho factor
+// on rank 0 the matrix gathered there; MUMPS factors it where it is, over every rank.
 #include <Teuchos_CommHelpers.hpp>
+#include <Teuchos_DefaultMpiComm.hpp>
 #include <Teuchos_ParameterList.hpp>
 #include <Tpetra_CrsMatrix.hpp>
 #include <Tpetra_Map.hpp>
 #include <Tpetra_MultiVector.hpp>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdio>
 
 #include "granet/core/error.hpp"
 #include "granet/core/test_failure.hpp"
 #include "granet/solvers/linear_solver.hpp"
+#include "granet/solvers/rank_agreement.hpp"
+#include "mumps_factorization.hpp"
 #include "root_gather.hpp"
 #include "serial_factorization.hpp"
 #include "solver_internals.hpp"
@@ -23,59 +29,112 @@ namespace {
 
 using granet::tpetra::CrsMatrix;
 using granet::tpetra::MultiVector;
+using GO = granet::tpetra::GlobalOrdinal;
 using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-/// The upper triangle of K~ + alpha D as CSR (row r holds the columns c <= r), on rank 0:
-/// D = diag(K~), except that a zero diagonal entry (a rotation that deforms no contact, as the
-/// spin of a two-coordinated grain about its chord) takes the mean diagonal of its DOF component.
-/// `local`: the whole matrix, on rank 0 (gathered there unless on one rank).
-detail::CsrMatrix upper_triangle(const CrsMatrix& local, double alpha) {
-  detail::CsrMatrix csr;
-  const auto matrix = local.getLocalMatrixHost();
-  const auto col_map = local.getColMap();
-  const long long n = static_cast<long long>(local.getRowMap()->getNodeNumElements());
-  std::vector<long long> global_column(col_map->getNodeNumElements());
-  for (std::size_t k = 0; k < global_column.size(); ++k) global_column[k] = col_map->getGlobalElement(static_cast<int>(k));
-  const bool sorted = std::is_sorted(global_column.begin(), global_column.end());
+/// D of the regularisation K~ + alpha D, for this rank's rows of `a`: diag(K~), except that a
+/// zero diagonal entry (a rotation that deforms no contact, as the spin of a two-coordinated
+/// grain about its chord) takes the mean diagonal of its DOF component over all rows. Collective
+/// (a rank without rows, as the non-root ranks of a gathered matrix, takes part with none).
+std::vector<double> regularisation_diagonal(const CrsMatrix& a) {
+  const auto matrix = a.getLocalMatrixHost();
+  const auto row_map = a.getRowMap();
+  const auto col_map = a.getColMap();
+  const std::size_t n = row_map->getNodeNumElements();
   std::vector<double> diagonal(n, 0.0);
-  double component_sum[6] = {}, component_count[6] = {};
-  for (long long r = 0; r < n; ++r) {
+  double sums[12] = {};  // per component: sum of the positive diagonal entries, then their count
+  for (std::size_t r = 0; r < n; ++r) {
+    const GO row = row_map->getGlobalElement(static_cast<int>(r));
     for (auto k = matrix.graph.row_map(r); k < matrix.graph.row_map(r + 1); ++k)
-      if (global_column[matrix.graph.entries(k)] == r) diagonal[r] = matrix.values(k);
+      if (col_map->getGlobalElement(matrix.graph.entries(k)) == row) diagonal[r] = matrix.values(k);
     if (diagonal[r] > 0.0) {
-      component_sum[r % 6] += diagonal[r];
-      component_count[r % 6] += 1.0;
+      sums[row % 6] += diagonal[r];
+      sums[6 + row % 6] += 1.0;
     }
   }
-  for (long long r = 0; r < n; ++r)
-    if (!(diagonal[r] > 0.0) && component_count[r % 6] > 0.0) diagonal[r] = component_sum[r % 6] / component_count[r % 6];
-  csr.n = n;
-  csr.row_start.assign(n + 1, 0);
-  csr.column.reserve(matrix.values.extent(0) / 2 + n);
-  csr.value.reserve(matrix.values.extent(0) / 2 + n);
-  std::vector<std::pair<long long, double>> row;
-  for (long long r = 0; r < n; ++r) {
-    row.clear();
+  double total[12];
+  Teuchos::reduceAll<int, double>(*a.getComm(), Teuchos::REDUCE_SUM, 12, sums, total);
+  for (std::size_t r = 0; r < n; ++r) {
+    const GO component = row_map->getGlobalElement(static_cast<int>(r)) % 6;
+    if (!(diagonal[r] > 0.0) && total[6 + component] > 0.0) diagonal[r] = total[component] / total[6 + component];
+  }
+  return diagonal;
+}
+
+/// Calls `entry(row, column, value)` for each entry of the lower triangle (column <= row, global
+/// indices) of this rank's rows of K~ + alpha D, row by row in the local order and, within a row,
+/// by increasing column; a missing diagonal entry is alpha D alone.
+template <typename Entry>
+void for_each_regularised_lower_entry(const CrsMatrix& a, double alpha, const std::vector<double>& diagonal,
+                                      Entry&& entry) {
+  const auto matrix = a.getLocalMatrixHost();
+  const auto row_map = a.getRowMap();
+  const auto col_map = a.getColMap();
+  std::vector<std::pair<GO, double>> row_entries;
+  for (std::size_t r = 0; r < diagonal.size(); ++r) {
+    const GO row = row_map->getGlobalElement(static_cast<int>(r));
+    row_entries.clear();
     bool has_diagonal = false;
     for (auto k = matrix.graph.row_map(r); k < matrix.graph.row_map(r + 1); ++k) {
-      const long long column = global_column[matrix.graph.entries(k)];
-      if (column > r) continue;
-      has_diagonal = has_diagonal || column == r;
-      row.emplace_back(column, column == r ? matrix.values(k) + alpha * diagonal[r] : matrix.values(k));
+      const GO column = col_map->getGlobalElement(matrix.graph.entries(k));
+      if (column > row) continue;
+      has_diagonal = has_diagonal || column == row;
+      row_entries.emplace_back(column, column == row ? matrix.values(k) + alpha * diagonal[r] : matrix.values(k));
     }
-    if (!has_diagonal) row.emplace_back(r, alpha * diagonal[r]);
-    if (!sorted || !has_diagonal) std::sort(row.begin(), row.end());
-    for (const auto& [column, value] : row) {
-      csr.column.push_back(column);
-      csr.value.push_back(value);
-    }
-    csr.row_start[r + 1] = static_cast<long long>(csr.column.size());
+    if (!has_diagonal) row_entries.emplace_back(row, alpha * diagonal[r]);
+    std::sort(row_entries.begin(), row_entries.end());
+    for (const auto& [column, value] : row_entries) entry(row, column, value);
   }
+}
+
+/// The gathered matrix on rank 0 as the CSR of its lower triangle (row r holds the columns
+/// c <= r; the root map numbers its rows 0 ... n-1 in order).
+detail::CsrMatrix lower_triangle_csr(const CrsMatrix& whole, double alpha, const std::vector<double>& diagonal) {
+  detail::CsrMatrix csr;
+  const long long n = static_cast<long long>(diagonal.size());
+  csr.n = n;
+  csr.row_start.assign(n + 1, 0);
+  csr.column.reserve(whole.getNodeNumEntries() / 2 + n);
+  csr.value.reserve(whole.getNodeNumEntries() / 2 + n);
+  for_each_regularised_lower_entry(whole, alpha, diagonal, [&](GO row, GO column, double value) {
+    csr.column.push_back(column);
+    csr.value.push_back(value);
+    csr.row_start[row + 1] = static_cast<long long>(csr.column.size());
+  });
   return csr;
+}
+
+/// This rank's rows of K~ + alpha D, lower triangle, for MUMPS: nothing is gathered.
+detail::DistributedTriangle distributed_lower_triangle(const CrsMatrix& a, double alpha,
+                                                       const std::vector<double>& diagonal) {
+  detail::DistributedTriangle entries;
+  entries.n = static_cast<long long>(a.getRowMap()->getGlobalNumElements());
+  const std::size_t expected = a.getNodeNumEntries() / 2 + diagonal.size();
+  entries.row.reserve(expected);
+  entries.column.reserve(expected);
+  entries.value.reserve(expected);
+  for_each_regularised_lower_entry(a, alpha, diagonal, [&](GO row, GO column, double value) {
+    entries.row.push_back(row);
+    entries.column.push_back(column);
+    entries.value.push_back(value);
+  });
+  return entries;
+}
+
+MPI_Comm raw_communicator(const tpetra::Comm& comm) {
+  const auto* mpi = dynamic_cast<const Teuchos::MpiComm<int>*>(&comm);
+  GRANET_ASSERT(mpi, "direct solver: the communicator is not an MPI communicator");
+  return *mpi->getRawMpiComm();
+}
+
+std::string megabytes(double mb) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.0f MB", mb);
+  return text;
 }
 
 class DirectSolver final : public LinearSolver {
@@ -88,18 +147,23 @@ public:
     tolerance_ = parameters.get<double>("Refinement Tolerance");
     max_steps_ = parameters.get<int>("Maximum Refinement Steps");
     const auto comm = matrix->getComm();
-    const Teuchos::RCP<const CrsMatrix> whole = gather_.matrix(*matrix);
-    // Factor on rank 0; a failure there (the factorization, or memory for the copy) must stop
-    // every rank, not leave them waiting.
-    detail::on_root(*comm, [&] {
-      inject_test_failure("factorize");
-      const detail::CsrMatrix csr = upper_triangle(*whole, alpha_);
-      try {
-        factorization_ = detail::factorize(kind_, csr);
-      } catch (const NumericalError& e) {
-        throw NumericalError("direct solver (" + kind_ + "): " + e.what());
-      }
-    });
+    if (kind_ == "mumps") {
+      factor_distributed(parameters.sublist("MUMPS"));
+    } else {
+      const Teuchos::RCP<const CrsMatrix> whole = gather_.matrix(*matrix);
+      const std::vector<double> diagonal = regularisation_diagonal(*whole);
+      // Factor on rank 0; a failure there (the factorization, or memory for the copy) must
+      // stop every rank, not leave them waiting.
+      detail::on_root(*comm, [&] {
+        inject_test_failure("factorize");
+        const detail::CsrMatrix csr = lower_triangle_csr(*whole, alpha_, diagonal);
+        try {
+          factorization_ = detail::factorize(kind_, csr);
+        } catch (const NumericalError& e) {
+          throw NumericalError("direct solver (" + kind_ + "): " + e.what());
+        }
+      });
+    }
     setup_seconds_ = seconds_since(start);
   }
 
@@ -110,23 +174,11 @@ public:
     MultiVector root_residual(gather_.root_map(), n_rhs), root_correction(gather_.root_map(), n_rhs);
     x.putScalar(0.0);
     SolveReport report;
-    report.name = "direct:" + kind_;
+    report.name = name_.empty() ? "direct:" + kind_ : name_;
     report.setup_seconds = setup_seconds_;
     for (int step = 1; step <= max_steps_; ++step) {
       gather_.to_root(residual, root_residual);
-      detail::on_root(*matrix_->getComm(), [&] {
-        const std::size_t n = gather_.root_map()->getNodeNumElements();
-        std::vector<double> rhs(n * n_rhs), solution(n * n_rhs);
-        {
-          auto view = root_residual.getLocalViewHost(Tpetra::Access::ReadOnly);
-          for (int j = 0; j < n_rhs; ++j)
-            for (std::size_t i = 0; i < n; ++i) rhs[j * n + i] = view(i, j);
-        }
-        factorization_->solve(n_rhs, rhs.data(), solution.data());
-        auto view = root_correction.getLocalViewHost(Tpetra::Access::OverwriteAll);
-        for (int j = 0; j < n_rhs; ++j)
-          for (std::size_t i = 0; i < n; ++i) view(i, j) = solution[j * n + i];
-      });
+      solve_on_root(root_residual, root_correction);
       gather_.from_root(root_correction, correction);
       x.update(1.0, correction, 1.0);
       matrix_->apply(x, residual);
@@ -140,10 +192,59 @@ public:
   }
 
 private:
+  /// MUMPS on every rank, from each rank's own rows. Its failures are every rank's already
+  /// (INFOG is global); what happens on one rank only (the injected failure, memory for the
+  /// entries) is agreed before MUMPS's collective calls.
+  void factor_distributed(const Teuchos::ParameterList& mumps) {
+    const MPI_Comm comm = raw_communicator(*matrix_->getComm());
+    detail::MumpsOptions options;
+    options.ordering = mumps.get<std::string>("Ordering");
+    options.workspace_increase = mumps.get<int>("Workspace Increase");
+    options.low_rank_tolerance = mumps.get<double>("Low Rank Tolerance");
+    const std::vector<double> diagonal = regularisation_diagonal(*matrix_);
+    detail::DistributedTriangle entries;
+    agreed_step(comm, [&] {
+      inject_test_failure("factorize");
+      entries = distributed_lower_triangle(*matrix_, alpha_, diagonal);
+    });
+    try {
+      mumps_ = std::make_unique<detail::MumpsFactorization>(comm, entries, options);
+    } catch (const NumericalError& e) {
+      throw NumericalError(std::string("direct solver (mumps): ") + e.what());
+    }
+    const detail::MumpsStatistics& stats = mumps_->statistics();
+    char factors[48];
+    std::snprintf(factors, sizeof factors, "%.3g", stats.factor_entries);
+    name_ = "direct:mumps (" + stats.ordering + " ordering, " + factors + " entries in the factors, peak " +
+            megabytes(stats.peak_megabytes_per_rank) + " a rank" +
+            (options.low_rank_tolerance > 0 ? ", low rank" : "") + ")";
+  }
+
+  /// root_correction = (K~ + alpha D)^-1 root_residual, both on rank 0. Collective.
+  void solve_on_root(const MultiVector& root_residual, MultiVector& root_correction) {
+    const std::size_t n = gather_.root_map()->getNodeNumElements();
+    const int n_rhs = static_cast<int>(root_residual.getNumVectors());
+    std::vector<double> rhs(n * n_rhs), solution(n * n_rhs);
+    {
+      auto view = root_residual.getLocalViewHost(Tpetra::Access::ReadOnly);
+      for (int j = 0; j < n_rhs; ++j)
+        for (std::size_t i = 0; i < n; ++i) rhs[j * n + i] = view(i, j);
+    }
+    if (mumps_) {
+      mumps_->solve(n_rhs, rhs.data(), solution.data());
+    } else {
+      detail::on_root(*matrix_->getComm(), [&] { factorization_->solve(n_rhs, rhs.data(), solution.data()); });
+    }
+    auto view = root_correction.getLocalViewHost(Tpetra::Access::OverwriteAll);
+    for (int j = 0; j < n_rhs; ++j)
+      for (std::size_t i = 0; i < n; ++i) view(i, j) = solution[j * n + i];
+  }
+
   Teuchos::RCP<const CrsMatrix> matrix_;
   detail::RootGather gather_;
-  std::unique_ptr<detail::SerialFactorization> factorization_;
-  std::string kind_;
+  std::unique_ptr<detail::SerialFactorization> factorization_;  ///< on rank 0 (cholmod, klu2, tacho)
+  std::unique_ptr<detail::MumpsFactorization> mumps_;           ///< on every rank
+  std::string kind_, name_;
   double alpha_ = 0.0, tolerance_ = 0.0, setup_seconds_ = 0.0;
   int max_steps_ = 0;
 };

@@ -17,10 +17,15 @@ Teuchos::ParameterList default_solver_parameters() {
   p.set("Solver", "direct", "direct or iterative; granet moduli also takes multigrid and auto (its default)");
   p.set("Residual Tolerance", 1e-9, "a solve whose relative residual exceeds this is an error");
   Teuchos::ParameterList& direct = p.sublist("Direct");
-  direct.set("Factorization", "cholmod", "cholmod (SuiteSparse), klu2 or tacho (Amesos2), on rank 0");
+  direct.set("Factorization", "cholmod",
+             "cholmod (SuiteSparse), klu2 or tacho (Amesos2) on rank 0, or mumps distributed over the ranks");
   direct.set("Regularization", 1e-12, "alpha in K~ + alpha diag(K~), factored; refinement removes it");
   direct.set("Refinement Tolerance", 1e-12, "refine until the relative residual is below this");
   direct.set("Maximum Refinement Steps", 50);
+  Teuchos::ParameterList& mumps = direct.sublist("MUMPS");
+  mumps.set("Ordering", "auto", "auto, amd, amf, pord or qamd (ICNTL(7))");
+  mumps.set("Workspace Increase", 30, "percent over MUMPS's estimate (ICNTL(14)), doubled if short");
+  mumps.set("Low Rank Tolerance", 0.0, "> 0: block low-rank factorization to this tolerance (ICNTL(35), CNTL(7))");
   Teuchos::ParameterList& iterative = p.sublist("Iterative");
   iterative.set("Belos Solver", "Pseudo Block CG", "any Belos::SolverFactory name: Block CG, MINRES, ...");
   iterative.set("Preconditioner", "ifpack2", "ifpack2, muelu or none");

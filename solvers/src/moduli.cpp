@@ -40,9 +40,11 @@ Teuchos::ParameterList solver_parameters(const ModuliOptions& options, const tpe
   if (!given.isParameter("Solver")) parameters.set("Solver", "auto");
   if (!options.method.empty()) {
     GRANET_REQUIRE(options.method == "auto" || options.method == "direct" || options.method == "iterative" ||
-                       options.method == "multigrid",
-                   "moduli solver: expected auto, direct, iterative or multigrid, got '" + options.method + "'");
-    parameters.set("Solver", options.method);
+                       options.method == "multigrid" || options.method == "mumps",
+                   "moduli solver: expected auto, direct, iterative, multigrid or mumps, got '" + options.method + "'");
+    // mumps is the direct solver with the distributed factorization.
+    parameters.set("Solver", options.method == "mumps" ? std::string("direct") : options.method);
+    if (options.method == "mumps") parameters.sublist("Direct").set("Factorization", std::string("mumps"));
   }
   return parameters;
 }

@@ -92,6 +92,8 @@ TEST(ErrorsCli, AFailureOnOneRankReachesEveryRank) {
       {"1:read", "modes --json " + crystal(), 2, "granet: error: rank 1: injected failure 'read'"},
       {"0:factorize", "moduli --json " + crystal(), 4, "granet: numerical error: injected failure 'factorize'"},
       {"0:solve", "moduli --json " + crystal(), 4, "CHOLMOD: the solve returned no solution"},
+      {"1:factorize", "moduli --json --solver mumps " + crystal(), 4,
+       "granet: numerical error: rank 1: injected failure 'factorize'"},
       {"0:alloc", "modes --json --method dense " + crystal(), 3, "granet: internal error: out of memory"},
       {"0:rename", "modes --json --csv " + csv + " " + crystal(), 6, "granet: I/O error: " + csv + ": cannot write"},
   };

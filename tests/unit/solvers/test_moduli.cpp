@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <numeric>
 #include <random>
+#include <utility>
 
 #include "dense_moduli.hpp"
 #include "granet/core/error.hpp"
@@ -89,10 +90,12 @@ TEST(Moduli, AllRanksAndOneRankAgree) {
   // Under mpiexec -np 2 this compares the distributed result with each rank's own serial one.
   const Packing p = testing::perturbed_fcc(3, 1e-3, 3e-3, 0.02, 0.004, 17);
   const auto self = Teuchos::rcp(new Teuchos::MpiComm<int>(MPI_COMM_SELF));
-  for (const char* solver : {"direct", "iterative"}) {
-    const Matrix6 all = moduli(p, with(solver)).c;
-    const Matrix6 one = moduli(p, with(solver), {}, self).c;
-    EXPECT_LT(relative_difference(all, one), 1e-10) << solver;
+  for (const auto& [solver, factorization] : {std::pair<const char*, const char*>{"direct", "cholmod"},
+                                              {"direct", "mumps"},
+                                              {"iterative", "cholmod"}}) {
+    const Matrix6 all = moduli(p, with(solver, factorization)).c;
+    const Matrix6 one = moduli(p, with(solver, factorization), {}, self).c;
+    EXPECT_LT(relative_difference(all, one), 1e-10) << solver << " " << factorization;
   }
 }
 
@@ -155,9 +158,57 @@ TEST(Moduli, SolversAgree) {
   const Computed klu2 = moduli(p, with("direct", "klu2"));
   EXPECT_EQ(klu2.report.name, "direct:klu2");
   EXPECT_LT(relative_difference(klu2.c, cholmod), 1e-10);
+  const Computed mumps = moduli(p, with("direct", "mumps"));
+  EXPECT_LT(relative_difference(mumps.c, cholmod), 1e-10);
   const Computed cg = moduli(p, with("iterative"));
   EXPECT_LT(cg.report.residual, 1e-9);
   EXPECT_LT(relative_difference(cg.c, cholmod), 1e-8);
+}
+
+// MUMPS factors K~ + alpha diag(K~) where it lies, over every rank (under mpiexec -np 2, the
+// distributed factorization); the refinement on the exact K~ makes it agree with CHOLMOD to the
+// residual tolerance, floppy modes and two-coordinated spins included.
+TEST(Moduli, MumpsMatchesTheDenseReferenceWithFloppyModes) {
+  const std::vector<Packing> packings = {testing::perturbed_fcc(2, 1e-3, 3e-3, 0.02, 0.004, 1),
+                                         testing::diamond(2, 1e-3, 1e-3),
+                                         testing::simple_cubic_with_two_coordinated_grain(4, 1e-3, 2e-3, 21)};
+  for (std::size_t k = 0; k < packings.size(); ++k) {
+    const Computed m = moduli(packings[k], with("direct", "mumps"));
+    EXPECT_EQ(m.report.name.rfind("direct:mumps (", 0), 0u) << m.report.name;
+    EXPECT_LT(m.report.residual, 1e-12) << "packing " << k;
+    const testing::DenseModuli reference =
+        testing::dense_moduli(packings[k], network::build_contact_network(packings[k]), {});
+    EXPECT_LT(relative_difference(m.c, reference.moduli), 1e-10) << "packing " << k;
+    EXPECT_LT(m.symmetry_error, 1e-12) << "packing " << k;
+  }
+}
+
+// A block low-rank factorization to 1e-4 is an approximate inverse; the refinement on the exact
+// K~ still reaches the exact moduli, in more steps than the full-rank factors need.
+TEST(Moduli, MumpsLowRankFactorsAreRefinedToTheExactModuli) {
+  const Packing p = testing::perturbed_fcc(3, 1e-3, 3e-3, 0.02, 0.004, 29);
+  const Computed full = moduli(p, with("direct", "mumps"));
+  Teuchos::ParameterList low = with("direct", "mumps");
+  low.sublist("Direct").sublist("MUMPS").set("Low Rank Tolerance", 1e-4);
+  const Computed compressed = moduli(p, low);
+  EXPECT_NE(compressed.report.name.find(", low rank)"), std::string::npos) << compressed.report.name;
+  EXPECT_LT(compressed.report.residual, 1e-12);
+  EXPECT_LT(relative_difference(compressed.c, full.c), 1e-10);
+  EXPECT_GE(compressed.report.iterations, full.report.iterations);
+}
+
+TEST(Moduli, MumpsRejectsAnOrderingItDoesNotHave) {
+  const Packing p = testing::perturbed_fcc(2, 1e-3, 3e-3, 0.02, 0.004, 13);
+  Teuchos::ParameterList metis = with("direct", "mumps");
+  metis.sublist("Direct").sublist("MUMPS").set("Ordering", "metis");
+  try {
+    moduli(p, metis);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("'Direct/MUMPS/Ordering' must be auto, amd, amf, pord or qamd, got 'metis'"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(Moduli, LinearLawScalesWithItsStiffness) {

@@ -17,8 +17,9 @@ namespace granet::solvers {
 
 struct ModuliOptions {
   network::ContactLawOptions contact_law;
-  /// "auto", "direct", "iterative" (Belos, any preconditioner) or "multigrid" (block CG with
-  /// rigid-body MueLu); overrides "Solver" of the XML file; empty: the file's, else auto.
+  /// "auto", "direct", "mumps" (direct, factored by MUMPS over every rank), "iterative" (Belos,
+  /// any preconditioner) or "multigrid" (block CG with rigid-body MueLu); overrides "Solver" of
+  /// the XML file; empty: the file's, else auto.
   std::string method = "auto";
   std::string parameter_file;     ///< Teuchos XML ParameterList merged over the defaults
   std::string export_directory;   ///< if set, write G, Kloc, K (MatrixMarket) there
