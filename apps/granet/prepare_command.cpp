@@ -93,6 +93,8 @@ void declare_prepare_options(CLI::App& command, PrepareCommandOptions& o) {
   command.add_option("--dilation", p.dilation, "DL: dilation of the frictionless dense state")->capture_default_str();
   command.add_option("--agitation", p.agitation, "DL: rms grain velocity, in <D> x the strain-rate cap")
       ->capture_default_str();
+  command.add_flag("--axial-dilation", p.axial_dilation,
+                   "DLo: dilate along axis 1 only (the former DLo) instead of along every axis");
   command.add_flag("--fixed-shear", p.fixed_shear,
                    "Hold the shear strains (the cell does not tilt) instead of imposing zero shear stress");
   command.add_option("--d1", p.smallest_diameter, "Smallest diameter D1 [m] (diameters in [D1, 1.2 D1])")

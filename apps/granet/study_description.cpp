@@ -59,6 +59,7 @@ void read_study_description(const nlohmann::json& j, const std::string& source, 
       else if (key == "stabilization_steps") d.stabilization_steps = value.get<std::int64_t>();
       else if (key == "solver") d.solver = value.get<std::string>();
       else if (key == "fixed_shear") d.fixed_shear = value.get<bool>();
+      else if (key == "axial_dilation") d.axial_dilation = value.get<bool>();
       else throw InputError(source + ": unknown field '" + key + "' (docs/study.md lists the fields)");
     }
   } catch (const nlohmann::json::exception& e) {
@@ -78,7 +79,8 @@ nlohmann::json to_json(const StudyDescription& d) {
           {"path_inertia", d.path_inertia},
           {"stabilization_steps", d.stabilization_steps},
           {"solver", d.solver},
-          {"fixed_shear", d.fixed_shear}};
+          {"fixed_shear", d.fixed_shear},
+          {"axial_dilation", d.axial_dilation}};
 }
 
 }  // namespace granet::apps

@@ -25,6 +25,9 @@ struct StudyDescription {
   /// Hold the shear strains in preparation and path instead of imposing zero shear stress (the
   /// studies made before shear-stress control: their study.json lacks the field).
   bool fixed_shear = false;
+  /// DLo dilated along axis 1 only, the protocol until 24 December 2026 (the studies made before
+  /// it: their study.json lacks the field).
+  bool axial_dilation = false;
 
   StudyDescription();
   /// Throws InputError naming the field for a bad value.

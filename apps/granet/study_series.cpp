@@ -90,6 +90,7 @@ void run_series_dem(const StudyDescription& d, const StudySeries& s, std::mutex&
     o.sigma1 = path.front().sigma1;
     o.inertia = d.preparation_inertia;
     o.fixed_shear = d.fixed_shear;
+    o.axial_dilation = d.axial_dilation;
     const dynamics::PreparationResult made =
         dynamics::prepare(o, [&](const std::string& stage, const dynamics::Engine& e, const dynamics::EquilibriumReport& r) {
           if (!progress.running) return;

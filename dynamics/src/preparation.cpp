@@ -44,8 +44,12 @@ std::string friction_restored(const PreparationOptions&, const std::string&) {
   return "friction restored, equilibrium checked";
 }
 std::string recompressed_after_agitation(const PreparationOptions& o, const std::string& loading) {
-  return "dilated by " + std::to_string(o.dilation) + ", agitated (rms velocity " + std::to_string(o.agitation) +
-         " <D> times the rate cap), recompressed " + loading + " with friction";
+  // "along every axis" only where it is news: DLi always was; DLo's former axial dilation was
+  // described without a direction.
+  const bool oedometric = loading.find("oedometric") != std::string::npos;
+  return "dilated by " + std::to_string(o.dilation) + (oedometric && !o.axial_dilation ? " along every axis" : "") +
+         ", agitated (rms velocity " + std::to_string(o.agitation) + " <D> times the rate cap), recompressed " +
+         loading + " with friction";
 }
 
 // LL: friction acts throughout; the gas jams loose.
@@ -135,6 +139,7 @@ OptionNumbers preparation_options(const PreparationOptions& o) {
   n["prepare_inertia"] = o.inertia;
   n["prepare_dilation"] = o.dilation;
   n["prepare_agitation"] = o.agitation;
+  n["prepare_axial_dilation"] = o.axial_dilation;
   n["prepare_frictional_damping"] = o.frictional_damping;
   n["prepare_settling_damping"] = o.settling_damping;
   n["prepare_fixed_shear"] = o.fixed_shear;
@@ -264,7 +269,7 @@ PreparationResult prepare(const PreparationOptions& o, const StageProgress& prog
       if (stage.before == BeforeStage::dilate_and_agitate) {
         Eigen::Matrix3d stretch = Eigen::Matrix3d::Zero();
         stretch(0, 0) = -o.dilation;
-        if (!protocol.oedometric) stretch(1, 1) = stretch(2, 2) = -o.dilation;
+        if (!(protocol.oedometric && o.axial_dilation)) stretch(1, 1) = stretch(2, 2) = -o.dilation;
         engine.stop_motion();
         engine.apply_strain(stretch);
         std::normal_distribution<double> normal(0.0, o.agitation * mean_diameter * rate_cap);
@@ -344,6 +349,7 @@ PreparationResult prepare(const PreparationOptions& o, const StageProgress& prog
   if (agitates(protocol)) {
     state.run_numbers["dilation"] = o.dilation;
     state.run_numbers["agitation"] = o.agitation;
+    if (protocol.oedometric) state.run_numbers["axial_dilation"] = o.axial_dilation ? 1.0 : 0.0;
   }
   std::ostringstream generator;
   generator << rng;

@@ -197,5 +197,20 @@ TEST_F(StudyCli, AnotherDescriptionInTheSameDirectoryIsRefused) {
   EXPECT_NE(r.out.find("describes another study"), std::string::npos) << r.out;
 }
 
+// A study.json from before shear-stress control and before DLo's dilation along every axis
+// lacks both fields: its states were made with the shear strains held and DLo dilated along axis
+// 1, and the description it stands for says so (a rerun would continue it so).
+TEST(StudyCliStored, AStoredDescriptionWithoutTheNewerFieldsKeepsTheFormerProtocols) {
+  const std::string directory = testing::scratch_path("study-former");
+  std::filesystem::remove_all(directory);
+  std::filesystem::create_directories(directory);
+  std::ofstream(directory + "/study.json") << R"({"states": ["DLo"], "n": 60})";
+  const CommandResult r = run(granet_command("study --no-plots --quiet --states DHi --n 60 --out " + directory), true);
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_NE(r.out.find("describes another study"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"fixed_shear\":true"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"axial_dilation\":true"), std::string::npos) << r.out;
+}
+
 }  // namespace
 }  // namespace granet

@@ -84,6 +84,22 @@ TEST(PreparationOedometric, EquilibriumUnderTenKilopascalsInTheSeedsClasses) {
   EXPECT_GT(made("LLo").summary.c2, 0.0);
 }
 
+TEST(PreparationOedometric, DloIsStronglyAnisotropicAsTheSeeds) {
+  // The seed's DLo: K0 = 0.51, c2 ~ 0.08 (issue 16). Dilated along every axis and recompressed
+  // oedometrically, 150 grains at I = 1e-2 gave K0 0.44-0.58 and c2 0.080-0.114 over seeds 1-4
+  // (0.79-0.88 and 0.016-0.030 with the former axial dilation): bounds with room for that spread.
+  const network::StateSummary& dlo = made("DLo").summary;
+  EXPECT_LT(dlo.k0, 0.7);
+  EXPECT_GT(dlo.c2, 0.03);
+  EXPECT_GT(dlo.solid_fraction, 0.62);
+  EXPECT_LT(dlo.backbone_coordination, 5.0);
+  PreparationOptions axial = small("DLo", 150, 3, 1e-2);
+  axial.axial_dilation = true;
+  const network::StateSummary former = prepare_and_summarise(axial).summary;
+  EXPECT_GT(former.k0, dlo.k0 + 0.15) << "the axial dilation's DLo is nearly isotropic in stress";
+  EXPECT_LT(former.c2, dlo.c2);
+}
+
 TEST(PreparationIsotropic, MinimisedDhMeetsTheCriteriaAtTheDensityOfTheDynamicsOne) {
   // DHi with its frictionless stage minimised by FIRE once jammed, from the same gas as the
   // cached dynamic one: equilibrium met, and the jammed state it settles is as dense (at 150

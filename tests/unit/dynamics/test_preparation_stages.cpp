@@ -81,7 +81,7 @@ std::uint64_t fingerprint(const PackingState& s) {
   std::map<std::string, double> numbers = s.run_numbers;
   for (const auto& [name, value] : s.run_integers) numbers[name] = static_cast<double>(value);
   for (const auto& [name, value] : numbers) {
-    if (name == "fixed_shear" || name == "threads" || name == "tangential_unloading_rescale" ||
+    if (name == "fixed_shear" || name == "threads" || name == "tangential_unloading_rescale" || name == "axial_dilation" ||
         name.rfind("control_shear_", 0) == 0)
       continue;
     f.text(name);
@@ -108,6 +108,7 @@ TEST(PreparationStages, EveryProtocolGivesTheStateOfTheFormerCodeBitForBit) {
     o.max_steps_per_stage = 200'000;
     o.fixed_shear = true;
     o.parameters.cell_damping = 1.0;  // the default then
+    o.axial_dilation = true;          // DLo's dilation then
     const PreparationResult r = prepare(o);
     EXPECT_EQ(fingerprint(r.state), value) << state << " (" << r.state.step << " steps)";
   }

@@ -26,6 +26,11 @@ struct PreparationOptions {
   /// DL: homogeneous dilation (linear strain) of the frictionless dense state before it is
   /// agitated and recompressed with friction.
   double dilation = 1e-2;
+  /// DLo: dilate along axis 1 only (granet's DLo until December 2026) instead of along every
+  /// axis. Along every axis, as DLi, the oedometric recompression (eps22 = eps33 held) closes
+  /// the lateral opening too by axial strain alone, three times as much of it, and the contacts
+  /// re-form anisotropically (docs/preparation.md, "DLo").
+  bool axial_dilation = false;
   /// DL: rms of the random velocity given to every grain, per component, in units of <D>
   /// times the strain-rate cap (so that grains cross their cages while recompressed).
   double agitation = 3.0;
