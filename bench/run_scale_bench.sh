@@ -10,7 +10,8 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${GRANET_BUILD_DIR:-$root/build}
 granet=$build/apps/granet
 # BENCH_BLAS_THREADS: OpenBLAS threads of each process (1 unless set: one rank per core).
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=${BENCH_BLAS_THREADS:-1}
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_NUM_THREADS=1
+export OPENBLAS_NUM_THREADS=${BENCH_BLAS_THREADS:-1}
 cell=$1
 times=$2
 variants=$3

@@ -11,7 +11,6 @@ the seed's statements in the same colour: markers at 10 kPa for the assembled K0
 DLo 0.51, LLo 0.72), a bar at the top of the cycle for "down to the range 0.6-0.8" (DHi, DLi,
 LLi, DHo), dotted lines for "stays roughly constant" (LLo, DLo), and bars at the end of the
 cycle for "moderately (up to 0.7-0.9)" (LLo, DLo) and the marker 1.6 for DHi."""
-import csv
 import os
 import sys
 
@@ -20,6 +19,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from plot_path import branches, read  # noqa: E402  (the same CSV tables and branches)
+
 STATES = ["DHi", "DHo", "DLi", "DLo", "LLi", "LLo"]
 BOTTOM, TOP = 1e4, 3.12e7  # the seed's cycle [Pa]
 ASSEMBLED = {"DHi": 1.0, "DLi": 1.0, "LLi": 1.0, "DHo": 0.94, "DLo": 0.51, "LLo": 0.72}
@@ -27,17 +28,6 @@ RANGE_AT_TOP = {name: (0.6, 0.8) for name in ("DHi", "DLi", "LLi", "DHo")}
 CONSTANT_ON_LOADING = ("LLo", "DLo")
 RANGE_AT_END = {"LLo": (0.7, 0.9), "DLo": (0.7, 0.9)}
 VALUE_AT_END = {"DHi": 1.6}
-
-
-def read(path):
-    with open(path, newline="") as f:
-        return [{k: (v if k in ("label", "checks") else float(v)) for k, v in row.items()} for row in csv.DictReader(f)]
-
-
-def branches(rows):
-    """Splits a path at its largest sigma11 into loading and unloading."""
-    peak = max(range(len(rows)), key=lambda k: rows[k]["sigma11"])
-    return rows[: peak + 1], rows[peak:]
 
 
 def seed_statements(ax, state, colour, offset):

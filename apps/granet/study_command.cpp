@@ -251,7 +251,8 @@ void register_study_command(CLI::App& app, const MpiSession& mpi) {
   c->add_option("--laws", o->laws, "Comma-separated contact laws of the moduli (default: hertz,linear)")->delimiter(',');
   c->add_flag("--fixed-shear", o->fixed_shear,
               "Hold the shear strains instead of imposing zero shear stress (prepare --fixed-shear)");
-  c->add_flag("--axial-dilation", o->axial_dilation, "DLo dilated along axis 1 only, the former DLo (prepare --axial-dilation)");
+  c->add_flag("--axial-dilation", o->axial_dilation,
+              "DLo dilated along axis 1 only, the former DLo (prepare --axial-dilation)");
   c->add_option("--preparation-inertia", o->preparation_inertia, "Inertia number of the preparation (default 1e-3)")->check(positive_number());
   c->add_option("--path-inertia", o->path_inertia, "Inertia number of the path (default 1e-3)")->check(positive_number());
   c->add_option("--stabilization", o->stabilization_steps, "Steps at fixed stress before a level is stored (default 2000)");

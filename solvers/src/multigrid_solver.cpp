@@ -2,7 +2,6 @@
 
 #include <BelosTypes.hpp>
 #include <Teuchos_CommHelpers.hpp>
-#include <Teuchos_DefaultMpiComm.hpp>
 #include <Teuchos_Exceptions.hpp>
 #include <Tpetra_CrsMatrix.hpp>
 #include <Tpetra_MultiVector.hpp>
@@ -17,6 +16,7 @@
 #include "granet/solvers/rank_agreement.hpp"
 #include "block_scaling.hpp"
 #include "rigid_body_modes.hpp"
+#include "root_gather.hpp"
 #include "solver_internals.hpp"
 #include "structural_reduction.hpp"
 
@@ -104,8 +104,6 @@ std::string parameter_error_summary(const std::string& what) {
 /// parameters, whatever the verbosity.
 void agreed_collective(const tpetra::Comm& comm, const std::string& what, bool show_output,
                        const std::function<void()>& step) {
-  const auto* mpi = dynamic_cast<const Teuchos::MpiComm<int>*>(&comm);
-  GRANET_ASSERT(mpi, "multigrid: the communicator is not an MPI communicator");
   Failure mine;
   std::ostringstream held;
   std::streambuf* const out = std::cout.rdbuf(held.rdbuf());
@@ -122,7 +120,7 @@ void agreed_collective(const tpetra::Comm& comm, const std::string& what, bool s
   }
   std::cout.rdbuf(out);
   if (!mine && show_output) std::cout << held.str();
-  const Failure agreed = agree_on_failure(*mpi->getRawMpiComm(), mine);
+  const Failure agreed = agree_on_failure(detail::raw_communicator(comm), mine);
   if (agreed) throw_failure(agreed);
 }
 

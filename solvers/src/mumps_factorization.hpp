@@ -11,42 +11,45 @@
 
 namespace granet::solvers::detail {
 
-/// The entries (row, column, value) of one triangle of a symmetric matrix of order n that this
-/// rank contributes, 0-based global indices, each (r, c) pair given once over all ranks.
+/// The entries of one triangle of a symmetric matrix of order n that this rank contributes, in
+/// MUMPS's own form (1-based global indices, 32-bit), each (row, column) pair given once over
+/// all ranks (MUMPS sums repeated ones).
 struct DistributedTriangle {
-  long long n = 0;
-  std::vector<long long> row, column;
+  int n = 0;
+  std::vector<int> row, column;
   std::vector<double> value;
 };
 
 struct MumpsOptions {
-  std::string ordering = "auto";  ///< auto, amd, amf, qamd, pord (Debian's MUMPS has no METIS/Scotch)
-  int workspace_increase = 30;    ///< ICNTL(14), percent; doubled on each -8/-9 error, three times
+  std::string ordering = "auto";  ///< auto, amd, amf, pord, qamd (Debian's MUMPS has no METIS/Scotch)
+  int workspace_increase = 30;    ///< ICNTL(14), percent; doubled on each short-workspace error, three times
   double low_rank_tolerance = 0;  ///< > 0: block low-rank factorization (ICNTL(35), CNTL(7))
 };
 
+/// Throws InputError naming the parameter if `options` holds a value MUMPS does not take here.
+void check_mumps_options(const MumpsOptions& options);
+
 /// What MUMPS reports of its factorization (INFOG/RINFOG).
 struct MumpsStatistics {
-  double factor_entries = 0;           ///< INFOG(29): entries in the factors (after compression)
+  double factor_entries = 0;           ///< INFOG(29): entries in the factors
   double peak_megabytes_per_rank = 0;  ///< INFOG(21): the largest memory one rank used
-  double total_megabytes = 0;          ///< INFOG(22): summed over the ranks
-  double flops = 0;                    ///< RINFOG(3): the elimination's operations
+  double operations = 0;               ///< RINFOG(3): floating-point operations of the elimination
   std::string ordering;                ///< the ordering used (INFOG(7))
 };
 
 class MumpsFactorization {
 public:
-  /// Collective over `comm`: analysis and factorization. Throws NumericalError (InputError for
-  /// an unknown ordering, std::bad_alloc when MUMPS cannot allocate) on every rank alike, since
-  /// MUMPS's INFOG is the same on every rank.
-  MumpsFactorization(MPI_Comm comm, const DistributedTriangle& entries, const MumpsOptions& options);
+  /// Collective over `comm`: analysis and factorization of `entries` (taken over: MUMPS keeps
+  /// pointers into them). Throws NumericalError (std::bad_alloc when MUMPS cannot allocate)
+  /// on every rank alike, since MUMPS's INFOG is the same on every rank.
+  MumpsFactorization(MPI_Comm comm, DistributedTriangle entries, const MumpsOptions& options);
   ~MumpsFactorization();
   MumpsFactorization(const MumpsFactorization&) = delete;
   MumpsFactorization& operator=(const MumpsFactorization&) = delete;
 
-  /// Collective: solves A X = B; b and x (n x n_rhs, column-major) are read and written on
-  /// rank 0 only (may be null elsewhere).
-  void solve(int n_rhs, const double* b, double* x);
+  /// Collective: solves A X = B in place; `bx` (n x n_rhs, column-major) holds B on entry and X
+  /// on return, on rank 0 only (ignored elsewhere).
+  void solve(int n_rhs, double* bx);
 
   const MumpsStatistics& statistics() const { return statistics_; }
 

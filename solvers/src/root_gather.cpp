@@ -51,11 +51,15 @@ Eigen::MatrixXd RootGather::columns(const tpetra::MultiVector& v, const std::vec
   return out;
 }
 
-void on_root(const tpetra::Comm& comm, const std::function<void()>& step) {
+MPI_Comm raw_communicator(const tpetra::Comm& comm) {
   const auto* mpi = dynamic_cast<const Teuchos::MpiComm<int>*>(&comm);
   GRANET_ASSERT(mpi, "solvers: the communicator is not an MPI communicator");
+  return *mpi->getRawMpiComm();
+}
+
+void on_root(const tpetra::Comm& comm, const std::function<void()>& step) {
   const bool root = comm.getRank() == 0;
-  agreed_step(*mpi->getRawMpiComm(), [&] {
+  agreed_step(raw_communicator(comm), [&] {
     if (root) step();
   });
 }

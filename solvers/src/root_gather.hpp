@@ -2,6 +2,8 @@
 // Private to solvers/: moving distributed objects onto rank 0 and back, for what works on one
 // process (the direct solver's factorization, the dense eigensolver) and for the eigenvectors
 // the modes hand out. On one rank nothing moves.
+#include <mpi.h>
+
 #include <functional>
 #include <vector>
 
@@ -30,6 +32,9 @@ private:
   Teuchos::RCP<const tpetra::Map> map_, root_map_;
   Teuchos::RCP<const tpetra::Import> importer_;  ///< null on one rank
 };
+
+/// The MPI communicator under `comm` (granet's are Teuchos::MpiComm; InternalError otherwise).
+MPI_Comm raw_communicator(const tpetra::Comm& comm);
 
 /// Runs `step` on rank 0 only (the work that is done there: factorization, solve, dense
 /// eigensolver) and makes its failure every rank's: the others wait and then throw the same

@@ -81,8 +81,8 @@ std::uint64_t fingerprint(const PackingState& s) {
   std::map<std::string, double> numbers = s.run_numbers;
   for (const auto& [name, value] : s.run_integers) numbers[name] = static_cast<double>(value);
   for (const auto& [name, value] : numbers) {
-    if (name == "fixed_shear" || name == "threads" || name == "tangential_unloading_rescale" || name == "axial_dilation" ||
-        name.rfind("control_shear_", 0) == 0)
+    if (name == "fixed_shear" || name == "threads" || name == "tangential_unloading_rescale" ||
+        name == "axial_dilation" || name.rfind("control_shear_", 0) == 0)
       continue;
     f.text(name);
     f.number(value);

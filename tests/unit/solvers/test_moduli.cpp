@@ -105,8 +105,12 @@ TEST(Moduli, StrainAndStressRoutesAgree) {
   const network::ContactNetwork net = network::build_contact_network(p);
   const network::ElasticSystem system = network::assemble_elastic_system(comm, p, net, {});
   const SchurComplement s = schur_complement(system, Teuchos::ParameterList{});
-  const Matrix6 compliance = compliance_by_stress_route(system, Teuchos::ParameterList{});
-  EXPECT_LT((s.moduli * compliance - Matrix6::Identity()).cwiseAbs().maxCoeff(), 1e-9);
+  // The stress route's full K puts the six strain rows on rank 0 beside its grain rows: MUMPS
+  // takes them where they are.
+  for (const char* factorization : {"cholmod", "mumps"}) {
+    const Matrix6 compliance = compliance_by_stress_route(system, with("direct", factorization));
+    EXPECT_LT((s.moduli * compliance - Matrix6::Identity()).cwiseAbs().maxCoeff(), 1e-9) << factorization;
+  }
 }
 
 TEST(Moduli, InvariantUnderRelabellingAndTranslation) {
@@ -166,8 +170,8 @@ TEST(Moduli, SolversAgree) {
 }
 
 // MUMPS factors K~ + alpha diag(K~) where it lies, over every rank (under mpiexec -np 2, the
-// distributed factorization); the refinement on the exact K~ makes it agree with CHOLMOD to the
-// residual tolerance, floppy modes and two-coordinated spins included.
+// distributed factorization); the refinement on the exact K~ makes it agree with the dense
+// reference to 1e-10, floppy modes and two-coordinated spins included.
 TEST(Moduli, MumpsMatchesTheDenseReferenceWithFloppyModes) {
   const std::vector<Packing> packings = {testing::perturbed_fcc(2, 1e-3, 3e-3, 0.02, 0.004, 1),
                                          testing::diamond(2, 1e-3, 1e-3),
@@ -183,9 +187,11 @@ TEST(Moduli, MumpsMatchesTheDenseReferenceWithFloppyModes) {
   }
 }
 
-// A block low-rank factorization to 1e-4 is an approximate inverse; the refinement on the exact
-// K~ still reaches the exact moduli, in more steps than the full-rank factors need.
-TEST(Moduli, MumpsLowRankFactorsAreRefinedToTheExactModuli) {
+// The block low-rank option reaches MUMPS and the moduli stay exact. At this size MUMPS
+// compresses no front (they are too small), so the approximation and its refinement are not
+// exercised here: at 16 000 grains (docs/benchmarks.md) the low-rank factors took 3 refinement
+// steps where the full-rank ones took 2, to the same C.
+TEST(Moduli, MumpsLowRankOptionKeepsTheExactModuli) {
   const Packing p = testing::perturbed_fcc(3, 1e-3, 3e-3, 0.02, 0.004, 29);
   const Computed full = moduli(p, with("direct", "mumps"));
   Teuchos::ParameterList low = with("direct", "mumps");
@@ -194,7 +200,6 @@ TEST(Moduli, MumpsLowRankFactorsAreRefinedToTheExactModuli) {
   EXPECT_NE(compressed.report.name.find(", low rank)"), std::string::npos) << compressed.report.name;
   EXPECT_LT(compressed.report.residual, 1e-12);
   EXPECT_LT(relative_difference(compressed.c, full.c), 1e-10);
-  EXPECT_GE(compressed.report.iterations, full.report.iterations);
 }
 
 TEST(Moduli, MumpsRejectsAnOrderingItDoesNotHave) {
