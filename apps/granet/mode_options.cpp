@@ -24,6 +24,11 @@ void ModeCommandOptions::declare(CLI::App& command) {
   command.add_option("--max-restarts", max_restarts, "Anasazi restarts before giving up")->check(positive_integer())->capture_default_str();
   command.add_option("--block-size", block_size, "Anasazi block size (default: 1 Krylov-Schur, 4 Block Davidson, 10 LOBPCG)")
       ->check(positive_integer());
+  command.add_option("--factorization", factorization,
+                     "Shift-and-invert of the Anasazi methods: cholmod (on rank 0; KLU2 in a window) or mumps "
+                     "(distributed over every rank)")
+      ->check(CLI::IsMember({"cholmod", "mumps"}))
+      ->capture_default_str();
 }
 
 network::VibrationOptions ModeCommandOptions::vibration(bool mass_weighted) const {
@@ -43,13 +48,15 @@ solvers::ModesOptions ModeCommandOptions::modes() const {
   m.zero_threshold = zero_threshold;
   m.max_restarts = max_restarts;
   m.block_size = block_size;
+  m.factorization = factorization;
   return m;
 }
 
 nlohmann::json ModeCommandOptions::settings_json() const {
   return {{"springs", springs},   {"frictionless", frictionless},     {"contact_law", law},
           {"method", method},     {"dense_limit", dense_limit},       {"tolerance", tolerance},
-          {"zero_threshold", zero_threshold}, {"max_restarts", max_restarts}, {"block_size", block_size}};
+          {"zero_threshold", zero_threshold}, {"max_restarts", max_restarts}, {"block_size", block_size},
+          {"factorization", factorization}};
 }
 
 }  // namespace granet::apps

@@ -20,9 +20,10 @@ struct ModeCommandOptions {
   double zero_threshold = 1e-10;
   int max_restarts = 500;
   int block_size = 0;  // 0: the method's default
+  std::string factorization = "cholmod";
 
   /// Declares --springs, --frictionless, --law, --method, --dense-limit, --tolerance,
-  /// --zero-threshold, --max-restarts, --block-size.
+  /// --zero-threshold, --max-restarts, --block-size, --factorization.
   void declare(CLI::App& command);
   network::VibrationOptions vibration(bool mass_weighted) const;
   solvers::ModesOptions modes() const;

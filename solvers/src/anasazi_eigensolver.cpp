@@ -28,15 +28,22 @@ using OP = Tpetra::Operator<double>;
 /// orthogonalisation of every basis vector against that subspace.
 class ShiftInvertOperator final : public OP {
 public:
-  ShiftInvertOperator(const Teuchos::RCP<const tpetra::CrsMatrix>& shifted, bool definite, Projection projection,
-                      long long deflated_dimension, OperatorStatistics& statistics)
+  ShiftInvertOperator(const Teuchos::RCP<const tpetra::CrsMatrix>& shifted, bool definite,
+                      const std::string& factorization, Projection projection, long long deflated_dimension,
+                      OperatorStatistics& statistics)
       : shifted_(shifted), projection_(std::move(projection)), deflated_dimension_(deflated_dimension),
         statistics_(statistics) {
     const auto start = std::chrono::steady_clock::now();
     Teuchos::ParameterList p;
     p.set("Solver", "direct");
     Teuchos::ParameterList& direct = p.sublist("Direct");
-    direct.set("Factorization", definite ? "cholmod" : "klu2");
+    if (factorization == "mumps") {
+      direct.set("Factorization", "mumps");
+      direct.sublist("MUMPS").set("Positive Definite", definite);
+    } else {
+      GRANET_ASSERT(factorization == "cholmod", "shift-and-invert: unknown factorization '" + factorization + "'");
+      direct.set("Factorization", definite ? "cholmod" : "klu2");
+    }
     direct.set("Regularization", 0.0);
     // One solve with the factors, no refinement: the operator is then a fixed linear map, the
     // exact inverse of a matrix within rounding of A - sigma I, whose eigenvectors are those of
@@ -118,11 +125,11 @@ public:
 };
 
 std::shared_ptr<ShiftInvert> make_shift_invert(const Teuchos::RCP<const tpetra::CrsMatrix>& a, double shift, bool definite,
-                                               Projection projection, long long deflated_dimension,
-                                               OperatorStatistics& statistics) {
+                                               const std::string& factorization, Projection projection,
+                                               long long deflated_dimension, OperatorStatistics& statistics) {
   auto out = std::make_shared<ShiftInvert>();
-  out->op = Teuchos::rcp(
-      new ShiftInvertOperator(shifted_copy(*a, shift), definite, std::move(projection), deflated_dimension, statistics));
+  out->op = Teuchos::rcp(new ShiftInvertOperator(shifted_copy(*a, shift), definite, factorization, std::move(projection),
+                                                 deflated_dimension, statistics));
   return out;
 }
 

@@ -203,6 +203,7 @@ private:
     options.ordering = mumps.get<std::string>("Ordering");
     options.workspace_increase = mumps.get<int>("Workspace Increase");
     options.low_rank_tolerance = mumps.get<double>("Low Rank Tolerance");
+    options.positive_definite = mumps.get<bool>("Positive Definite");
     detail::check_mumps_options(options);
     // MUMPS's host holds the right-hand sides in the global numbering, which must be the root
     // map's local one.

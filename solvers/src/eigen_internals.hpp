@@ -30,7 +30,7 @@ struct ShiftInvertRequest {
   EigenMethod method = EigenMethod::krylov_schur;
   int nev = 20;
   double shift = 0.0;            ///< the operator is (A - shift I)^-1
-  bool definite = true;          ///< A - shift I positive definite: CHOLMOD; otherwise KLU2
+  bool definite = true;          ///< A - shift I positive definite (CHOLMOD), or not (KLU2)
   int block_size = 1;
   double tolerance = 1e-12;
   int max_restarts = 500;
@@ -50,13 +50,14 @@ using Projection = std::function<void(tpetra::MultiVector&)>;
 /// The projector off the structural kernel, applied with its structure (StructuralProjector).
 Projection structural_projection(const network::VibrationSystem& system, const network::StructuralKernel& kernel);
 
-/// P (A - shift I)^-1 P, factored once (CHOLMOD when definite, KLU2 otherwise) and applied by
-/// one solve with the factors; P from `projection` (may be empty). Opaque here; Anasazi sees a
-/// Tpetra::Operator.
+/// P (A - shift I)^-1 P, factored once and applied by one solve with the factors; P from
+/// `projection` (may be empty). `factorization`: "cholmod" (on rank 0: CHOLMOD when definite,
+/// KLU2 otherwise) or "mumps" (distributed: SYM = 1 when definite, 2 otherwise). Opaque here;
+/// Anasazi sees a Tpetra::Operator.
 class ShiftInvert;
 std::shared_ptr<ShiftInvert> make_shift_invert(const Teuchos::RCP<const tpetra::CrsMatrix>& a, double shift, bool definite,
-                                               Projection projection, long long deflated_dimension,
-                                               OperatorStatistics& statistics);
+                                               const std::string& factorization, Projection projection,
+                                               long long deflated_dimension, OperatorStatistics& statistics);
 
 /// The `nev` eigenvectors of `op` of largest magnitude, orthogonal to its deflated space and to
 /// `aux` (orthonormal columns, may be null), as the columns of a MultiVector on A's row map.

@@ -145,7 +145,7 @@ void krylov_modes(const network::VibrationSystem& system, const network::Structu
   request.shift = policy.shift();
   request.definite = policy.definite();
   OperatorStatistics statistics;
-  const auto shift_invert = make_shift_invert(system.matrix, request.shift, request.definite,
+  const auto shift_invert = make_shift_invert(system.matrix, request.shift, request.definite, options.factorization,
                                               structural_projection(system, kernel),
                                               static_cast<long long>(kernel.in_matrix()), statistics);
   std::vector<Teuchos::RCP<const MV>> batches;

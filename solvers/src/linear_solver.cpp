@@ -26,6 +26,7 @@ Teuchos::ParameterList default_solver_parameters() {
   mumps.set("Ordering", "auto", "auto, amd, amf, pord or qamd (ICNTL(7))");
   mumps.set("Workspace Increase", 30, "percent over MUMPS's estimate (ICNTL(14)), doubled if short");
   mumps.set("Low Rank Tolerance", 0.0, "> 0: block low-rank factorization to this tolerance (ICNTL(35), CNTL(7))");
+  mumps.set("Positive Definite", true, "false: SYM = 2, LDL^T with pivoting, for an indefinite matrix");
   Teuchos::ParameterList& iterative = p.sublist("Iterative");
   iterative.set("Belos Solver", "Pseudo Block CG", "any Belos::SolverFactory name: Block CG, MINRES, ...");
   iterative.set("Preconditioner", "ifpack2", "ifpack2, muelu or none");

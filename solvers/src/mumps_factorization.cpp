@@ -1,5 +1,5 @@
-// MUMPS's multifrontal LDL^T of a symmetric positive definite matrix (SYM = 1, no pivoting),
-// the matrix distributed as it is assembled (ICNTL(18) = 3), its elimination tree spread over
+// MUMPS's multifrontal LDL^T of a symmetric positive definite matrix (SYM = 1, no pivoting; or
+// SYM = 2 with pivoting for an indefinite one), the matrix distributed as it is assembled (ICNTL(18) = 3), its elimination tree spread over
 // every rank of the communicator. The sequential analysis (ICNTL(28) = 1) is the only one this
 // build offers: Debian's MUMPS has neither PT-Scotch nor ParMETIS compiled in.
 #include "mumps_factorization.hpp"
@@ -93,7 +93,7 @@ MumpsFactorization::MumpsFactorization(MPI_Comm comm, DistributedTriangle entrie
   DMUMPS_STRUC_C& id = in.id;
   id.comm_fortran = static_cast<MUMPS_INT>(MPI_Comm_c2f(comm));
   id.par = 1;  // the host (rank 0) works too
-  id.sym = 1;  // symmetric positive definite
+  id.sym = options.positive_definite ? 1 : 2;
   id.job = -1;
   dmumps_c(&id);
   if (infog(id, 1) < 0) throw_error(id, "initialisation");
@@ -130,7 +130,7 @@ MumpsFactorization::MumpsFactorization(MPI_Comm comm, DistributedTriangle entrie
   if (infog(id, 1) < 0) throw_error(id, "factorization");
   // SYM = 1 factors without pivoting whatever its input; a negative pivot means the matrix was
   // not positive definite, which CHOLMOD would have refused.
-  if (infog(id, 12) > 0)
+  if (options.positive_definite && infog(id, 12) > 0)
     throw NumericalError("MUMPS factorization: the matrix is not positive definite (" + std::to_string(infog(id, 12)) +
                          " negative pivots, INFOG(12))");
   // INFOG(29): entries in the factors (a negative value counts millions).

@@ -1,6 +1,7 @@
 #pragma once
 // MUMPS (Debian's libmumps 5.5, through its C interface: Amesos2 13.2 here is built without it)
-// factoring a symmetric positive definite matrix whose entries stay distributed over the ranks
+// factoring a symmetric (positive definite, or indefinite) matrix whose entries stay distributed
+// over the ranks
 // (ICNTL(18) = 3): each rank hands in the entries of its own rows, nothing is gathered. The
 // right-hand sides and solutions are held on rank 0 (MUMPS's host). Trilinos-free interface.
 #include <mpi.h>
@@ -24,6 +25,9 @@ struct MumpsOptions {
   std::string ordering = "auto";  ///< auto, amd, amf, pord, qamd (Debian's MUMPS has no METIS/Scotch)
   int workspace_increase = 30;    ///< ICNTL(14), percent; doubled on each short-workspace error, three times
   double low_rank_tolerance = 0;  ///< > 0: block low-rank factorization (ICNTL(35), CNTL(7))
+  /// SYM = 1, LDL^T without pivoting, a negative pivot an error; false: SYM = 2, LDL^T with
+  /// pivoting, for a symmetric indefinite matrix (a shift inside the spectrum).
+  bool positive_definite = true;
 };
 
 /// Throws InputError naming the parameter if `options` holds a value MUMPS does not take here.

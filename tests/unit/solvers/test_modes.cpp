@@ -359,6 +359,31 @@ TEST(Modes, KernelPolynomialDensityOfStatesFollowsTheDenseHistogram) {
   EXPECT_NEAR(std::accumulate(estimate.begin(), estimate.end(), 0.0), n, 0.01 * n);
 }
 
+// The shift-and-invert factored by MUMPS over every rank (under mpiexec -np 2, distributed):
+// the lowest modes (A + s I positive definite, SYM = 1) and a window inside the spectrum
+// (A - sigma I indefinite, SYM = 2 with pivoting) as the dense path has them.
+TEST(Modes, MumpsShiftInvertMatchesTheDenseSpectrum) {
+  const Packing p = testing::perturbed_fcc(3, 1e-3, 3e-3, 0.04, 0.01, 3);
+  ModesOptions dense;
+  dense.method = EigenMethod::dense;
+  const Analysis reference = analyse(p, {}, dense);
+  const auto& all = reference.spectrum.modes;
+  ModesOptions lowest;
+  lowest.method = EigenMethod::krylov_schur;
+  lowest.nev = 12;
+  lowest.factorization = "mumps";
+  const Analysis a = analyse(p, {}, lowest);
+  ASSERT_EQ(a.spectrum.modes.size(), 12u);
+  for (std::size_t k = 0; k < 12; ++k) EXPECT_NEAR(a.spectrum.modes[k].eigenvalue / all[k].eigenvalue, 1.0, 1e-8) << k;
+  EXPECT_LT(a.spectrum.max_residual, lowest.tolerance);
+  ModesOptions window = lowest;
+  window.window = std::make_pair(0.5 * (all[40].angular_frequency + all[41].angular_frequency),
+                                 0.5 * (all[70].angular_frequency + all[71].angular_frequency));
+  const Analysis w = analyse(p, {}, window);
+  ASSERT_EQ(w.spectrum.modes.size(), 30u);
+  for (std::size_t k = 0; k < 30; ++k) EXPECT_NEAR(w.spectrum.modes[k].eigenvalue / all[41 + k].eigenvalue, 1.0, 1e-8) << k;
+}
+
 TEST(Modes, OneAndTwoRanksAgree) {
   const Packing p = testing::perturbed_fcc(3, 1e-3, 3e-3, 0.04, 0.01, 4);
   const auto self = Teuchos::rcp(new Teuchos::MpiComm<int>(MPI_COMM_SELF));

@@ -7,8 +7,9 @@
 //   dense         the whole spectrum by LAPACK dsyevd on rank 0; the reference;
 //   lobpcg, block-davidson, krylov-schur
 //                 Anasazi on (A + s I)^-1 (shift-and-invert, s = 1e-8 of ||A||, factored by
-//                 CHOLMOD on rank 0), orthogonal to the structural kernel, for the lowest
-//                 modes; a frequency window uses Krylov-Schur on (A - sigma I)^-1 (KLU2).
+//                 CHOLMOD on rank 0, or by MUMPS over every rank), orthogonal to the structural
+//                 kernel, for the lowest modes; a frequency window uses Krylov-Schur on
+//                 (A - sigma I)^-1 (KLU2 on rank 0, or MUMPS with pivoting).
 // Every returned mode is checked: lambda is its Rayleigh quotient and its residual
 // ||A y - lambda y|| / ||A|| is reported.
 #include <cstddef>
@@ -47,6 +48,9 @@ struct ModesOptions {
   double zero_threshold = 1e-10;
   /// Keep the eigenvectors (rank 0), and the mechanism vectors.
   bool keep_vectors = false;
+  /// Of the shift-and-invert: "cholmod" (on rank 0; KLU2 for a window's indefinite A - sigma I)
+  /// or "mumps" (distributed over every rank; with pivoting for a window).
+  std::string factorization = "cholmod";
 };
 
 struct Mode {
