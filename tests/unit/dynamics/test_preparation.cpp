@@ -153,6 +153,15 @@ TEST(OedometricPath, LateralStrainsStayZeroAndEveryStateIsInEquilibrium) {
     EXPECT_NEAR(summary.stress(0, 0) / s.sigma1, 1.0, 1e-3) << s.state.label;
   }
   EXPECT_GT(path[2].state.strain(0, 0), path[1].state.strain(0, 0)) << "loading compresses";
+  // K0 at the top of this decade of loading (0.473 measured): the bounds the K0 study supports
+  // (docs/preparation.md, issue 16). Every DEM setting gave 0.47-0.51 at 0.1 MPa on a 1000-grain
+  // DHi; the lateral stress is held by friction near the active limit (1 - sin phi)/(1 + sin phi)
+  // ~ 0.41, which no state went below even at 31.2 MPa, and no setting reached the seed's 0.6
+  // (its range at 31.2 MPa), so the seed's bound K0 > 0.55 is not granet's.
+  const network::ContactNetwork top = network::build_contact_network(path[2].state.packing);
+  const double k0_top = network::summarize(path[2].state.packing, top).k0;
+  EXPECT_GT(k0_top, 0.40);
+  EXPECT_LT(k0_top, 0.60);
   // The seed's DHi trend: lateral stress locked in after unloading, K0 > 1.
   const network::ContactNetwork last = network::build_contact_network(path.back().state.packing);
   EXPECT_GT(network::summarize(path.back().state.packing, last).k0, 1.1);
