@@ -43,11 +43,18 @@ std::string compressed_without_friction(const PreparationOptions&, const std::st
 std::string friction_restored(const PreparationOptions&, const std::string&) {
   return "friction restored, equilibrium checked";
 }
+/// DL's dilation: along every axis, except DLo's with `axial_dilation` (along 1 only).
+bool dilates_every_axis(bool oedometric, const PreparationOptions& o) { return !oedometric || !o.axial_dilation; }
+
+const char* const kOedometricLoading = "oedometric (sigma11 imposed, eps22 = eps33 = 0)";
+const char* const kIsotropicLoading = "isotropic";
+
 std::string recompressed_after_agitation(const PreparationOptions& o, const std::string& loading) {
-  // "along every axis" only where it is news: DLi always was; DLo's former axial dilation was
-  // described without a direction.
-  const bool oedometric = loading.find("oedometric") != std::string::npos;
-  return "dilated by " + std::to_string(o.dilation) + (oedometric && !o.axial_dilation ? " along every axis" : "") +
+  // "along every axis" only where it is news: DLi's always was; DLo's former axial dilation was
+  // described without a direction (and its states' descriptions stay as they were).
+  const bool oedometric = loading == kOedometricLoading;
+  return "dilated by " + std::to_string(o.dilation) +
+         (oedometric && dilates_every_axis(oedometric, o) ? " along every axis" : "") +
          ", agitated (rms velocity " + std::to_string(o.agitation) + " <D> times the rate cap), recompressed " +
          loading + " with friction";
 }
@@ -217,7 +224,7 @@ PreparationResult prepare(const PreparationOptions& o, const StageProgress& prog
     GRANET_REQUIRE(!in.fail(), where + ": run/prepare_rng: not a generator state");
     resumed.emplace(Engine::resume(checkpoint, where));
   }
-  const std::string how = protocol.oedometric ? "oedometric (sigma11 imposed, eps22 = eps33 = 0)" : "isotropic";
+  const std::string how = protocol.oedometric ? kOedometricLoading : kIsotropicLoading;
   for (std::size_t k = 0; k < result.stages.size(); ++k)
     result.stages[k].description = protocol.stages[k].describe(o, how);
 
@@ -269,7 +276,7 @@ PreparationResult prepare(const PreparationOptions& o, const StageProgress& prog
       if (stage.before == BeforeStage::dilate_and_agitate) {
         Eigen::Matrix3d stretch = Eigen::Matrix3d::Zero();
         stretch(0, 0) = -o.dilation;
-        if (!(protocol.oedometric && o.axial_dilation)) stretch(1, 1) = stretch(2, 2) = -o.dilation;
+        if (dilates_every_axis(protocol.oedometric, o)) stretch(1, 1) = stretch(2, 2) = -o.dilation;
         engine.stop_motion();
         engine.apply_strain(stretch);
         std::normal_distribution<double> normal(0.0, o.agitation * mean_diameter * rate_cap);

@@ -128,8 +128,8 @@ std::shared_ptr<ShiftInvert> make_shift_invert(const Teuchos::RCP<const tpetra::
                                                const std::string& factorization, Projection projection,
                                                long long deflated_dimension, OperatorStatistics& statistics) {
   auto out = std::make_shared<ShiftInvert>();
-  out->op = Teuchos::rcp(new ShiftInvertOperator(shifted_copy(*a, shift), definite, factorization, std::move(projection),
-                                                 deflated_dimension, statistics));
+  out->op = Teuchos::rcp(new ShiftInvertOperator(shifted_copy(*a, shift), definite, factorization,
+                                                 std::move(projection), deflated_dimension, statistics));
   return out;
 }
 

@@ -208,10 +208,12 @@ private:
     // MUMPS's host holds the right-hand sides in the global numbering, which must be the root
     // map's local one.
     const auto root = gather_.root_map();
-    bool in_order = true;
-    for (std::size_t k = 0; k < root->getNodeNumElements(); ++k)
-      in_order = in_order && root->getGlobalElement(static_cast<int>(k)) == static_cast<GO>(k);
-    GRANET_ASSERT(in_order, "direct solver (mumps): the rows on rank 0 are not numbered 0 ... n-1 in order");
+    detail::on_root(*matrix_->getComm(), [&] {
+      bool in_order = true;
+      for (std::size_t k = 0; k < root->getNodeNumElements(); ++k)
+        in_order = in_order && root->getGlobalElement(static_cast<int>(k)) == static_cast<GO>(k);
+      GRANET_ASSERT(in_order, "direct solver (mumps): the rows on rank 0 are not numbered 0 ... n-1 in order");
+    });
     const std::vector<double> diagonal = regularisation_diagonal(*matrix_);
     detail::DistributedTriangle entries;
     agreed_step(comm, [&] {

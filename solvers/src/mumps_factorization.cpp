@@ -1,7 +1,8 @@
 // MUMPS's multifrontal LDL^T of a symmetric positive definite matrix (SYM = 1, no pivoting; or
-// SYM = 2 with pivoting for an indefinite one), the matrix distributed as it is assembled (ICNTL(18) = 3), its elimination tree spread over
-// every rank of the communicator. The sequential analysis (ICNTL(28) = 1) is the only one this
-// build offers: Debian's MUMPS has neither PT-Scotch nor ParMETIS compiled in.
+// SYM = 2 with pivoting for an indefinite one), the matrix distributed as it is assembled
+// (ICNTL(18) = 3), its elimination tree spread over every rank of the communicator. The
+// sequential analysis (ICNTL(28) = 1) is the only one this build offers: Debian's MUMPS has
+// neither PT-Scotch nor ParMETIS compiled in.
 #include "mumps_factorization.hpp"
 
 #include <dmumps_c.h>
@@ -96,7 +97,7 @@ MumpsFactorization::MumpsFactorization(MPI_Comm comm, DistributedTriangle entrie
   id.sym = options.positive_definite ? 1 : 2;
   id.job = -1;
   dmumps_c(&id);
-  if (infog(id, 1) < 0) throw_error(id, "initialisation");
+  if (infog(id, 1) < 0) throw_error(id, "initialisation");  // nothing to free yet
   in.initialised = true;
   icntl(id, 1) = -1;  // no error, diagnostic, global or statistics output
   icntl(id, 2) = -1;
@@ -119,20 +120,25 @@ MumpsFactorization::MumpsFactorization(MPI_Comm comm, DistributedTriangle entrie
   id.irn_loc = in.entries.row.data();
   id.jcn_loc = in.entries.column.data();
   id.a_loc = in.entries.value.data();
-  id.job = 4;  // analysis and factorization
+  id.job = 1;  // analysis
+  dmumps_c(&id);
+  if (infog(id, 1) < 0) fail("analysis");
+  id.job = 2;  // factorization
   dmumps_c(&id);
   // MUMPS's estimate of its workspace is sometimes short: more, and again (the analysis stays).
   for (int retry = 0; retry < 3 && workspace_too_small(infog(id, 1)); ++retry) {
     icntl(id, 14) = 2 * icntl(id, 14) + 20;
-    id.job = 2;
     dmumps_c(&id);
   }
-  if (infog(id, 1) < 0) throw_error(id, "factorization");
+  if (infog(id, 1) < 0) fail("factorization");
   // SYM = 1 factors without pivoting whatever its input; a negative pivot means the matrix was
   // not positive definite, which CHOLMOD would have refused.
-  if (options.positive_definite && infog(id, 12) > 0)
-    throw NumericalError("MUMPS factorization: the matrix is not positive definite (" + std::to_string(infog(id, 12)) +
+  if (options.positive_definite && infog(id, 12) > 0) {
+    const std::string pivots = std::to_string(infog(id, 12));
+    release();
+    throw NumericalError("MUMPS factorization: the matrix is not positive definite (" + pivots +
                          " negative pivots, INFOG(12))");
+  }
   // INFOG(29): entries in the factors (a negative value counts millions).
   const double entries_in_factors = infog(id, 29);
   statistics_.factor_entries = entries_in_factors < 0 ? -entries_in_factors * 1e6 : entries_in_factors;
@@ -143,6 +149,20 @@ MumpsFactorization::MumpsFactorization(MPI_Comm comm, DistributedTriangle entrie
 
 MumpsFactorization::~MumpsFactorization() = default;
 
+void MumpsFactorization::release() {
+  if (!instance_->initialised) return;
+  instance_->id.job = -2;
+  dmumps_c(&instance_->id);
+  instance_->initialised = false;
+}
+
+void MumpsFactorization::fail(const std::string& phase) {
+  // INFOG is the same on every rank: all of them are here, and can free MUMPS's memory together.
+  const DMUMPS_STRUC_C id = instance_->id;
+  release();
+  throw_error(id, phase);
+}
+
 void MumpsFactorization::solve(int n_rhs, double* bx) {
   DMUMPS_STRUC_C& id = instance_->id;
   if (instance_->rank == 0) {
@@ -152,7 +172,7 @@ void MumpsFactorization::solve(int n_rhs, double* bx) {
   }
   id.job = 3;
   dmumps_c(&id);
-  if (infog(id, 1) < 0) throw_error(id, "solve");
+  if (infog(id, 1) < 0) throw_error(id, "solve");  // freed by the destructor once agreed
 }
 
 }  // namespace granet::solvers::detail

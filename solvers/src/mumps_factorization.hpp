@@ -1,9 +1,9 @@
 #pragma once
 // MUMPS (Debian's libmumps 5.5, through its C interface: Amesos2 13.2 here is built without it)
 // factoring a symmetric (positive definite, or indefinite) matrix whose entries stay distributed
-// over the ranks
-// (ICNTL(18) = 3): each rank hands in the entries of its own rows, nothing is gathered. The
-// right-hand sides and solutions are held on rank 0 (MUMPS's host). Trilinos-free interface.
+// over the ranks (ICNTL(18) = 3): each rank hands in the entries of its own rows, nothing is
+// gathered. The right-hand sides and solutions are held on rank 0 (MUMPS's host).
+// Trilinos-free interface.
 #include <mpi.h>
 
 #include <memory>
@@ -58,6 +58,11 @@ public:
   const MumpsStatistics& statistics() const { return statistics_; }
 
 private:
+  /// JOB = -2, collectively: MUMPS's memory freed.
+  void release();
+  /// Frees MUMPS's memory and throws the error INFOG holds (the same on every rank).
+  [[noreturn]] void fail(const std::string& phase);
+
   struct Instance;
   std::unique_ptr<Instance> instance_;
   MumpsStatistics statistics_;

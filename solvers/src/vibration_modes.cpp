@@ -38,6 +38,8 @@ ModeSpectrum compute_modes(const network::VibrationSystem& system, const network
   if (options.window)
     GRANET_REQUIRE(options.window->first >= 0.0 && options.window->second > options.window->first,
                    "frequency window: needs 0 <= wmin < wmax");
+  GRANET_REQUIRE(options.factorization == "cholmod" || options.factorization == "mumps",
+                 "modes: the factorization must be cholmod or mumps, got '" + options.factorization + "'");
   ModeSpectrum out;
   out.structural_zero_modes = kernel.in_matrix();
   out.springless_zero_modes = kernel.springless_modes();

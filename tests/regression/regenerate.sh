@@ -13,13 +13,14 @@ here="$root/tests/regression"
 cmake --build "$build" --target granet regression_tests --parallel 2
 granet="$build/apps/granet"
 if [ "${1:-}" = "--packings" ]; then
-  # name, state, grains, seed, final friction: small, so the files stay small.
-  while read -r name state n seed mu; do
-    "$granet" prepare --state "$state" --n "$n" --seed "$seed" --mu "$mu" --quiet --out "$here/packings/$name.h5"
+  # name, state, grains, seed, final friction, extra options: small, so the files stay small.
+  # The DLo file was made by DLo's protocol before 24 December 2026 (the axial dilation).
+  while read -r name state n seed mu extra; do
+    "$granet" prepare --state "$state" --n "$n" --seed "$seed" --mu "$mu" $extra --quiet --out "$here/packings/$name.h5"
   done <<'LIST'
 dhi_64_frictional DHi 64 1 0.3
 dhi_64_frictionless DHi 64 2 0
-dlo_100_frictional DLo 100 3 0.3
+dlo_100_frictional DLo 100 3 0.3 --axial-dilation
 LIST
 fi
 "$build/tests/regression/regression_tests" --regenerate

@@ -87,7 +87,8 @@ TEST(PreparationOedometric, EquilibriumUnderTenKilopascalsInTheSeedsClasses) {
 TEST(PreparationOedometric, DloIsStronglyAnisotropicAsTheSeeds) {
   // The seed's DLo: K0 = 0.51, c2 ~ 0.08 (issue 16). Dilated along every axis and recompressed
   // oedometrically, 150 grains at I = 1e-2 gave K0 0.44-0.58 and c2 0.080-0.114 over seeds 1-4
-  // (0.79-0.88 and 0.016-0.030 with the former axial dilation): bounds with room for that spread.
+  // (0.79-0.88 and 0.016-0.030 with the former axial dilation), Phi 0.627-0.633 and z* 4.55-4.60:
+  // bounds with room for that spread.
   const network::StateSummary& dlo = made("DLo").summary;
   EXPECT_LT(dlo.k0, 0.7);
   EXPECT_GT(dlo.c2, 0.03);
@@ -156,7 +157,7 @@ TEST(OedometricPath, LateralStrainsStayZeroAndEveryStateIsInEquilibrium) {
   // K0 at the top of this decade of loading (0.473 measured): the bounds the K0 study supports
   // (docs/preparation.md, issue 16). Every DEM setting gave 0.47-0.51 at 0.1 MPa on a 1000-grain
   // DHi; the lateral stress is held by friction near the active limit (1 - sin phi)/(1 + sin phi)
-  // ~ 0.41, which no state went below even at 31.2 MPa, and no setting reached the seed's 0.6
+  // ~ 0.41 (0.40-0.42 for every state at 31.2 MPa), and no setting reached the seed's 0.6
   // (its range at 31.2 MPa), so the seed's bound K0 > 0.55 is not granet's.
   const network::ContactNetwork top = network::build_contact_network(path[2].state.packing);
   const double k0_top = network::summarize(path[2].state.packing, top).k0;

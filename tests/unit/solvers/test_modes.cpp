@@ -381,7 +381,9 @@ TEST(Modes, MumpsShiftInvertMatchesTheDenseSpectrum) {
                                  0.5 * (all[70].angular_frequency + all[71].angular_frequency));
   const Analysis w = analyse(p, {}, window);
   ASSERT_EQ(w.spectrum.modes.size(), 30u);
-  for (std::size_t k = 0; k < 30; ++k) EXPECT_NEAR(w.spectrum.modes[k].eigenvalue / all[41 + k].eigenvalue, 1.0, 1e-8) << k;
+  for (std::size_t k = 0; k < 30; ++k)
+    EXPECT_NEAR(w.spectrum.modes[k].eigenvalue / all[41 + k].eigenvalue, 1.0, 1e-8) << k;
+  EXPECT_LT(w.spectrum.max_residual, window.tolerance);
 }
 
 TEST(Modes, OneAndTwoRanksAgree) {
