@@ -64,6 +64,7 @@ public:
     project(solution);
     statistics_.applications += static_cast<long long>(x.getNumVectors());
     statistics_.refinement_steps += report.iterations;
+    statistics_.solver = report.name;
     statistics_.apply_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     // A factorization that is not an inverse within rounding (a singular shifted matrix) shows
     // here, long before the eigensolver would notice.

@@ -38,6 +38,7 @@ struct ShiftInvertRequest {
 
 /// What the shift-and-invert operator cost.
 struct OperatorStatistics {
+  std::string solver;          ///< the direct solver's name ("direct:cholmod", "direct:mumps (...)")
   long long applications = 0;  ///< vectors (columns) the inverse was applied to
   long long refinement_steps = 0;
   double factorization_seconds = 0.0;

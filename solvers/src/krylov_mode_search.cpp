@@ -170,6 +170,7 @@ void krylov_modes(const network::VibrationSystem& system, const network::Structu
   }
   out.kernel_complete = policy.kernel_complete();
   const RootGather gather(system.map);
+  out.shift_invert_solver = statistics.solver;
   out.operator_applications = statistics.applications;
   out.refinement_steps = statistics.refinement_steps;
   out.factorization_seconds = statistics.factorization_seconds;

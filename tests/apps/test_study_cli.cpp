@@ -190,6 +190,13 @@ TEST_F(StudyCli, KilledAndRerunRecomputesNothingStoredAndEndsWithTheSameTable) {
       << again.out;
 }
 
+TEST_F(StudyCli, ANewStudyRecordsTodaysProtocols) {
+  ASSERT_EQ(result_.exit_code, 0) << result_.out;
+  const auto stored = nlohmann::json::parse(read_text(directory_ + "/study.json"));
+  EXPECT_EQ(stored.at("fixed_shear"), false);
+  EXPECT_EQ(stored.at("axial_dilation"), false);
+}
+
 TEST_F(StudyCli, AnotherDescriptionInTheSameDirectoryIsRefused) {
   ASSERT_EQ(result_.exit_code, 0) << result_.out;
   const CommandResult r = run(granet_command("study --no-plots --quiet --n 50 --out " + directory_), true);

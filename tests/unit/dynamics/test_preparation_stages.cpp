@@ -114,5 +114,18 @@ TEST(PreparationStages, EveryProtocolGivesTheStateOfTheFormerCodeBitForBit) {
   }
 }
 
+// DLo as prepared since 24 December 2026 (dilated along every axis, today's defaults), pinned
+// bit for bit like the former protocols above: a change of it must be deliberate.
+TEST(PreparationStages, TodaysDloIsPinnedBitForBit) {
+  PreparationOptions o;
+  o.state = "DLo";
+  o.n = 60;
+  o.seed = 5;
+  o.inertia = 3e-2;
+  o.max_steps_per_stage = 200'000;
+  const PreparationResult r = prepare(o);
+  EXPECT_EQ(fingerprint(r.state), 17768140614536736110ull) << r.state.step << " steps";
+}
+
 }  // namespace
 }  // namespace granet::dynamics

@@ -373,6 +373,7 @@ TEST(Modes, MumpsShiftInvertMatchesTheDenseSpectrum) {
   lowest.nev = 12;
   lowest.factorization = "mumps";
   const Analysis a = analyse(p, {}, lowest);
+  EXPECT_EQ(a.spectrum.shift_invert_solver.rfind("direct:mumps (", 0), 0u) << a.spectrum.shift_invert_solver;
   ASSERT_EQ(a.spectrum.modes.size(), 12u);
   for (std::size_t k = 0; k < 12; ++k) EXPECT_NEAR(a.spectrum.modes[k].eigenvalue / all[k].eigenvalue, 1.0, 1e-8) << k;
   EXPECT_LT(a.spectrum.max_residual, lowest.tolerance);
@@ -380,6 +381,7 @@ TEST(Modes, MumpsShiftInvertMatchesTheDenseSpectrum) {
   window.window = std::make_pair(0.5 * (all[40].angular_frequency + all[41].angular_frequency),
                                  0.5 * (all[70].angular_frequency + all[71].angular_frequency));
   const Analysis w = analyse(p, {}, window);
+  EXPECT_EQ(w.spectrum.shift_invert_solver.rfind("direct:mumps (", 0), 0u) << w.spectrum.shift_invert_solver;
   ASSERT_EQ(w.spectrum.modes.size(), 30u);
   for (std::size_t k = 0; k < 30; ++k)
     EXPECT_NEAR(w.spectrum.modes[k].eigenvalue / all[41 + k].eigenvalue, 1.0, 1e-8) << k;

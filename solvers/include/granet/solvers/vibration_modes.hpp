@@ -74,6 +74,7 @@ struct ModeSpectrum {
   double max_residual = 0.0;
   double seconds = 0.0;
   int solves = 0;                        ///< eigensolver runs (the lowest-mode search may enlarge nev)
+  std::string shift_invert_solver;       ///< Anasazi: the factorization's solver name (empty: dense path)
   long long operator_applications = 0;   ///< Anasazi: vectors the shifted inverse was applied to
   long long refinement_steps = 0;        ///< ... and the direct solver's refinement steps for them
   double factorization_seconds = 0.0, operator_seconds = 0.0;
