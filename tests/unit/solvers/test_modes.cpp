@@ -322,17 +322,22 @@ INSTANTIATE_TEST_SUITE_P(Methods, AnasaziAgainstDense,
                            return name;
                          });
 
+/// The frequencies halfway between modes 40 and 41 and between 70 and 71: a window holding the
+/// 30 modes 41 ... 70 of `all`.
+std::pair<double, double> window_of_modes_41_to_70(const std::vector<Mode>& all) {
+  return {0.5 * (all[40].angular_frequency + all[41].angular_frequency),
+          0.5 * (all[70].angular_frequency + all[71].angular_frequency)};
+}
+
 TEST(Modes, FrequencyWindowMatchesTheDenseSpectrum) {
   const Packing p = testing::perturbed_fcc(3, 1e-3, 3e-3, 0.04, 0.01, 3);
   ModesOptions dense;
   dense.method = EigenMethod::dense;
   const Analysis reference = analyse(p, {}, dense);
   const auto& all = reference.spectrum.modes;
-  const double low = 0.5 * (all[40].angular_frequency + all[41].angular_frequency);
-  const double high = 0.5 * (all[70].angular_frequency + all[71].angular_frequency);
   ModesOptions window;
   window.method = EigenMethod::krylov_schur;
-  window.window = std::make_pair(low, high);
+  window.window = window_of_modes_41_to_70(all);
   const Analysis a = analyse(p, {}, window);
   ASSERT_EQ(a.spectrum.modes.size(), 30u);
   for (std::size_t k = 0; k < 30; ++k) EXPECT_NEAR(a.spectrum.modes[k].eigenvalue / all[41 + k].eigenvalue, 1.0, 1e-8);
@@ -378,8 +383,7 @@ TEST(Modes, MumpsShiftInvertMatchesTheDenseSpectrum) {
   for (std::size_t k = 0; k < 12; ++k) EXPECT_NEAR(a.spectrum.modes[k].eigenvalue / all[k].eigenvalue, 1.0, 1e-8) << k;
   EXPECT_LT(a.spectrum.max_residual, lowest.tolerance);
   ModesOptions window = lowest;
-  window.window = std::make_pair(0.5 * (all[40].angular_frequency + all[41].angular_frequency),
-                                 0.5 * (all[70].angular_frequency + all[71].angular_frequency));
+  window.window = window_of_modes_41_to_70(all);
   const Analysis w = analyse(p, {}, window);
   EXPECT_EQ(w.spectrum.shift_invert_solver.rfind("direct:mumps (", 0), 0u) << w.spectrum.shift_invert_solver;
   ASSERT_EQ(w.spectrum.modes.size(), 30u);
