@@ -26,6 +26,7 @@ granet_add_module(NAME solvers
     src/root_gather.cpp
     src/dense_eigensolver.cpp
     src/anasazi_eigensolver.cpp
+    src/preconditioned_lobpcg.cpp
     src/mode_metrics.cpp
     src/structural_projection.cpp
     src/dense_modes.cpp

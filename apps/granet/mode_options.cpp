@@ -13,11 +13,14 @@ void ModeCommandOptions::declare(CLI::App& command) {
   command.add_option("--law", law, "Contact law: hertz or linear (one K_N for all)")
       ->check(CLI::IsMember({"hertz", "linear"}))
       ->capture_default_str();
-  command.add_option("--method", method, "Eigensolver: auto, dense, lobpcg, block-davidson or krylov-schur")
-      ->check(CLI::IsMember({"auto", "dense", "lobpcg", "block-davidson", "krylov-schur"}))
+  command.add_option("--method", method,
+                     "Eigensolver: auto, dense, lobpcg, block-davidson, krylov-schur (shift and invert) or lobpcg-multigrid "
+                     "(no factorization: LOBPCG preconditioned by multigrid)")
+      ->check(CLI::IsMember({"auto", "dense", "lobpcg", "block-davidson", "krylov-schur", "lobpcg-multigrid"}))
       ->capture_default_str();
   command.add_option("--dense-limit", dense_limit, "auto: dense at or below this many unknowns")->capture_default_str();
-  command.add_option("--tolerance", tolerance, "Anasazi convergence tolerance")->check(positive_number())->capture_default_str();
+  command.add_option("--tolerance", tolerance,
+                     "Anasazi convergence tolerance (lobpcg-multigrid: the residual |Ay - lambda y| / (|A| |y|))")->check(positive_number())->capture_default_str();
   command.add_option("--zero-threshold", zero_threshold, "A mode with lambda <= this x ||A|| is a zero mode")
       ->check(positive_number())
       ->capture_default_str();

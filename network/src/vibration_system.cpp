@@ -37,6 +37,8 @@ VibrationSystem assemble_vibration_system(const tpetra::CommPtr& comm, const Pac
   system.dofs = number_elastic_dofs(packing, system.springs);
   system.scale = coordinate_scale(packing, system.dofs, options);
   system.n_grains = packing.n_grains();
+  system.cell = packing.cell;
+  system.position = packing.position;
   const int per_grain = dofs_per_grain(options.frictionless);
   const int rows_per_contact = options.frictionless ? 1 : 3;
   system.n_constraints = system.springs.backbone.size() * static_cast<std::size_t>(rows_per_contact);

@@ -1,5 +1,7 @@
 // Anasazi on a shift-and-invert operator P (A - sigma I)^-1 P, applied by granet's direct solver
-// (factored once on rank 0, one solve per application), P the projector off the structural kernel.
+// (factored once on rank 0, one solve per application), P the projector off the structural kernel;
+// and what the preconditioned LOBPCG (preconditioned_lobpcg.cpp) shares with it: the shifted
+// copy, the initial block, the convergence check.
 #include <AnasaziBasicEigenproblem.hpp>
 #include <AnasaziBlockDavidsonSolMgr.hpp>
 #include <AnasaziBlockKrylovSchurSolMgr.hpp>
@@ -87,20 +89,6 @@ private:
   OperatorStatistics& statistics_;
 };
 
-Teuchos::RCP<tpetra::CrsMatrix> shifted_copy(const tpetra::CrsMatrix& a, double shift) {
-  auto b = Teuchos::rcp(new tpetra::CrsMatrix(a, Teuchos::Copy));
-  b->resumeFill();
-  const auto rows = a.getRowMap();
-  for (std::size_t r = 0; r < rows->getNodeNumElements(); ++r) {
-    const auto global = rows->getGlobalElement(static_cast<int>(r));
-    const auto summed = b->sumIntoGlobalValues(global, Teuchos::tuple<tpetra::GlobalOrdinal>(global),
-                                               Teuchos::tuple<double>(-shift));
-    GRANET_ASSERT(summed == 1, "shift-and-invert: row " + std::to_string(global) + " has no diagonal entry");
-  }
-  b->fillComplete(a.getDomainMap(), a.getRangeMap());
-  return b;
-}
-
 template <class Manager>
 Anasazi::ReturnType run(const Teuchos::RCP<Anasazi::BasicEigenproblem<double, MV, OP>>& problem,
                         Teuchos::ParameterList& parameters) {
@@ -120,6 +108,34 @@ double hashed_uniform(long long row, int column, unsigned seed) {
   return static_cast<double>(z >> 11) * 0x1.0p-53 - 0.5;
 }
 
+Teuchos::RCP<tpetra::CrsMatrix> shifted_copy(const tpetra::CrsMatrix& a, double shift) {
+  auto b = Teuchos::rcp(new tpetra::CrsMatrix(a, Teuchos::Copy));
+  b->resumeFill();
+  const auto rows = a.getRowMap();
+  for (std::size_t r = 0; r < rows->getNodeNumElements(); ++r) {
+    const auto global = rows->getGlobalElement(static_cast<int>(r));
+    const auto summed = b->sumIntoGlobalValues(global, Teuchos::tuple<tpetra::GlobalOrdinal>(global),
+                                               Teuchos::tuple<double>(-shift));
+    GRANET_ASSERT(summed == 1, "shift-and-invert: row " + std::to_string(global) + " has no diagonal entry");
+  }
+  b->fillComplete(a.getDomainMap(), a.getRangeMap());
+  return b;
+}
+
+Teuchos::RCP<MV> initial_block(const Teuchos::RCP<const tpetra::Map>& map, int block) {
+  auto initial = Teuchos::rcp(new MV(map, static_cast<std::size_t>(block)));
+  auto view = initial->getLocalViewHost(Tpetra::Access::OverwriteAll);
+  for (std::size_t r = 0; r < map->getNodeNumElements(); ++r)
+    for (int j = 0; j < block; ++j) view(r, j) = hashed_uniform(map->getGlobalElement(static_cast<int>(r)), j, 7u);
+  return initial;
+}
+
+void require_converged(bool converged, int found, const EigenRequest& request, const std::string& advice) {
+  if (!converged || found < request.nev)
+    throw NumericalError("Anasazi " + eigen_method_name(request.method) + ": " + std::to_string(found) + " of " +
+                         std::to_string(request.nev) + " eigenpairs converged (" + advice + ")");
+}
+
 class ShiftInvert {
 public:
   Teuchos::RCP<ShiftInvertOperator> op;
@@ -135,17 +151,11 @@ std::shared_ptr<ShiftInvert> make_shift_invert(const Teuchos::RCP<const tpetra::
 }
 
 Teuchos::RCP<MV> shift_invert_vectors(const std::shared_ptr<ShiftInvert>& shift_invert, const Teuchos::RCP<const MV>& aux,
-                                      const ShiftInvertRequest& request) {
+                                      const EigenRequest& request) {
   const Teuchos::RCP<OP> op = shift_invert->op;
   const auto a_map = op->getDomainMap();
   const int block = std::max(1, request.block_size);
-  auto initial = Teuchos::rcp(new MV(a_map, block));
-  {
-    const auto rows = a_map;
-    auto view = initial->getLocalViewHost(Tpetra::Access::OverwriteAll);
-    for (std::size_t r = 0; r < rows->getNodeNumElements(); ++r)
-      for (int j = 0; j < block; ++j) view(r, j) = hashed_uniform(rows->getGlobalElement(static_cast<int>(r)), j, 7u);
-  }
+  const Teuchos::RCP<MV> initial = initial_block(a_map, block);
   shift_invert->op->project(*initial);
   auto problem = Teuchos::rcp(new Anasazi::BasicEigenproblem<double, MV, OP>(op, initial));
   problem->setHermitian(true);
@@ -173,7 +183,7 @@ Teuchos::RCP<MV> shift_invert_vectors(const std::shared_ptr<ShiftInvert>& shift_
       p.set("Use Locking", true);
       p.set("Max Locked", request.nev);
       p.set("Full Ortho", true);
-      p.set("Maximum Iterations", 50 * request.max_restarts);
+      p.set("Maximum Iterations", request.max_iterations);
       status = run<Anasazi::LOBPCGSolMgr<double, MV, OP>>(problem, p);
       break;
     case EigenMethod::block_davidson:
@@ -192,9 +202,8 @@ Teuchos::RCP<MV> shift_invert_vectors(const std::shared_ptr<ShiftInvert>& shift_
       throw InternalError("Anasazi: not an Anasazi method: " + eigen_method_name(request.method));
   }
   const Anasazi::Eigensolution<double, MV>& solution = problem->getSolution();
-  if (status != Anasazi::Converged || solution.numVecs < request.nev)
-    throw NumericalError("Anasazi " + eigen_method_name(request.method) + ": " + std::to_string(solution.numVecs) + " of " +
-                         std::to_string(request.nev) + " eigenpairs converged (try --method krylov-schur, a larger --max-restarts or a looser --tolerance)");
+  require_converged(status == Anasazi::Converged, solution.numVecs, request,
+                    "try --method krylov-schur, a larger --max-restarts or a looser --tolerance");
   return solution.Evecs;
 }
 

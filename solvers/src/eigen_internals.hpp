@@ -26,14 +26,18 @@ DenseEigen dense_eigen(const tpetra::CrsMatrix& a);
 void dense_modes(const network::VibrationSystem& system, const network::StructuralKernel& kernel, const ModesOptions& options,
                  ModeSpectrum& out);
 
-struct ShiftInvertRequest {
+/// One Anasazi run.
+struct EigenRequest {
   EigenMethod method = EigenMethod::krylov_schur;
   int nev = 20;
-  double shift = 0.0;            ///< the operator is (A - shift I)^-1
+  double shift = 0.0;            ///< the operator is (A - shift I)^-1 (the preconditioner's A - shift I)
   bool definite = true;          ///< A - shift I positive definite (CHOLMOD), or not (KLU2)
   int block_size = 1;
+  /// Shift and invert: relative to the inverted operator's eigenvalue; preconditioned LOBPCG:
+  /// the absolute residual ||A y - lambda y|| of a unit y.
   double tolerance = 1e-12;
   int max_restarts = 500;
+  int max_iterations = 25000;    ///< LOBPCG
 };
 
 /// What the shift-and-invert operator cost.
@@ -64,7 +68,30 @@ std::shared_ptr<ShiftInvert> make_shift_invert(const Teuchos::RCP<const tpetra::
 /// `aux` (orthonormal columns, may be null), as the columns of a MultiVector on A's row map.
 Teuchos::RCP<tpetra::MultiVector> shift_invert_vectors(const std::shared_ptr<ShiftInvert>& op,
                                                       const Teuchos::RCP<const tpetra::MultiVector>& aux,
-                                                      const ShiftInvertRequest& request);
+                                                      const EigenRequest& request);
+
+/// P (A - shift I) P's lowest eigenvectors without a factorization: Anasazi LOBPCG on P A P
+/// preconditioned by one multigrid V-cycle on A - shift I (preconditioned_lobpcg.cpp). Opaque
+/// here.
+class PreconditionedProblem;
+std::shared_ptr<PreconditionedProblem> make_preconditioned_problem(const network::VibrationSystem& system, double shift,
+                                                                   Projection projection, long long deflated_dimension,
+                                                                   OperatorStatistics& statistics);
+
+/// The `nev` lowest eigenvectors of the problem's P A P outside its deflated space and `aux`.
+Teuchos::RCP<tpetra::MultiVector> preconditioned_vectors(const std::shared_ptr<PreconditionedProblem>& problem,
+                                                        const Teuchos::RCP<const tpetra::MultiVector>& aux,
+                                                        const EigenRequest& request);
+
+/// A copy of `a` with `shift` subtracted from its diagonal (every row must hold its diagonal).
+Teuchos::RCP<tpetra::CrsMatrix> shifted_copy(const tpetra::CrsMatrix& a, double shift);
+
+/// `block` columns of hashed_uniform values on `map` (the same whatever the number of ranks).
+Teuchos::RCP<tpetra::MultiVector> initial_block(const Teuchos::RCP<const tpetra::Map>& map, int block);
+
+/// Throws NumericalError unless Anasazi converged with at least request.nev pairs; `advice`
+/// ends the message.
+void require_converged(bool converged, int found, const EigenRequest& request, const std::string& advice);
 
 /// A deterministic pseudo-random value in [-0.5, 0.5) of a global row and a column, the same
 /// whatever the number of ranks.

@@ -138,16 +138,26 @@ void krylov_modes(const network::VibrationSystem& system, const network::Structu
   GRANET_REQUIRE(room > 3, "modes: no room for an iterative eigensolver (" + std::to_string(room) +
                                " unknowns outside the structural kernel); use --method dense");
   RestartPolicy policy(options, system.norm_bound, room);
-  ShiftInvertRequest request;
+  EigenRequest request;
   request.method = method;
   request.tolerance = options.tolerance;
   request.max_restarts = options.max_restarts;
   request.shift = policy.shift();
   request.definite = policy.definite();
+  request.max_iterations = 50 * options.max_restarts;
   OperatorStatistics statistics;
-  const auto shift_invert = make_shift_invert(system.matrix, request.shift, request.definite, options.factorization,
-                                              structural_projection(system, kernel),
-                                              static_cast<long long>(kernel.in_matrix()), statistics);
+  const bool preconditioned = method == EigenMethod::lobpcg_multigrid;
+  // Preconditioned LOBPCG works on A itself: its tolerance is the residual on A, relative to ||A||.
+  if (preconditioned) request.tolerance = options.tolerance * system.norm_bound;
+  std::shared_ptr<ShiftInvert> shift_invert;
+  std::shared_ptr<PreconditionedProblem> preconditioned_problem;
+  if (preconditioned)
+    preconditioned_problem = make_preconditioned_problem(system, request.shift, structural_projection(system, kernel),
+                                                         static_cast<long long>(kernel.in_matrix()), statistics);
+  else
+    shift_invert = make_shift_invert(system.matrix, request.shift, request.definite, options.factorization,
+                                     structural_projection(system, kernel), static_cast<long long>(kernel.in_matrix()),
+                                     statistics);
   std::vector<Teuchos::RCP<const MV>> batches;
   std::vector<FoundPair> found;
   for (bool done = false; !done;) {
@@ -155,11 +165,13 @@ void krylov_modes(const network::VibrationSystem& system, const network::Structu
     // Default blocks: 1 for Krylov-Schur (the cheapest here, bench/run_modes_bench.sh; copies of
     // a degenerate eigenvalue still come out, as rounding seeds them and later runs look for the
     // rest), 4 for Block Davidson, 10 for LOBPCG (which needs a block to converge well).
-    const int default_block = method == EigenMethod::lobpcg ? 10 : method == EigenMethod::block_davidson ? 4 : 1;
+    const int default_block = method == EigenMethod::lobpcg || preconditioned ? 10 : method == EigenMethod::block_davidson ? 4 : 1;
     request.block_size = options.block_size > 0 ? options.block_size : std::min(request.nev, default_block);
     // The structural kernel is projected out by the operator; what earlier runs found is
     // handed to Anasazi as auxiliary vectors.
-    const Teuchos::RCP<const MV> vectors = shift_invert_vectors(shift_invert, side_by_side(system.map, batches), request);
+    const Teuchos::RCP<const MV> aux = side_by_side(system.map, batches);
+    const Teuchos::RCP<const MV> vectors = preconditioned ? preconditioned_vectors(preconditioned_problem, aux, request)
+                                                          : shift_invert_vectors(shift_invert, aux, request);
     ++out.solves;
     batches.push_back(vectors);
     const auto pairs = evaluate(system, *vectors, batches.size() - 1);
@@ -170,7 +182,7 @@ void krylov_modes(const network::VibrationSystem& system, const network::Structu
   }
   out.kernel_complete = policy.kernel_complete();
   const RootGather gather(system.map);
-  out.shift_invert_solver = statistics.solver;
+  (preconditioned ? out.preconditioner : out.shift_invert_solver) = statistics.solver;
   out.operator_applications = statistics.applications;
   out.refinement_steps = statistics.refinement_steps;
   out.factorization_seconds = statistics.factorization_seconds;

@@ -3,6 +3,8 @@
 #include <Tpetra_CrsMatrix.hpp>
 #include <Tpetra_MultiVector.hpp>
 
+#include <algorithm>
+
 #include "granet/network/tpetra_types.hpp"
 
 namespace granet::solvers {
@@ -11,8 +13,9 @@ namespace {
 using Operator = Tpetra::Operator<double>;
 
 /// MueLu 13.2's hierarchy keeps work vectors of the width of its first apply and fails on any
-/// other; Belos's block and pseudo-block CG drop converged columns and apply it to fewer. This
-/// pads such blocks with zero columns to the first width.
+/// other; Belos's block and pseudo-block CG drop converged columns and apply it to fewer, and
+/// LOBPCG applies it to blocks of several widths. This applies it to blocks of the first width
+/// only: narrower ones padded with zero columns, wider ones in pieces.
 class FixedWidthPreconditioner final : public Operator {
 public:
   explicit FixedWidthPreconditioner(const Teuchos::RCP<Operator>& inner) : inner_(inner) {}
@@ -24,9 +27,13 @@ public:
     if (width_ == 0) width_ = columns;
     if (columns == width_) return inner_->apply(x, y, mode, alpha, beta);
     tpetra::MultiVector padded_x(x.getMap(), width_), padded_y(y.getMap(), width_);
-    for (std::size_t j = 0; j < columns && j < width_; ++j) padded_x.getVectorNonConst(j)->assign(*x.getVector(j));
-    inner_->apply(padded_x, padded_y, mode, 1.0, 0.0);
-    for (std::size_t j = 0; j < columns; ++j) y.getVectorNonConst(j)->update(alpha, *padded_y.getVector(j), beta);
+    for (std::size_t first = 0; first < columns; first += width_) {
+      const std::size_t piece = std::min(width_, columns - first);
+      padded_x.putScalar(0.0);
+      for (std::size_t j = 0; j < piece; ++j) padded_x.getVectorNonConst(j)->assign(*x.getVector(first + j));
+      inner_->apply(padded_x, padded_y, mode, 1.0, 0.0);
+      for (std::size_t j = 0; j < piece; ++j) y.getVectorNonConst(first + j)->update(alpha, *padded_y.getVector(j), beta);
+    }
   }
 
 private:

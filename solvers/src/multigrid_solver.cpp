@@ -92,6 +92,10 @@ std::string parameter_error_summary(const std::string& what) {
   return summary.empty() ? what : summary;
 }
 
+}  // namespace
+
+namespace detail {
+
 /// Runs the collective `step` (MueLu's set-up, Belos's iterations) on every rank and makes its
 /// failure one error that every rank throws (rank_agreement.hpp), of the kind the exit status
 /// tells: a parameter MueLu or Belos rejects is bad input, a breakdown of Belos numerical.
@@ -124,6 +128,21 @@ void agreed_collective(const tpetra::Comm& comm, const std::string& what, bool s
   if (agreed) throw_failure(agreed);
 }
 
+void prepare_muelu_list(Teuchos::ParameterList& muelu, const RigidBodyModes& modes, const tpetra::CrsMatrix& matrix) {
+  Teuchos::ParameterList& user = muelu.sublist("user data");
+  user.set("Nullspace", modes.null_space);
+  user.set("Coordinates", modes.coordinates);
+  // MueLu never moves level 0 to fewer ranks: a system small enough to be its own coarsest
+  // level would be factored distributed, which Amesos2 KLU2 gets wrong. On several ranks it
+  // is coarsened once, so that the coarsest is a level that is gathered onto one rank.
+  const auto rows = static_cast<int>(matrix.getGlobalNumRows());
+  if (matrix.getComm()->getSize() > 1 && rows <= muelu.get<int>("coarse: max size")) muelu.set("coarse: max size", rows / 2);
+}
+
+}  // namespace detail
+
+namespace {
+
 class MultigridSolver final : public LinearSolver {
 public:
   MultigridSolver(const network::ElasticSystem& system, const Packing& packing, const network::ContactNetwork& network,
@@ -146,20 +165,11 @@ public:
     // The generic Belos driver with MueLu, given what MueLu cannot find itself.
     Teuchos::ParameterList iterative = parameters;
     iterative.set("Preconditioner", "muelu");
-    Teuchos::ParameterList& user = iterative.sublist("MueLu").sublist("user data");
-    user.set("Nullspace", modes.null_space);
-    user.set("Coordinates", modes.coordinates);
-    // MueLu never moves level 0 to fewer ranks: a system small enough to be its own coarsest
-    // level would be factored distributed, which Amesos2 KLU2 gets wrong. On several ranks it
-    // is coarsened once, so that the coarsest is a level that is gathered onto one rank.
-    Teuchos::ParameterList& muelu_list = iterative.sublist("MueLu");
-    const auto rows = static_cast<int>(reduced_->getGlobalNumRows());
-    if (k_tilde_->getComm()->getSize() > 1 && rows <= muelu_list.get<int>("coarse: max size"))
-      muelu_list.set("coarse: max size", rows / 2);
+    detail::prepare_muelu_list(iterative.sublist("MueLu"), modes, *reduced_);
     // MueLu's own output when asked for (its "verbosity"), else none.
     const Teuchos::ParameterList& muelu = parameters.sublist("MueLu");
     const bool verbose = muelu.isParameter("verbosity") && muelu.get<std::string>("verbosity") != "none";
-    agreed_collective(*k_tilde_->getComm(), "Multigrid (MueLu set-up)", verbose,
+    detail::agreed_collective(*k_tilde_->getComm(), "Multigrid (MueLu set-up)", verbose,
                       [&] { inner_ = make_iterative_solver(reduced_, iterative); });
   }
 
@@ -168,7 +178,7 @@ public:
     reduction_.to_reduced(reduced_b);
     if (scaling_) scaling_->to_scaled_rhs(reduced_b);
     SolveReport report;
-    agreed_collective(*k_tilde_->getComm(), "Multigrid (Belos " + belos_solver_ + ")", true,
+    detail::agreed_collective(*k_tilde_->getComm(), "Multigrid (Belos " + belos_solver_ + ")", true,
                       [&] { report = inner_->solve(reduced_b, x); });
     if (scaling_) scaling_->from_scaled(x);
     reduction_.from_reduced(x);

@@ -17,7 +17,9 @@ EigenMethod parse_eigen_method(const std::string& name) {
   if (name == "lobpcg") return EigenMethod::lobpcg;
   if (name == "block-davidson") return EigenMethod::block_davidson;
   if (name == "krylov-schur") return EigenMethod::krylov_schur;
-  throw InputError("eigensolver: unknown name '" + name + "' (expected auto, dense, lobpcg, block-davidson or krylov-schur)");
+  if (name == "lobpcg-multigrid") return EigenMethod::lobpcg_multigrid;
+  throw InputError("eigensolver: unknown name '" + name +
+                   "' (expected auto, dense, lobpcg, block-davidson, krylov-schur or lobpcg-multigrid)");
 }
 
 std::string eigen_method_name(EigenMethod method) {
@@ -27,6 +29,7 @@ std::string eigen_method_name(EigenMethod method) {
     case EigenMethod::lobpcg: return "lobpcg";
     case EigenMethod::block_davidson: return "block-davidson";
     case EigenMethod::krylov_schur: return "krylov-schur";
+    case EigenMethod::lobpcg_multigrid: return "lobpcg-multigrid";
   }
   return "?";
 }
@@ -48,6 +51,10 @@ ModeSpectrum compute_modes(const network::VibrationSystem& system, const network
   EigenMethod method = options.method;
   if (method == EigenMethod::automatic)
     method = system.n_unknowns() <= options.dense_limit ? EigenMethod::dense : EigenMethod::krylov_schur;
+  // A window needs (A - sigma I)^-1, which only a factorization gives.
+  GRANET_REQUIRE(!(options.window && method == EigenMethod::lobpcg_multigrid),
+                 "modes: lobpcg-multigrid finds the lowest modes only; a frequency window needs a factorization "
+                 "(--method krylov-schur)");
   if (options.window && method != EigenMethod::dense) method = EigenMethod::krylov_schur;
   out.method = eigen_method_name(method);
   if (system.n_unknowns() == 0) {

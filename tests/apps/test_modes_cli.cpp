@@ -71,6 +71,18 @@ TEST(ModesCli, AnasaziOnTwoRanksAgreesWithTheDenseReference) {
   ASSERT_EQ(b["omega"].size(), 6u);
   for (std::size_t m = 0; m < 6; ++m) EXPECT_NEAR(b["omega"][m].get<double>() / d["omega"][m].get<double>(), 1.0, 1e-8);
   EXPECT_NE(run(granet_command("modes --block-size 0 " + path)).exit_code, 0);
+
+  // Without a factorization, on two ranks: the same modes, the preconditioner named.
+  const CommandResult mg = run(mpi2("modes --json --method lobpcg-multigrid --nev 6 " + path));
+  ASSERT_EQ(mg.exit_code, 0) << mg.out;
+  const nlohmann::json g = nlohmann::json::parse(mg.out);
+  EXPECT_EQ(g["method"], "lobpcg-multigrid");
+  EXPECT_EQ(g["preconditioner"].get<std::string>().rfind("multigrid:", 0), 0u) << g["preconditioner"];
+  EXPECT_EQ(g["shift_invert_solver"], "");
+  EXPECT_GT(g["operator_applications"].get<long long>(), 0);
+  ASSERT_EQ(g["omega"].size(), 6u);
+  for (std::size_t m = 0; m < 6; ++m) EXPECT_NEAR(g["omega"][m].get<double>() / d["omega"][m].get<double>(), 1.0, 1e-8);
+  EXPECT_EQ(g["zero_modes"], d["zero_modes"]);
 }
 
 TEST(ModesCli, WritesModesToCsvAndHdf5NormalisedByTheMass) {
@@ -124,6 +136,10 @@ TEST(ModesCli, WindowAndStiffnessProblemAndBadInput) {
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.out.find("--window"), std::string::npos) << bad.out;
   EXPECT_NE(run(granet_command("modes --mass --stiffness " + path)).exit_code, 0);
+  // A window needs a factorization: bad input (exit 2), naming the method.
+  const CommandResult no_window = run(granet_command("modes --method lobpcg-multigrid --window 1:2 " + path), true);
+  EXPECT_EQ(no_window.exit_code, 2) << no_window.out;
+  EXPECT_NE(no_window.out.find("lobpcg-multigrid"), std::string::npos) << no_window.out;
 }
 
 TEST(FloppyCli, ChainReportOnOneAndTwoRanks) {

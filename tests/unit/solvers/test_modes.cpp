@@ -11,6 +11,7 @@
 #include <complex>
 #include <numeric>
 
+#include "granet/core/error.hpp"
 #include "granet/core/grain_inertia.hpp"
 #include "granet/core/hertz_mindlin.hpp"
 #include "granet/solvers/floppy_modes.hpp"
@@ -261,10 +262,13 @@ TEST(Floppy, HyperstaticityOfTheFccCrystalAndItsIndependenceOfRattlerContacts) {
   EXPECT_EQ(every.floppy.mechanisms + every.spectrum.structural_zero_modes, every.spectrum.numerical_zero_modes);
 }
 
-TEST(Floppy, KrylovSchurCountsTheMechanismsTheDensePathCounts) {
+class MechanismCount : public ::testing::TestWithParam<EigenMethod> {};
+
+TEST_P(MechanismCount, TheIterativeSearchCountsTheMechanismsTheDensePathCounts) {
   // Normal springs only on a loose disordered network, and the gear mechanisms of an even
   // simple cubic crystal (12 of them, one degenerate eigenvalue): the iterative search meets
-  // them before any non-zero mode and must grow past them.
+  // them before any non-zero mode and must grow past them (lobpcg-multigrid: as the lowest
+  // eigenvalues of A, where the preconditioner of A + sI amplifies them by 1/s).
   network::VibrationOptions frictionless;
   frictionless.frictionless = true;
   const std::pair<Packing, network::VibrationOptions> cases[] = {
@@ -273,8 +277,11 @@ TEST(Floppy, KrylovSchurCountsTheMechanismsTheDensePathCounts) {
   for (const auto& [p, vibration] : cases) {
     ModesOptions dense, iterative;
     dense.method = EigenMethod::dense;
-    iterative.method = EigenMethod::krylov_schur;
+    iterative.method = GetParam();
     iterative.nev = 1;
+    // lobpcg-multigrid's tolerance bounds the residual on A relative to ||A||, and the loose
+    // network's lowest mode is 8e-10 ||A||: the default 1e-9 would not pin it down.
+    if (GetParam() == EigenMethod::lobpcg_multigrid) iterative.tolerance = 1e-12;
     const Analysis reference = analyse(p, vibration, dense), a = analyse(p, vibration, iterative);
     ASSERT_GE(reference.floppy.mechanisms, 3u);
     EXPECT_EQ(a.floppy.mechanisms, reference.floppy.mechanisms);
@@ -290,6 +297,15 @@ TEST(Floppy, KrylovSchurCountsTheMechanismsTheDensePathCounts) {
     EXPECT_EQ(a.floppy.mechanism_clusters.size(), reference.floppy.mechanism_clusters.size());
   }
 }
+
+std::string method_test_name(const ::testing::TestParamInfo<EigenMethod>& info) {
+  std::string name = eigen_method_name(info.param);
+  name.erase(std::remove(name.begin(), name.end(), '-'), name.end());
+  return name;
+}
+
+INSTANTIATE_TEST_SUITE_P(Methods, MechanismCount, ::testing::Values(EigenMethod::krylov_schur, EigenMethod::lobpcg_multigrid),
+                         method_test_name);
 
 class AnasaziAgainstDense : public ::testing::TestWithParam<EigenMethod> {};
 
@@ -315,12 +331,49 @@ TEST_P(AnasaziAgainstDense, LowestModesAgreeToEightDigits) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Methods, AnasaziAgainstDense,
-                         ::testing::Values(EigenMethod::krylov_schur, EigenMethod::block_davidson, EigenMethod::lobpcg),
-                         [](const auto& info) {
-                           std::string name = eigen_method_name(info.param);
-                           name.erase(std::remove(name.begin(), name.end(), '-'), name.end());
-                           return name;
-                         });
+                         ::testing::Values(EigenMethod::krylov_schur, EigenMethod::block_davidson, EigenMethod::lobpcg,
+                                           EigenMethod::lobpcg_multigrid),
+                         method_test_name);
+
+// Without a factorization on a network with local modes in its kernel (the spins of
+// two-coordinated grains, loose frictional FCC) and frictionless (3 unknowns per grain, no block
+// scaling): the lowest modes as the dense path has them, the preconditioner named, nothing
+// factored.
+TEST(Modes, MultigridPreconditionedLobpcgMatchesTheDenseSpectrum) {
+  network::VibrationOptions frictionless;
+  frictionless.frictionless = true;
+  const std::pair<Packing, network::VibrationOptions> cases[] = {
+      {testing::perturbed_fcc(3, 1e-3, 2e-3, 0.06, 0.02, 5), network::VibrationOptions{}},
+      {testing::perturbed_fcc(3, 1e-3, 3e-3, 0.04, 0.01, 3), frictionless}};
+  for (const auto& [p, vibration] : cases) {
+    ModesOptions dense;
+    dense.method = EigenMethod::dense;
+    const Analysis reference = analyse(p, vibration, dense);
+    if (!vibration.frictionless) {
+      ASSERT_GT(reference.kernel.local_modes(), 0u);
+    }
+    ModesOptions lowest;
+    lowest.method = EigenMethod::lobpcg_multigrid;
+    lowest.nev = 12;
+    const Analysis a = analyse(p, vibration, lowest);
+    EXPECT_EQ(a.spectrum.preconditioner.rfind("multigrid:", 0), 0u) << a.spectrum.preconditioner;
+    EXPECT_TRUE(a.spectrum.shift_invert_solver.empty());
+    EXPECT_GT(a.spectrum.operator_applications, 0);
+    ASSERT_EQ(a.spectrum.modes.size(), 12u);
+    for (std::size_t k = 0; k < 12; ++k)
+      EXPECT_NEAR(a.spectrum.modes[k].eigenvalue / reference.spectrum.modes[k].eigenvalue, 1.0, 1e-8) << k;
+    EXPECT_LT(a.spectrum.max_residual, lowest.tolerance);
+    EXPECT_EQ(a.spectrum.numerical_zero_modes, reference.spectrum.numerical_zero_modes);
+  }
+}
+
+TEST(Modes, MultigridPreconditionedLobpcgRefusesAWindow) {
+  ModesOptions window;
+  window.method = EigenMethod::lobpcg_multigrid;
+  window.window = std::make_pair(0.0, 1e6);
+  const Packing p = testing::perturbed_fcc(2, 1e-3, 3e-3, 0.04, 0.01, 3);
+  EXPECT_THROW(analyse(p, {}, window), InputError);
+}
 
 /// The frequencies halfway between modes 40 and 41 and between 70 and 71: a window holding the
 /// 30 modes 41 ... 70 of `all`.
@@ -395,7 +448,7 @@ TEST(Modes, MumpsShiftInvertMatchesTheDenseSpectrum) {
 TEST(Modes, OneAndTwoRanksAgree) {
   const Packing p = testing::perturbed_fcc(3, 1e-3, 3e-3, 0.04, 0.01, 4);
   const auto self = Teuchos::rcp(new Teuchos::MpiComm<int>(MPI_COMM_SELF));
-  for (EigenMethod method : {EigenMethod::dense, EigenMethod::krylov_schur}) {
+  for (EigenMethod method : {EigenMethod::dense, EigenMethod::krylov_schur, EigenMethod::lobpcg_multigrid}) {
     ModesOptions options;
     options.method = method;
     options.nev = 8;

@@ -24,6 +24,8 @@ struct VibrationSystem {
   Teuchos::RCP<const tpetra::Map> map;  ///< the layout's owned map
   Teuchos::RCP<tpetra::CrsMatrix> matrix;  ///< A, fill-complete
   std::size_t n_grains = 0;             ///< all grains of the packing
+  Cell cell;                            ///< the packing's cell and grain centres (replicated):
+  std::vector<Eigen::Vector3d> position;  ///< the multigrid preconditioner's rigid-body modes
   std::size_t n_constraints = 0;        ///< rows of G: 3 per spring contact (frictionless: 1)
   double norm_bound = 0.0;              ///< max absolute row sum of A, >= its largest eigenvalue
 

@@ -9,7 +9,11 @@
 //                 Anasazi on (A + s I)^-1 (shift-and-invert, s = 1e-8 of ||A||, factored by
 //                 CHOLMOD on rank 0, or by MUMPS over every rank), orthogonal to the structural
 //                 kernel, for the lowest modes; a frequency window uses Krylov-Schur on
-//                 (A - sigma I)^-1 (KLU2 on rank 0, or MUMPS with pivoting).
+//                 (A - sigma I)^-1 (KLU2 on rank 0, or MUMPS with pivoting);
+//   lobpcg-multigrid
+//                 Anasazi LOBPCG on A itself, orthogonal to the structural kernel,
+//                 preconditioned by one V-cycle of the moduli's multigrid hierarchy on A + sI:
+//                 no factorization, everything distributed; the lowest modes only.
 // Every returned mode is checked: lambda is its Rayleigh quotient and its residual
 // ||A y - lambda y|| / ||A|| is reported.
 #include <cstddef>
@@ -25,9 +29,10 @@
 
 namespace granet::solvers {
 
-enum class EigenMethod { automatic, dense, lobpcg, block_davidson, krylov_schur };
+enum class EigenMethod { automatic, dense, lobpcg, block_davidson, krylov_schur, lobpcg_multigrid };
 
-/// "auto", "dense", "lobpcg", "block-davidson" or "krylov-schur"; throws InputError otherwise.
+/// "auto", "dense", "lobpcg", "block-davidson", "krylov-schur" or "lobpcg-multigrid"; throws
+/// InputError otherwise.
 EigenMethod parse_eigen_method(const std::string& name);
 std::string eigen_method_name(EigenMethod method);
 
@@ -39,8 +44,9 @@ struct ModesOptions {
   int nev = 20;
   /// Modes with sqrt(lambda) (omega, rad/s, when mass-weighted) in [first, second].
   std::optional<std::pair<double, double>> window;
-  /// Anasazi's convergence tolerance (residual relative to the eigenvalue of the inverted
-  /// operator); the Rayleigh quotients returned are accurate to about its square.
+  /// Anasazi's convergence tolerance. Shift and invert: the residual relative to the eigenvalue
+  /// of the inverted operator (the Rayleigh quotients returned are accurate to about its
+  /// square); lobpcg-multigrid: the residual ||A y - lambda y|| / (||A|| |y|) itself.
   double tolerance = 1e-9;
   int block_size = 0;         ///< 0: the method's default (1 Krylov-Schur, 4 Block Davidson, 10 LOBPCG), at most nev
   int max_restarts = 500;
@@ -74,10 +80,11 @@ struct ModeSpectrum {
   double max_residual = 0.0;
   double seconds = 0.0;
   int solves = 0;                        ///< eigensolver runs (the lowest-mode search may enlarge nev)
-  std::string shift_invert_solver;       ///< Anasazi: the factorization's solver name (empty: dense path)
-  long long operator_applications = 0;   ///< Anasazi: vectors the shifted inverse was applied to
+  std::string shift_invert_solver;       ///< Anasazi: the factorization's solver name (empty: dense path, lobpcg-multigrid)
+  std::string preconditioner;            ///< lobpcg-multigrid: the preconditioner's name (else empty)
+  long long operator_applications = 0;   ///< Anasazi: vectors the shifted inverse (or the preconditioner) was applied to
   long long refinement_steps = 0;        ///< ... and the direct solver's refinement steps for them
-  double factorization_seconds = 0.0, operator_seconds = 0.0;
+  double factorization_seconds = 0.0, operator_seconds = 0.0;  ///< lobpcg-multigrid: its set-up, its applications
   /// Rank 0, with keep_vectors: eigenvectors v = S^-1 y of the modes (n_unknowns x modes),
   /// normalised to v^T M v = 1 (plain: |v| = 1), rows in the order of system.dofs.
   Eigen::MatrixXd vectors;
