@@ -65,6 +65,13 @@ TEST(PrepareCli, BadRequestsAreClearErrors) {
   r = run(granet_command("info --all-states " + std::string(GRANET_EXAMPLE_PACKING)), true);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.out.find("granet HDF5"), std::string::npos) << r.out;
+  // A protocol's own options with another state: refused, not ignored.
+  r = run(granet_command("prepare --state DHi --n 50 --axial-dilation --out " + out), true);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.out.find("--axial-dilation applies to DLo only, not DHi"), std::string::npos) << r.out;
+  r = run(granet_command("prepare --state LLo --n 50 --dilation 0.01 --out " + out), true);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.out.find("--dilation applies to the DL states"), std::string::npos) << r.out;
 }
 
 }  // namespace
