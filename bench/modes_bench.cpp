@@ -208,7 +208,7 @@ int main(int argc, char** argv) {
       out["eigensolver_runs"] = s.solves;
       out["operator_applications"] = s.operator_applications;
       out["refinement_steps"] = s.refinement_steps;
-      out["factorization_seconds"] = s.factorization_seconds;
+      out["factorization_seconds"] = s.operator_setup_seconds;
       out["operator_seconds"] = s.operator_seconds;
     } else if (variant == "dense-values") {
       Eigen::MatrixXd a = dense_matrix(system);

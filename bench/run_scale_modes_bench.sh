@@ -3,8 +3,8 @@
 # factorization"): `granet modes --nev NEV --json` by shift and invert (CHOLMOD on rank 0, or
 # MUMPS) and by LOBPCG preconditioned by multigrid, on 1 and 2 ranks; time and peak memory by
 # /usr/bin/time -v, one process per run. Prints one JSON line per run, with the largest relative
-# difference of its eigenvalues from the first variant's; bench/scale_modes_report.py makes the
-# table. Not a test.
+# difference of its eigenvalues from those of the first variant that succeeded;
+# bench/scale_modes_report.py makes the table. Not a test.
 #   bench/run_scale_modes_bench.sh CELL.h5 "n1 n2 n3" "krylov-schur lobpcg-multigrid:2 krylov-schur:1:mumps" [results.jsonl]
 #   NEV (default 20) modes.
 set -euo pipefail
@@ -22,13 +22,14 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 export OMPI_MCA_orte_tmpdir_base=$work
 replica=$work/replica.h5
-if [[ "$times" == "1 1 1" ]]; then cp "$cell" "$replica"; else "$granet" replicate "$cell" --times $times --out "$replica" > /dev/null; fi
+"$granet" replicate "$cell" --times $times --out "$replica" > /dev/null
 reference=
 # A variant is METHOD[:RANKS[:FACTORIZATION]].
 for variant in $variants; do
   IFS=: read -r method ranks factorization <<< "$variant"
   ranks=${ranks:-1}
   factorization=${factorization:-cholmod}
+  [[ "$method" == lobpcg-multigrid ]] && recorded=none || recorded=$factorization
   status=0
   /usr/bin/time -v -o "$work/time.txt" mpiexec -np "$ranks" --oversubscribe "$granet" modes --json --nev "$nev" \
     --method "$method" --factorization "$factorization" "$replica" 2> /dev/null > "$work/run.json" || status=$?
@@ -36,6 +37,6 @@ for variant in $variants; do
     reference=$work/reference.json
     cp "$work/run.json" "$reference"
   fi
-  /usr/bin/python3 "$root/bench/scale_modes_report.py" --record "$cell" "$times" "$method" "$ranks" "$factorization" \
+  /usr/bin/python3 "$root/bench/scale_modes_report.py" --record "$cell" "$times" "$method" "$ranks" "$recorded" \
     "$status" "$work/run.json" "${reference:-none}" "$work/time.txt" >> "$results"
 done

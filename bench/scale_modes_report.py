@@ -25,7 +25,8 @@ def record(cell, times, method, ranks, factorization, status, run_json, referenc
                     "operator": run["preconditioner"] or run["shift_invert_solver"]})
         if reference_json != "none":
             reference = json.load(open(reference_json))["eigenvalue"]
-            row["vs_first"] = max(abs(a - b) / b for a, b in zip(run["eigenvalue"], reference))
+            pairs = list(zip(run["eigenvalue"], reference))
+            row["vs_first"] = max((abs(a - b) / b for a, b in pairs), default=0.0)
     print(json.dumps(row))
 
 
@@ -41,7 +42,7 @@ def table(path):
             print(f"| {cell} | {copies} | | {r['method']} | {r['ranks']} | failed (exit {r['status']}) | | | | "
                   f"| {r['wall_s']:.0f} | {r['peak_MB']:.0f} | | |")
             continue
-        operator = r["operator"] if r["method"] == "lobpcg-multigrid" else r["factorization"]
+        operator = r["operator"] if r["factorization"] == "none" else r["factorization"]
         print(f"| {cell} | {copies} | {r['grains']} | {r['method']} | {r['ranks']} | {operator.split(':')[0]} "
               f"| {r['applications']} | {r['setup_s']:.1f} | {r['operator_s']:.1f} | {r['seconds']:.1f} "
               f"| {r['wall_s']:.1f} | {r['peak_MB']:.0f} | {r['max_residual']:.1e} | {r.get('vs_first', 0.0):.1e} |")

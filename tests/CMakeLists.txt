@@ -85,6 +85,8 @@ granet_add_gtest(NAME estimates_dem_tests NP 1 MAIN granet_gtest_trilinos_main
 granet_add_gtest(NAME modes_tests NP 1 2 MAIN granet_gtest_trilinos_main
   SOURCES unit/solvers/test_modes.cpp
   LIBS granet::solvers granet::trilinos)
+# The preconditioner's near-null space (solvers/src/rigid_body_modes.hpp) is checked on A.
+target_include_directories(modes_tests PRIVATE ${PROJECT_SOURCE_DIR}/solvers/src)
 
 # The DEM against the stiffness-matrix method. One rank: the probe is serial, and the moduli
 # are computed on MPI_COMM_SELF.

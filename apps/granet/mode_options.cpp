@@ -14,8 +14,8 @@ void ModeCommandOptions::declare(CLI::App& command) {
       ->check(CLI::IsMember({"hertz", "linear"}))
       ->capture_default_str();
   command.add_option("--method", method,
-                     "Eigensolver: auto, dense, lobpcg, block-davidson, krylov-schur (shift and invert) or lobpcg-multigrid "
-                     "(no factorization: LOBPCG preconditioned by multigrid)")
+                     "Eigensolver: auto, dense, lobpcg, block-davidson, krylov-schur (these three by shift and invert) or "
+                     "lobpcg-multigrid (no factorization: LOBPCG on A preconditioned by multigrid)")
       ->check(CLI::IsMember({"auto", "dense", "lobpcg", "block-davidson", "krylov-schur", "lobpcg-multigrid"}))
       ->capture_default_str();
   command.add_option("--dense-limit", dense_limit, "auto: dense at or below this many unknowns")->capture_default_str();
@@ -24,7 +24,7 @@ void ModeCommandOptions::declare(CLI::App& command) {
   command.add_option("--zero-threshold", zero_threshold, "A mode with lambda <= this x ||A|| is a zero mode")
       ->check(positive_number())
       ->capture_default_str();
-  command.add_option("--max-restarts", max_restarts, "Anasazi restarts before giving up")->check(positive_integer())->capture_default_str();
+  command.add_option("--max-restarts", max_restarts, "Anasazi restarts before giving up (LOBPCG: 50 iterations each)")->check(positive_integer())->capture_default_str();
   command.add_option("--block-size", block_size, "Anasazi block size (default: 1 Krylov-Schur, 4 Block Davidson, 10 LOBPCG)")
       ->check(positive_integer());
   command.add_option("--factorization", factorization,
@@ -32,6 +32,9 @@ void ModeCommandOptions::declare(CLI::App& command) {
                      "(distributed over every rank)")
       ->check(CLI::IsMember({"cholmod", "mumps"}))
       ->capture_default_str();
+  command.add_option("--solver-params", parameter_file,
+                     "Teuchos XML solver parameters (docs/solvers.md): lobpcg-multigrid sets up its preconditioner "
+                     "from their Multigrid sublist");
 }
 
 network::VibrationOptions ModeCommandOptions::vibration(bool mass_weighted) const {
@@ -52,6 +55,7 @@ solvers::ModesOptions ModeCommandOptions::modes() const {
   m.max_restarts = max_restarts;
   m.block_size = block_size;
   m.factorization = factorization;
+  m.parameter_file = parameter_file;
   return m;
 }
 
@@ -59,7 +63,7 @@ nlohmann::json ModeCommandOptions::settings_json() const {
   return {{"springs", springs},   {"frictionless", frictionless},     {"contact_law", law},
           {"method", method},     {"dense_limit", dense_limit},       {"tolerance", tolerance},
           {"zero_threshold", zero_threshold}, {"max_restarts", max_restarts}, {"block_size", block_size},
-          {"factorization", factorization}};
+          {"factorization", factorization}, {"solver_params", parameter_file}};
 }
 
 }  // namespace granet::apps

@@ -21,9 +21,10 @@ struct ModeCommandOptions {
   int max_restarts = 500;
   int block_size = 0;  // 0: the method's default
   std::string factorization = "cholmod";
+  std::string parameter_file;  // --solver-params
 
   /// Declares --springs, --frictionless, --law, --method, --dense-limit, --tolerance,
-  /// --zero-threshold, --max-restarts, --block-size, --factorization.
+  /// --zero-threshold, --max-restarts, --block-size, --factorization, --solver-params.
   void declare(CLI::App& command);
   network::VibrationOptions vibration(bool mass_weighted) const;
   solvers::ModesOptions modes() const;

@@ -112,7 +112,7 @@ nlohmann::json to_json(const solvers::NetworkModes& a, const std::optional<Densi
       {"shift_invert_solver", s.shift_invert_solver},
       {"preconditioner", s.preconditioner},
       {"operator_applications", s.operator_applications},
-      {"operator_setup_seconds", s.factorization_seconds},
+      {"operator_setup_seconds", s.operator_setup_seconds},
       {"operator_seconds", s.operator_seconds},
       {"problem", s.problem},
       {"springs", f.springs},

@@ -54,7 +54,7 @@ public:
     direct.set("Refinement Tolerance", 0.0);
     direct.set("Maximum Refinement Steps", 1);
     solver_ = make_linear_solver(shifted, p);
-    statistics_.factorization_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    statistics_.setup_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
   Teuchos::RCP<const Tpetra::Map<>> getDomainMap() const override { return shifted_->getRowMap(); }
   Teuchos::RCP<const Tpetra::Map<>> getRangeMap() const override { return shifted_->getRowMap(); }

@@ -10,6 +10,10 @@
 #include "granet/network/tpetra_types.hpp"
 #include "granet/solvers/vibration_modes.hpp"
 
+namespace Teuchos {
+class ParameterList;
+}
+
 namespace granet::solvers::detail {
 
 /// Every eigenpair of the symmetric A, gathered onto rank 0 and solved by LAPACK dsyevd.
@@ -40,12 +44,12 @@ struct EigenRequest {
   int max_iterations = 25000;    ///< LOBPCG
 };
 
-/// What the shift-and-invert operator cost.
+/// What the shift-and-invert operator (or the preconditioner) cost.
 struct OperatorStatistics {
-  std::string solver;          ///< the direct solver's name ("direct:cholmod", "direct:mumps (...)")
-  long long applications = 0;  ///< vectors (columns) the inverse was applied to
+  std::string solver;          ///< the direct solver's name ("direct:cholmod", "direct:mumps (...)"), or the preconditioner's
+  long long applications = 0;  ///< vectors (columns) the inverse (or the preconditioner) was applied to
   long long refinement_steps = 0;
-  double factorization_seconds = 0.0;
+  double setup_seconds = 0.0;  ///< the factorization's (or the preconditioner's set-up)
   double apply_seconds = 0.0;
 };
 
@@ -70,11 +74,13 @@ Teuchos::RCP<tpetra::MultiVector> shift_invert_vectors(const std::shared_ptr<Shi
                                                       const Teuchos::RCP<const tpetra::MultiVector>& aux,
                                                       const EigenRequest& request);
 
-/// P (A - shift I) P's lowest eigenvectors without a factorization: Anasazi LOBPCG on P A P
-/// preconditioned by one multigrid V-cycle on A - shift I (preconditioned_lobpcg.cpp). Opaque
-/// here.
+/// A's lowest eigenvectors outside its deflated space without a factorization: Anasazi LOBPCG
+/// on P A P + c (I - P) preconditioned by one multigrid V-cycle on A - shift I
+/// (preconditioned_lobpcg.cpp). Opaque here.
 class PreconditionedProblem;
+/// `multigrid`: the "Multigrid" sublist of the solver parameters ("MueLu", "Block Scaling").
 std::shared_ptr<PreconditionedProblem> make_preconditioned_problem(const network::VibrationSystem& system, double shift,
+                                                                   const Teuchos::ParameterList& multigrid,
                                                                    Projection projection, long long deflated_dimension,
                                                                    OperatorStatistics& statistics);
 

@@ -16,9 +16,6 @@
 
 namespace granet::solvers {
 
-Teuchos::RCP<Tpetra::Operator<double>> make_muelu_preconditioner(const Teuchos::RCP<const tpetra::CrsMatrix>& matrix,
-                                                                  Teuchos::ParameterList& parameters);
-
 namespace {
 
 using granet::tpetra::CrsMatrix;

@@ -1,8 +1,9 @@
-// The iterative path of compute_modes(): Anasazi runs on the shifted inverse as the restart
-// policy asks, then the pairs sorted into modes and mechanisms.
+// The iterative path of compute_modes(): Anasazi runs on the shifted inverse (or preconditioned
+// LOBPCG on A) as the restart policy asks, then the pairs sorted into modes and mechanisms.
 #include "krylov_mode_search.hpp"
 
 #include <Teuchos_CommHelpers.hpp>
+#include <Teuchos_ParameterList.hpp>
 #include <Tpetra_CrsMatrix.hpp>
 #include <Tpetra_Map.hpp>
 #include <Tpetra_MultiVector.hpp>
@@ -13,6 +14,7 @@
 
 #include "eigen_internals.hpp"
 #include "granet/core/error.hpp"
+#include "granet/solvers/linear_solver.hpp"
 #include "mode_metrics.hpp"
 #include "root_gather.hpp"
 
@@ -151,9 +153,13 @@ void krylov_modes(const network::VibrationSystem& system, const network::Structu
   if (preconditioned) request.tolerance = options.tolerance * system.norm_bound;
   std::shared_ptr<ShiftInvert> shift_invert;
   std::shared_ptr<PreconditionedProblem> preconditioned_problem;
-  if (preconditioned)
-    preconditioned_problem = make_preconditioned_problem(system, request.shift, structural_projection(system, kernel),
+  if (preconditioned) {
+    const Teuchos::ParameterList parameters = merged_solver_parameters(
+        read_solver_parameter_file(options.parameter_file, *system.map->getComm()), options.parameter_file);
+    preconditioned_problem = make_preconditioned_problem(system, request.shift, parameters.sublist("Multigrid"),
+                                                         structural_projection(system, kernel),
                                                          static_cast<long long>(kernel.in_matrix()), statistics);
+  }
   else
     shift_invert = make_shift_invert(system.matrix, request.shift, request.definite, options.factorization,
                                      structural_projection(system, kernel), static_cast<long long>(kernel.in_matrix()),
@@ -167,6 +173,9 @@ void krylov_modes(const network::VibrationSystem& system, const network::Structu
     // rest), 4 for Block Davidson, 10 for LOBPCG (which needs a block to converge well).
     const int default_block = method == EigenMethod::lobpcg || preconditioned ? 10 : method == EigenMethod::block_davidson ? 4 : 1;
     request.block_size = options.block_size > 0 ? options.block_size : std::min(request.nev, default_block);
+    // The preconditioner's hierarchy works on blocks of its first width (a narrower block is
+    // padded to it): keep the block of every run, even when a run asks for fewer pairs.
+    if (preconditioned) request.block_size = options.block_size > 0 ? options.block_size : default_block;
     // The structural kernel is projected out by the operator; what earlier runs found is
     // handed to Anasazi as auxiliary vectors.
     const Teuchos::RCP<const MV> aux = side_by_side(system.map, batches);
@@ -185,7 +194,7 @@ void krylov_modes(const network::VibrationSystem& system, const network::Structu
   (preconditioned ? out.preconditioner : out.shift_invert_solver) = statistics.solver;
   out.operator_applications = statistics.applications;
   out.refinement_steps = statistics.refinement_steps;
-  out.factorization_seconds = statistics.factorization_seconds;
+  out.operator_setup_seconds = statistics.setup_seconds;
   out.operator_seconds = statistics.apply_seconds;
   std::sort(found.begin(), found.end(), [](const FoundPair& a, const FoundPair& b) { return a.lambda < b.lambda; });
   std::vector<std::vector<int>> zero_columns(batches.size()), mode_columns(batches.size());

@@ -1,6 +1,7 @@
 #pragma once
 // Private to solvers/: the iterative path of compute_modes(). Anasazi on the shift-and-invert
-// operator (eigen_internals.hpp), orthogonal to the structural kernel, run as often as the
+// operator, or LOBPCG on A preconditioned by multigrid (eigen_internals.hpp), orthogonal to the
+// structural kernel, run as often as the
 // restart policy asks: a run that falls short looks for the rest only, every pair found so far
 // joining the structural kernel as an auxiliary vector, so no work is repeated.
 #include <cstddef>

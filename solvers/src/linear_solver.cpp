@@ -1,10 +1,12 @@
 #include "granet/solvers/linear_solver.hpp"
 
 #include <Teuchos_ParameterList.hpp>
+#include <Teuchos_XMLParameterListHelpers.hpp>
 #include <Tpetra_CrsMatrix.hpp>
 #include <Tpetra_MultiVector.hpp>
 
 #include <algorithm>
+#include <filesystem>
 
 #include "granet/core/error.hpp"
 #include "multigrid_solver.hpp"
@@ -81,6 +83,26 @@ Teuchos::ParameterList merged_solver_parameters(const Teuchos::ParameterList& gi
   check_keys(given, p, "");
   p.setParameters(given);
   return p;
+}
+
+Teuchos::ParameterList read_solver_parameter_file(const std::string& path, const tpetra::Comm& comm) {
+  Teuchos::ParameterList given;
+  if (path.empty()) return given;
+  GRANET_REQUIRE(std::filesystem::exists(path), path + ": no such file");
+  try {
+    Teuchos::updateParametersFromXmlFileAndBroadcast(path, Teuchos::ptrFromRef(given), comm);
+  } catch (const std::exception& e) {
+    throw InputError(path + ": not a valid Teuchos XML parameter list: " + e.what());
+  }
+  return given;
+}
+
+Teuchos::ParameterList merged_solver_parameters(const Teuchos::ParameterList& given, const std::string& source) {
+  try {
+    return merged_solver_parameters(given);
+  } catch (const InputError& e) {
+    throw InputError(source + ": " + e.what());
+  }
 }
 
 std::unique_ptr<LinearSolver> make_linear_solver(const Teuchos::RCP<const tpetra::CrsMatrix>& matrix,

@@ -2,11 +2,9 @@
 
 #include <Teuchos_CommHelpers.hpp>
 #include <Teuchos_DefaultMpiComm.hpp>
-#include <Teuchos_XMLParameterListHelpers.hpp>
 #include <Tpetra_CrsMatrix.hpp>
 
 #include <chrono>
-#include <filesystem>
 
 #include "granet/core/error.hpp"
 #include "granet/network/elastic_system.hpp"
@@ -21,21 +19,8 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 Teuchos::ParameterList solver_parameters(const ModuliOptions& options, const tpetra::Comm& comm) {
-  Teuchos::ParameterList given;
-  if (!options.parameter_file.empty()) {
-    GRANET_REQUIRE(std::filesystem::exists(options.parameter_file), options.parameter_file + ": no such file");
-    try {
-      Teuchos::updateParametersFromXmlFileAndBroadcast(options.parameter_file, Teuchos::ptrFromRef(given), comm);
-    } catch (const std::exception& e) {
-      throw InputError(options.parameter_file + ": not a valid Teuchos XML parameter list: " + e.what());
-    }
-  }
-  Teuchos::ParameterList parameters;
-  try {
-    parameters = merged_solver_parameters(given);
-  } catch (const InputError& e) {
-    throw InputError(options.parameter_file + ": " + e.what());
-  }
+  const Teuchos::ParameterList given = read_solver_parameter_file(options.parameter_file, comm);
+  Teuchos::ParameterList parameters = merged_solver_parameters(given, options.parameter_file);
   // granet moduli chooses by default; the library's default stays the direct solver.
   if (!given.isParameter("Solver")) parameters.set("Solver", "auto");
   if (!options.method.empty()) {

@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include "granet/network/tpetra_types.hpp"
+#include "solver_internals.hpp"
 
 namespace granet::solvers {
 namespace {
@@ -13,9 +14,9 @@ namespace {
 using Operator = Tpetra::Operator<double>;
 
 /// MueLu 13.2's hierarchy keeps work vectors of the width of its first apply and fails on any
-/// other; Belos's block and pseudo-block CG drop converged columns and apply it to fewer, and
-/// LOBPCG applies it to blocks of several widths. This applies it to blocks of the first width
-/// only: narrower ones padded with zero columns, wider ones in pieces.
+/// other; Belos's block and pseudo-block CG drop converged columns and apply it to fewer, and a
+/// caller may apply it to a wider block than its first. This applies it to blocks of the first
+/// width only: narrower ones padded with zero columns, wider ones in pieces.
 class FixedWidthPreconditioner final : public Operator {
 public:
   explicit FixedWidthPreconditioner(const Teuchos::RCP<Operator>& inner) : inner_(inner) {}
@@ -44,9 +45,11 @@ private:
 }  // namespace
 
 Teuchos::RCP<Tpetra::Operator<double>> make_muelu_preconditioner(const Teuchos::RCP<const tpetra::CrsMatrix>& matrix,
-                                                                  Teuchos::ParameterList& parameters) {
+                                                                  Teuchos::ParameterList& parameters, int* levels) {
   Teuchos::RCP<Tpetra::Operator<double>> op = Teuchos::rcp_const_cast<tpetra::CrsMatrix>(matrix);
-  return Teuchos::rcp(new FixedWidthPreconditioner(MueLu::CreateTpetraPreconditioner(op, parameters)));
+  const auto hierarchy = MueLu::CreateTpetraPreconditioner(op, parameters);
+  if (levels) *levels = hierarchy->GetHierarchy()->GetNumLevels();
+  return Teuchos::rcp(new FixedWidthPreconditioner(hierarchy));
 }
 
 }  // namespace granet::solvers

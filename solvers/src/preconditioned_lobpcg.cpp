@@ -19,13 +19,9 @@
 #include "granet/core/error.hpp"
 #include "multigrid_solver.hpp"
 #include "rigid_body_modes.hpp"
+#include "solver_internals.hpp"
 
-namespace granet::solvers {
-
-Teuchos::RCP<Tpetra::Operator<double>> make_muelu_preconditioner(const Teuchos::RCP<const tpetra::CrsMatrix>& matrix,
-                                                                  Teuchos::ParameterList& parameters);
-
-namespace detail {
+namespace granet::solvers::detail {
 namespace {
 
 using MV = tpetra::MultiVector;
@@ -62,32 +58,34 @@ private:
 
 /// Y = alpha (P D V D^T P + (I - P) / c) X + beta Y, V one V-cycle of MueLu on D^T (A - shift I) D and D the
 /// block scaling of the moduli's multigrid (unit diagonal blocks; 6 unknowns per grain only:
-/// with 3, the Chebyshev smoother scales by the diagonal itself). The shift (s = 1e-8 ||A||, as
+/// with 3, or with "Block Scaling" false, the Chebyshev smoother scales by the diagonal itself). The shift (s = 1e-8 ||A||, as
 /// the shift-and-invert's) makes the coarsest level non-singular: the global translations
 /// are in A's kernel and in the near-null space, so the coarse matrix would hold them exactly.
 /// The local modes of the structural kernel are eigenvectors of A + sI of eigenvalue s; the
 /// block scaling makes them unit and P removes them from the output.
 class MultigridPreconditioner final : public OP {
 public:
-  MultigridPreconditioner(const network::VibrationSystem& system, double shift, double kernel_eigenvalue,
-                          Projection projection, OperatorStatistics& statistics)
+  MultigridPreconditioner(const network::VibrationSystem& system, double shift, const Teuchos::ParameterList& multigrid,
+                          double kernel_eigenvalue, Projection projection, OperatorStatistics& statistics)
       : kernel_eigenvalue_(kernel_eigenvalue), projection_(std::move(projection)), statistics_(statistics) {
     const auto start = Clock::now();
     const Teuchos::RCP<tpetra::CrsMatrix> shifted = shifted_copy(*system.matrix, shift);
     RigidBodyModes modes =
         rigid_body_modes(system.cell, system.position, system.dofs, system.layout, system.map, std::nullopt, &system.scale);
-    if (system.dofs_per_grain() == 6) {
+    if (system.dofs_per_grain() == 6 && multigrid.get<bool>("Block Scaling")) {
       scaling_.emplace(*shifted);
       scaling_->scale(*shifted);
       scaling_->to_scaled_solution(*modes.null_space);
     }
-    Teuchos::ParameterList muelu = default_multigrid_parameters().sublist("MueLu");
+    Teuchos::ParameterList muelu = multigrid.sublist("MueLu");
     muelu.set("number of equations", system.dofs_per_grain());
     prepare_muelu_list(muelu, modes, *shifted);
+    int levels = 0;
     agreed_collective(*system.map->getComm(), "Multigrid preconditioner (MueLu set-up)", false,
-                      [&] { v_cycle_ = make_muelu_preconditioner(shifted, muelu); });
-    statistics_.solver = std::string("multigrid: one MueLu V-cycle on A + sI") + (scaling_ ? ", block-scaled" : "");
-    statistics_.factorization_seconds += std::chrono::duration<double>(Clock::now() - start).count();
+                      [&] { v_cycle_ = make_muelu_preconditioner(shifted, muelu, &levels); });
+    statistics_.solver = "multigrid: one MueLu V-cycle of " + std::to_string(levels) + " level" + (levels == 1 ? "" : "s") +
+                         " on A + sI" + (scaling_ ? ", block-scaled" : "");
+    statistics_.setup_seconds += std::chrono::duration<double>(Clock::now() - start).count();
   }
   Teuchos::RCP<const Tpetra::Map<>> getDomainMap() const override { return v_cycle_->getDomainMap(); }
   Teuchos::RCP<const Tpetra::Map<>> getRangeMap() const override { return v_cycle_->getRangeMap(); }
@@ -97,6 +95,8 @@ public:
     if (projection_) projection_(projected);
     MV r(projected, Teuchos::Copy);
     if (scaling_) scaling_->to_scaled_rhs(r);
+    // Not an agreed step: the V-cycle's one-rank part (the coarsest level's KLU2 solve, of a
+    // matrix factored at the set-up, which was agreed) has no failure of its own to report.
     v_cycle_->apply(r, z);
     if (scaling_) scaling_->from_scaled(z);
     if (projection_) {
@@ -130,11 +130,12 @@ public:
 };
 
 std::shared_ptr<PreconditionedProblem> make_preconditioned_problem(const network::VibrationSystem& system, double shift,
+                                                                   const Teuchos::ParameterList& multigrid,
                                                                    Projection projection, long long deflated_dimension,
                                                                    OperatorStatistics& statistics) {
   auto out = std::make_shared<PreconditionedProblem>();
   out->a = Teuchos::rcp(new ProjectedMatrix(system.matrix, system.norm_bound, projection));
-  out->preconditioner = Teuchos::rcp(new MultigridPreconditioner(system, shift, system.norm_bound, projection, statistics));
+  out->preconditioner = Teuchos::rcp(new MultigridPreconditioner(system, shift, multigrid, system.norm_bound, projection, statistics));
   out->projection = std::move(projection);
   out->deflated_dimension = deflated_dimension;
   return out;
@@ -142,14 +143,14 @@ std::shared_ptr<PreconditionedProblem> make_preconditioned_problem(const network
 
 Teuchos::RCP<MV> preconditioned_vectors(const std::shared_ptr<PreconditionedProblem>& problem,
                                         const Teuchos::RCP<const MV>& aux, const EigenRequest& request) {
-  const int block = std::max(1, request.block_size);
   const long long dimension = static_cast<long long>(problem->a->getDomainMap()->getGlobalNumElements()) -
                               problem->deflated_dimension - (aux == Teuchos::null ? 0 : static_cast<long long>(aux->getNumVectors()));
-  // LOBPCG's basis holds three blocks: X, the preconditioned residuals and the directions.
-  GRANET_REQUIRE(3LL * block < dimension && request.nev < dimension,
-                 "LOBPCG: " + std::to_string(request.nev) + " modes in blocks of " + std::to_string(block) +
-                     " do not fit in the " + std::to_string(dimension) +
-                     " unknowns outside the structural kernel; use --method dense for so small a network");
+  GRANET_REQUIRE(request.nev < dimension, "LOBPCG: " + std::to_string(request.nev) + " modes do not fit in the " +
+                                              std::to_string(dimension) +
+                                              " unknowns outside the structural kernel; use --method dense for so small a network");
+  // LOBPCG's basis holds three blocks (X, the preconditioned residuals, the directions): the
+  // block is cut where they would not fit, as late runs of the search on a small network need.
+  const int block = static_cast<int>(std::max<long long>(1, std::min<long long>(request.block_size, (dimension - 1) / 3)));
   Teuchos::RCP<MV> initial = initial_block(problem->a->getDomainMap(), block);
   if (problem->projection) problem->projection(*initial);
   auto eigenproblem = Teuchos::rcp(new Anasazi::BasicEigenproblem<double, MV, OP>(problem->a, initial));
@@ -185,5 +186,4 @@ Teuchos::RCP<MV> preconditioned_vectors(const std::shared_ptr<PreconditionedProb
   return solution.Evecs;
 }
 
-}  // namespace detail
-}  // namespace granet::solvers
+}  // namespace granet::solvers::detail

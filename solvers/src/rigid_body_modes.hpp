@@ -1,7 +1,8 @@
 #pragma once
-// Private to solvers/. What MueLu's aggregation multigrid needs to know about K~ and cannot
-// build itself for 6 unknowns per grain (MueLu 13.2 makes the near-null space only for
-// 1-3 dofs per node): the near-null space of the rigid motions and the grain coordinates.
+// Private to solvers/. What MueLu's aggregation multigrid needs to know about K~ (the moduli) or
+// A (the modes' preconditioner) and cannot build itself for 6 unknowns per grain (MueLu 13.2
+// makes the near-null space only for 1-3 dofs per node): the near-null space of the rigid
+// motions and the grain coordinates.
 //
 // Per grain, in granet's units (u in m, theta in rad):
 //   translations  u = e_k, theta = 0                      k = 1, 2, 3

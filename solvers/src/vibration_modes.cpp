@@ -2,11 +2,15 @@
 // search (krylov_mode_search.cpp); the mode metrics are in mode_metrics.cpp.
 #include "granet/solvers/vibration_modes.hpp"
 
+#include <Teuchos_ParameterList.hpp>
+#include <Tpetra_Map.hpp>
+
 #include <algorithm>
 #include <chrono>
 
 #include "eigen_internals.hpp"
 #include "granet/core/error.hpp"
+#include "granet/solvers/linear_solver.hpp"
 #include "krylov_mode_search.hpp"
 
 namespace granet::solvers {
@@ -43,6 +47,10 @@ ModeSpectrum compute_modes(const network::VibrationSystem& system, const network
                    "frequency window: needs 0 <= wmin < wmax");
   GRANET_REQUIRE(options.factorization == "cholmod" || options.factorization == "mumps",
                  "modes: the factorization must be cholmod or mumps, got '" + options.factorization + "'");
+  // Read (and checked) whatever the method, so that a wrong file is never silently ignored.
+  if (!options.parameter_file.empty())
+    merged_solver_parameters(read_solver_parameter_file(options.parameter_file, *system.map->getComm()),
+                             options.parameter_file);
   ModeSpectrum out;
   out.structural_zero_modes = kernel.in_matrix();
   out.springless_zero_modes = kernel.springless_modes();

@@ -140,6 +140,9 @@ TEST(ModesCli, WindowAndStiffnessProblemAndBadInput) {
   const CommandResult no_window = run(granet_command("modes --method lobpcg-multigrid --window 1:2 " + path), true);
   EXPECT_EQ(no_window.exit_code, 2) << no_window.out;
   EXPECT_NE(no_window.out.find("lobpcg-multigrid"), std::string::npos) << no_window.out;
+  const CommandResult no_file = run(granet_command("modes --solver-params /nonexistent/mg.xml " + path), true);
+  EXPECT_EQ(no_file.exit_code, 2) << no_file.out;
+  EXPECT_NE(no_file.out.find("/nonexistent/mg.xml: no such file"), std::string::npos) << no_file.out;
 }
 
 TEST(FloppyCli, ChainReportOnOneAndTwoRanks) {

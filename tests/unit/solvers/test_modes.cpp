@@ -5,10 +5,13 @@
 
 #include <Teuchos_DefaultMpiComm.hpp>
 #include <Tpetra_Core.hpp>
+#include <Tpetra_CrsMatrix.hpp>
+#include <Tpetra_MultiVector.hpp>
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <complex>
+#include <fstream>
 #include <numeric>
 
 #include "granet/core/error.hpp"
@@ -17,6 +20,7 @@
 #include "granet/solvers/floppy_modes.hpp"
 #include "granet/solvers/vibration_modes.hpp"
 #include "lattice_factory.hpp"
+#include "rigid_body_modes.hpp"
 
 namespace granet::solvers {
 namespace {
@@ -262,6 +266,28 @@ TEST(Floppy, HyperstaticityOfTheFccCrystalAndItsIndependenceOfRattlerContacts) {
   EXPECT_EQ(every.floppy.mechanisms + every.spectrum.structural_zero_modes, every.spectrum.numerical_zero_modes);
 }
 
+/// A solver parameter file whose multigrid coarsens the test networks (a few hundred unknowns,
+/// below the default coarse size of 500, which would make the "V-cycle" one exact solve on one
+/// rank): written by rank 0, which alone reads it.
+std::string several_levels_parameters() {
+  const std::string path = ::testing::TempDir() + "granet_modes_several_levels.xml";
+  const auto comm = Tpetra::getDefaultComm();
+  if (comm->getRank() == 0) {
+    std::ofstream out(path);
+    out << "<ParameterList name=\"granet\"><ParameterList name=\"Multigrid\"><ParameterList name=\"MueLu\">"
+           "<Parameter name=\"coarse: max size\" type=\"int\" value=\"60\"/>"
+           "</ParameterList></ParameterList></ParameterList>\n";
+  }
+  comm->barrier();
+  return path;
+}
+
+/// N of the preconditioner's name "multigrid: one MueLu V-cycle of N levels ...", 0 if absent.
+int levels_of(const std::string& preconditioner) {
+  const std::size_t at = preconditioner.find("V-cycle of ");
+  return at == std::string::npos ? 0 : std::stoi(preconditioner.substr(at + 11));
+}
+
 class MechanismCount : public ::testing::TestWithParam<EigenMethod> {};
 
 TEST_P(MechanismCount, TheIterativeSearchCountsTheMechanismsTheDensePathCounts) {
@@ -279,10 +305,14 @@ TEST_P(MechanismCount, TheIterativeSearchCountsTheMechanismsTheDensePathCounts) 
     dense.method = EigenMethod::dense;
     iterative.method = GetParam();
     iterative.nev = 1;
+    iterative.parameter_file = several_levels_parameters();
     // lobpcg-multigrid's tolerance bounds the residual on A relative to ||A||, and the loose
     // network's lowest mode is 8e-10 ||A||: the default 1e-9 would not pin it down.
     if (GetParam() == EigenMethod::lobpcg_multigrid) iterative.tolerance = 1e-12;
     const Analysis reference = analyse(p, vibration, dense), a = analyse(p, vibration, iterative);
+    if (GetParam() == EigenMethod::lobpcg_multigrid) {
+      EXPECT_GE(levels_of(a.spectrum.preconditioner), 2) << a.spectrum.preconditioner;
+    }
     ASSERT_GE(reference.floppy.mechanisms, 3u);
     EXPECT_EQ(a.floppy.mechanisms, reference.floppy.mechanisms);
     EXPECT_EQ(a.spectrum.numerical_zero_modes, reference.spectrum.numerical_zero_modes);
@@ -324,7 +354,8 @@ TEST_P(AnasaziAgainstDense, LowestModesAgreeToEightDigits) {
     EXPECT_NEAR(a.spectrum.modes[k].participation, reference.spectrum.modes[k].participation, 1e-6) << "mode " << k;
     EXPECT_NEAR(a.spectrum.modes[k].rotational_share, reference.spectrum.modes[k].rotational_share, 1e-6) << "mode " << k;
   }
-  // ||Op y - mu y|| <= tol mu on the inverted operator bounds ||A y - lambda y|| by about tol ||A||.
+  // ||Op y - mu y|| <= tol mu on the inverted operator bounds ||A y - lambda y|| by about tol ||A||
+  // (lobpcg-multigrid: its tolerance is that bound).
   EXPECT_LT(a.spectrum.max_residual, iterative.tolerance);
   EXPECT_EQ(a.spectrum.numerical_zero_modes, reference.spectrum.numerical_zero_modes);
   EXPECT_TRUE(a.spectrum.kernel_complete);
@@ -355,8 +386,9 @@ TEST(Modes, MultigridPreconditionedLobpcgMatchesTheDenseSpectrum) {
     ModesOptions lowest;
     lowest.method = EigenMethod::lobpcg_multigrid;
     lowest.nev = 12;
+    lowest.parameter_file = several_levels_parameters();
     const Analysis a = analyse(p, vibration, lowest);
-    EXPECT_EQ(a.spectrum.preconditioner.rfind("multigrid:", 0), 0u) << a.spectrum.preconditioner;
+    EXPECT_GE(levels_of(a.spectrum.preconditioner), 2) << a.spectrum.preconditioner;
     EXPECT_TRUE(a.spectrum.shift_invert_solver.empty());
     EXPECT_GT(a.spectrum.operator_applications, 0);
     ASSERT_EQ(a.spectrum.modes.size(), 12u);
@@ -364,6 +396,30 @@ TEST(Modes, MultigridPreconditionedLobpcgMatchesTheDenseSpectrum) {
       EXPECT_NEAR(a.spectrum.modes[k].eigenvalue / reference.spectrum.modes[k].eigenvalue, 1.0, 1e-8) << k;
     EXPECT_LT(a.spectrum.max_residual, lowest.tolerance);
     EXPECT_EQ(a.spectrum.numerical_zero_modes, reference.spectrum.numerical_zero_modes);
+  }
+}
+
+// The preconditioner's near-null space in the coordinates y = S v of A: its translations are zero
+// modes of A (mass-weighted, so S is not the identity), with 6 and with 3 unknowns per grain.
+TEST(Modes, RigidBodyTranslationsInMassCoordinatesAreZeroModesOfA) {
+  const Packing p = testing::perturbed_fcc(3, 1e-3, 3e-3, 0.04, 0.01, 3);
+  for (const bool frictionless : {false, true}) {
+    network::VibrationOptions vibration;
+    vibration.frictionless = frictionless;
+    const network::VibrationSystem system =
+        network::assemble_vibration_system(Tpetra::getDefaultComm(), p, network::build_contact_network(p), vibration);
+    const detail::RigidBodyModes modes = detail::rigid_body_modes(system.cell, system.position, system.dofs, system.layout,
+                                                                  system.map, std::nullopt, &system.scale);
+    ASSERT_EQ(modes.null_space->getNumVectors(), static_cast<std::size_t>(system.dofs_per_grain()));
+    tpetra::MultiVector product(system.map, modes.null_space->getNumVectors());
+    system.matrix->apply(*modes.null_space, product);
+    std::vector<double> az(3), z(3);
+    product.subView(Teuchos::Range1D(0, 2))->norm2(Teuchos::ArrayView<double>(az));
+    modes.null_space->subView(Teuchos::Range1D(0, 2))->norm2(Teuchos::ArrayView<double>(z));
+    for (int k = 0; k < 3; ++k) {
+      ASSERT_GT(z[k], 0.0);
+      EXPECT_LT(az[k], 1e-12 * system.norm_bound * z[k]) << "translation " << k << (frictionless ? ", frictionless" : "");
+    }
   }
 }
 
@@ -452,6 +508,9 @@ TEST(Modes, OneAndTwoRanksAgree) {
     ModesOptions options;
     options.method = method;
     options.nev = 8;
+    // lobpcg-multigrid's ranks have different aggregates, so different iterates: each ends within
+    // its tolerance of the eigenpair, which must be tight for 1e-10 agreement.
+    if (method == EigenMethod::lobpcg_multigrid) options.tolerance = 1e-12;
     const Analysis world = analyse(p, {}, options), alone = analyse(p, {}, options, self);
     ASSERT_GE(world.spectrum.modes.size(), 8u);
     for (std::size_t k = 0; k < 8; ++k)

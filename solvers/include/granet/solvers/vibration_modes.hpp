@@ -57,6 +57,9 @@ struct ModesOptions {
   /// Of the shift-and-invert: "cholmod" (on rank 0; KLU2 for a window's indefinite A - sigma I)
   /// or "mumps" (distributed over every rank; with pivoting for a window).
   std::string factorization = "cholmod";
+  /// lobpcg-multigrid: a Teuchos XML parameter list (docs/solvers.md) whose "Multigrid" sublist
+  /// ("MueLu", "Block Scaling") sets up the preconditioner; empty for the defaults.
+  std::string parameter_file;
 };
 
 struct Mode {
@@ -84,7 +87,9 @@ struct ModeSpectrum {
   std::string preconditioner;            ///< lobpcg-multigrid: the preconditioner's name (else empty)
   long long operator_applications = 0;   ///< Anasazi: vectors the shifted inverse (or the preconditioner) was applied to
   long long refinement_steps = 0;        ///< ... and the direct solver's refinement steps for them
-  double factorization_seconds = 0.0, operator_seconds = 0.0;  ///< lobpcg-multigrid: its set-up, its applications
+  /// The factorization's seconds and its solves' (lobpcg-multigrid: the preconditioner's set-up
+  /// and its applications).
+  double operator_setup_seconds = 0.0, operator_seconds = 0.0;
   /// Rank 0, with keep_vectors: eigenvectors v = S^-1 y of the modes (n_unknowns x modes),
   /// normalised to v^T M v = 1 (plain: |v| = 1), rows in the order of system.dofs.
   Eigen::MatrixXd vectors;
