@@ -109,6 +109,7 @@ nlohmann::json to_json(const solvers::NetworkModes& a, const std::optional<Densi
         {"mechanisms", f.mechanisms}}},
       {"kernel_complete", s.kernel_complete},
       {"method", s.method},
+      {"method_reason", s.method_reason},
       {"shift_invert_solver", s.shift_invert_solver},
       {"preconditioner", s.preconditioner},
       {"operator_applications", s.operator_applications},

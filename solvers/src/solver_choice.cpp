@@ -64,4 +64,23 @@ SolverChoice choose_solver(std::size_t backbone_grains, double available_bytes) 
   return choice;
 }
 
+SolverChoice choose_modes_method(std::size_t unknowns, std::size_t network_grains, std::size_t dense_limit,
+                                 double available_bytes) {
+  SolverChoice choice;
+  choice.estimated_direct_bytes = estimated_direct_bytes(network_grains);
+  choice.available_bytes = available_bytes;
+  if (unknowns <= dense_limit) {
+    choice.solver = "dense";
+    choice.reason = std::to_string(unknowns) + " unknowns, at most " + std::to_string(dense_limit) + ": dense";
+    return choice;
+  }
+  const std::string memory = std::to_string(network_grains) + " grains: the factor needs about " +
+                             gigabytes(choice.estimated_direct_bytes) + " of " + gigabytes(available_bytes) + " available";
+  const bool fits = choice.estimated_direct_bytes <= 0.5 * available_bytes;
+  choice.solver = fits ? "krylov-schur" : "lobpcg-multigrid";
+  choice.reason = memory + (fits ? ": krylov-schur on the factored shift and invert"
+                                 : ", more than half: lobpcg-multigrid, no factorization");
+  return choice;
+}
+
 }  // namespace granet::solvers

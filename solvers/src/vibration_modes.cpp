@@ -2,6 +2,7 @@
 // search (krylov_mode_search.cpp); the mode metrics are in mode_metrics.cpp.
 #include "granet/solvers/vibration_modes.hpp"
 
+#include <Teuchos_CommHelpers.hpp>
 #include <Teuchos_ParameterList.hpp>
 #include <Tpetra_Map.hpp>
 
@@ -11,6 +12,7 @@
 #include "eigen_internals.hpp"
 #include "granet/core/error.hpp"
 #include "granet/solvers/linear_solver.hpp"
+#include "granet/solvers/solver_choice.hpp"
 #include "krylov_mode_search.hpp"
 
 namespace granet::solvers {
@@ -57,8 +59,19 @@ ModeSpectrum compute_modes(const network::VibrationSystem& system, const network
   out.norm_bound = system.norm_bound;
   out.problem = system.options.mass_weighted ? "mass" : "stiffness";
   EigenMethod method = options.method;
-  if (method == EigenMethod::automatic)
-    method = system.n_unknowns() <= options.dense_limit ? EigenMethod::dense : EigenMethod::krylov_schur;
+  out.method_reason = "requested";
+  if (method == EigenMethod::automatic) {
+    // Rank 0's memory decides, the same choice on every rank.
+    double available = available_memory_bytes();
+    Teuchos::broadcast<int, double>(*system.map->getComm(), 0, 1, &available);
+    const SolverChoice choice = choose_modes_method(system.n_unknowns(), system.dofs.n_nodes(), options.dense_limit, available);
+    method = parse_eigen_method(choice.solver);
+    out.method_reason = choice.reason;
+    if (options.window && method == EigenMethod::lobpcg_multigrid) {
+      method = EigenMethod::krylov_schur;
+      out.method_reason += "; a window needs the factorization: krylov-schur";
+    }
+  }
   // A window needs (A - sigma I)^-1, which only a factorization gives.
   GRANET_REQUIRE(!(options.window && method == EigenMethod::lobpcg_multigrid),
                  "modes: lobpcg-multigrid finds the lowest modes only; a frequency window needs a factorization "

@@ -25,4 +25,11 @@ double available_memory_bytes();
 /// `available_bytes`, multigrid otherwise.
 SolverChoice choose_solver(std::size_t backbone_grains, double available_bytes);
 
+/// `granet modes --method auto`: "dense" up to `dense_limit` unknowns; above, "krylov-schur"
+/// (shift and invert, CHOLMOD on rank 0: the quicker, 1.5x at 10^5 grains) while the factor's
+/// estimated memory (that of the direct solve of `network_grains`) stays below half of
+/// `available_bytes`, "lobpcg-multigrid" (no factorization) beyond. `solver` holds the method.
+SolverChoice choose_modes_method(std::size_t unknowns, std::size_t network_grains, std::size_t dense_limit,
+                                 double available_bytes);
+
 }  // namespace granet::solvers

@@ -38,7 +38,9 @@ std::string eigen_method_name(EigenMethod method);
 
 struct ModesOptions {
   EigenMethod method = EigenMethod::automatic;
-  /// `automatic` takes the dense path up to this many unknowns, Krylov-Schur above.
+  /// `automatic` takes the dense path up to this many unknowns, above Krylov-Schur while the
+  /// factor fits in half of rank 0's available memory, lobpcg-multigrid beyond
+  /// (choose_modes_method, solver_choice.hpp).
   std::size_t dense_limit = 4000;
   /// The lowest non-zero modes wanted (ignored with a window; the dense path returns all).
   int nev = 20;
@@ -78,6 +80,7 @@ struct ModeSpectrum {
   std::size_t springless_zero_modes = 0; ///< of the grains without a spring, outside A
   bool kernel_complete = false;  ///< the count of zero modes is exhaustive (dense, or a non-zero mode was reached)
   std::string method;
+  std::string method_reason;             ///< why `auto` chose it (else "requested")
   std::string problem;                   ///< "mass" or "stiffness"
   double norm_bound = 0.0;               ///< ||A|| bound used for thresholds
   double max_residual = 0.0;
