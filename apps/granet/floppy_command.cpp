@@ -63,6 +63,7 @@ nlohmann::json to_json(const Packing& packing, const solvers::FloppyReport& f) {
       {"springs", f.springs},
       {"frictionless", f.frictionless},
       {"method", f.method},
+      {"method_reason", f.method_reason},
   };
 }
 

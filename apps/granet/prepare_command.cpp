@@ -25,21 +25,18 @@ struct PrepareCommandOptions {
   CheckpointOptions checkpoints;
   bool json = false;
   bool quiet = false;
-  /// The options of one protocol only, refused with another state rather than ignored.
-  CLI::Option* dilation = nullptr;
-  CLI::Option* agitation = nullptr;
-  CLI::Option* axial_dilation = nullptr;
+  /// The options of one protocol only, refused with another state rather than ignored (flags:
+  /// the parsed CLI::App may be gone when the command runs, as in the Python module).
+  bool dilation_given = false, agitation_given = false, axial_dilation_given = false;
 };
 
 /// An option given with a state whose protocol has no use for it is bad input.
 void require_state_options(const PrepareCommandOptions& o) {
   const std::string& state = o.preparation.state;
   const bool dl = state == "DLi" || state == "DLo";
-  for (const CLI::Option* option : {o.dilation, o.agitation})
-    GRANET_REQUIRE(option->count() == 0 || dl,
-                   "prepare: " + option->get_name() + " applies to the DL states (DLi, DLo) only, not " + state);
-  GRANET_REQUIRE(o.axial_dilation->count() == 0 || state == "DLo",
-                 "prepare: --axial-dilation applies to DLo only, not " + state);
+  GRANET_REQUIRE(!o.dilation_given || dl, "prepare: --dilation applies to the DL states (DLi, DLo) only, not " + state);
+  GRANET_REQUIRE(!o.agitation_given || dl, "prepare: --agitation applies to the DL states (DLi, DLo) only, not " + state);
+  GRANET_REQUIRE(!o.axial_dilation_given || state == "DLo", "prepare: --axial-dilation applies to DLo only, not " + state);
 }
 
 /// The report's JSON on rank 0 (null elsewhere); printed (as JSON or a table) if `print`.
@@ -106,11 +103,15 @@ void declare_prepare_options(CLI::App& command, PrepareCommandOptions& o) {
   command.add_option("--out", o.out, "Output granet HDF5 file")->required();
   command.add_option("--sigma1", p.sigma1, "Stress of the final state [Pa]")->capture_default_str();
   command.add_option("--inertia", p.inertia, "Inertia number capping the assembly's strain rate")->capture_default_str();
-  o.dilation = command.add_option("--dilation", p.dilation, "DL: dilation of the frictionless dense state")->capture_default_str();
-  o.agitation = command.add_option("--agitation", p.agitation, "DL: rms grain velocity, in <D> x the strain-rate cap")
-                    ->capture_default_str();
-  o.axial_dilation = command.add_flag("--axial-dilation", p.axial_dilation,
-                                      "DLo: dilate along axis 1 only (the former DLo) instead of along every axis");
+  command.add_option("--dilation", p.dilation, "DL: dilation of the frictionless dense state")
+      ->capture_default_str()
+      ->each([&o](const std::string&) { o.dilation_given = true; });
+  command.add_option("--agitation", p.agitation, "DL: rms grain velocity, in <D> x the strain-rate cap")
+      ->capture_default_str()
+      ->each([&o](const std::string&) { o.agitation_given = true; });
+  command.add_flag("--axial-dilation", p.axial_dilation,
+                   "DLo: dilate along axis 1 only (the former DLo) instead of along every axis")
+      ->each([&o](const std::string&) { o.axial_dilation_given = true; });
   command.add_flag("--fixed-shear", p.fixed_shear,
                    "Hold the shear strains (the cell does not tilt) instead of imposing zero shear stress");
   command.add_option("--d1", p.smallest_diameter, "Smallest diameter D1 [m] (diameters in [D1, 1.2 D1])")

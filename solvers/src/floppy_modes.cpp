@@ -28,6 +28,7 @@ FloppyReport floppy_report(const Packing& packing, const network::VibrationSyste
   report.springs = network::spring_set_name(system.options.springs);
   report.frictionless = system.options.frictionless;
   report.method = spectrum.method;
+  report.method_reason = spectrum.method_reason;
   report.kernel_complete = spectrum.kernel_complete;
   report.translations = kernel.translations;
   report.springless = kernel.springless;

@@ -14,7 +14,6 @@
 
 #include "eigen_internals.hpp"
 #include "granet/core/error.hpp"
-#include "granet/solvers/linear_solver.hpp"
 #include "mode_metrics.hpp"
 #include "root_gather.hpp"
 
@@ -132,7 +131,7 @@ Teuchos::RCP<MV> side_by_side(const Teuchos::RCP<const tpetra::Map>& map, const 
 }  // namespace
 
 void krylov_modes(const network::VibrationSystem& system, const network::StructuralKernel& kernel, EigenMethod method,
-                  const ModesOptions& options, ModeSpectrum& out) {
+                  const ModesOptions& options, const Teuchos::ParameterList& multigrid, ModeSpectrum& out) {
   const auto comm = system.map->getComm();
   const double zero = options.zero_threshold * system.norm_bound;
   const std::size_t n = system.n_unknowns();
@@ -149,17 +148,15 @@ void krylov_modes(const network::VibrationSystem& system, const network::Structu
   request.max_iterations = 50 * options.max_restarts;
   OperatorStatistics statistics;
   const bool preconditioned = method == EigenMethod::lobpcg_multigrid;
-  // Preconditioned LOBPCG works on A itself: its tolerance is the residual on A, relative to ||A||.
-  if (preconditioned) request.tolerance = options.tolerance * system.norm_bound;
+  // Preconditioned LOBPCG works on A itself: its tolerance is the residual on A, relative to ||A||,
+  // at most a tenth of the zero threshold, so that no Rayleigh quotient is put on the wrong side
+  // of it (a mode near a mechanism, in a loose network, is ~1e-9 ||A||).
+  if (preconditioned) request.tolerance = std::min(options.tolerance, 0.1 * options.zero_threshold) * system.norm_bound;
   std::shared_ptr<ShiftInvert> shift_invert;
   std::shared_ptr<PreconditionedProblem> preconditioned_problem;
-  if (preconditioned) {
-    const Teuchos::ParameterList parameters = merged_solver_parameters(
-        read_solver_parameter_file(options.parameter_file, *system.map->getComm()), options.parameter_file);
-    preconditioned_problem = make_preconditioned_problem(system, request.shift, parameters.sublist("Multigrid"),
-                                                         structural_projection(system, kernel),
+  if (preconditioned)
+    preconditioned_problem = make_preconditioned_problem(system, request.shift, multigrid, structural_projection(system, kernel),
                                                          static_cast<long long>(kernel.in_matrix()), statistics);
-  }
   else
     shift_invert = make_shift_invert(system.matrix, request.shift, request.definite, options.factorization,
                                      structural_projection(system, kernel), static_cast<long long>(kernel.in_matrix()),

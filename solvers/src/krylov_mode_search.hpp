@@ -9,6 +9,10 @@
 
 #include "granet/solvers/vibration_modes.hpp"
 
+namespace Teuchos {
+class ParameterList;
+}
+
 namespace granet::solvers::detail {
 
 /// How many pairs each run asks for, and when the search is done.
@@ -44,7 +48,8 @@ private:
 };
 
 /// Collective. Fills `out`'s modes, zero-mode count, mechanisms, vectors and statistics.
+/// `multigrid`: the solver parameters' "Multigrid" sublist, for lobpcg-multigrid's preconditioner.
 void krylov_modes(const network::VibrationSystem& system, const network::StructuralKernel& kernel, EigenMethod method,
-                  const ModesOptions& options, ModeSpectrum& out);
+                  const ModesOptions& options, const Teuchos::ParameterList& multigrid, ModeSpectrum& out);
 
 }  // namespace granet::solvers::detail

@@ -1,5 +1,6 @@
 #include "granet/solvers/linear_solver.hpp"
 
+#include <Teuchos_CommHelpers.hpp>
 #include <Teuchos_ParameterList.hpp>
 #include <Teuchos_XMLParameterListHelpers.hpp>
 #include <Tpetra_CrsMatrix.hpp>
@@ -7,9 +8,12 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "granet/core/error.hpp"
 #include "multigrid_solver.hpp"
+#include "root_gather.hpp"
 #include "solver_internals.hpp"
 
 namespace granet::solvers {
@@ -88,9 +92,24 @@ Teuchos::ParameterList merged_solver_parameters(const Teuchos::ParameterList& gi
 Teuchos::ParameterList read_solver_parameter_file(const std::string& path, const tpetra::Comm& comm) {
   Teuchos::ParameterList given;
   if (path.empty()) return given;
-  GRANET_REQUIRE(std::filesystem::exists(path), path + ": no such file");
+  // Rank 0 reads the file (it may exist on its node only), every rank parses the same text: a
+  // missing file is every rank's error, and a malformed one fails alike everywhere instead of
+  // on rank 0 alone while the others wait in a broadcast.
+  std::string text;
+  detail::on_root(comm, [&] {
+    GRANET_REQUIRE(std::filesystem::exists(path), path + ": no such file");
+    std::ifstream in(path);
+    std::ostringstream contents;
+    contents << in.rdbuf();
+    GRANET_REQUIRE(in.good() || in.eof(), path + ": cannot be read");
+    text = contents.str();
+  });
+  int size = static_cast<int>(text.size());
+  Teuchos::broadcast<int, int>(comm, 0, 1, &size);
+  text.resize(static_cast<std::size_t>(size));
+  if (size > 0) Teuchos::broadcast<int, char>(comm, 0, size, text.data());
   try {
-    Teuchos::updateParametersFromXmlFileAndBroadcast(path, Teuchos::ptrFromRef(given), comm);
+    Teuchos::updateParametersFromXmlString(text, Teuchos::ptrFromRef(given));
   } catch (const std::exception& e) {
     throw InputError(path + ": not a valid Teuchos XML parameter list: " + e.what());
   }

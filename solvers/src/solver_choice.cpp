@@ -76,6 +76,11 @@ SolverChoice choose_modes_method(std::size_t unknowns, std::size_t network_grain
   }
   const std::string memory = std::to_string(network_grains) + " grains: the factor needs about " +
                              gigabytes(choice.estimated_direct_bytes) + " of " + gigabytes(available_bytes) + " available";
+  if (available_bytes <= 0.0) {  // /proc/meminfo unreadable: no reason to leave the quicker path
+    choice.solver = "krylov-schur";
+    choice.reason = std::to_string(network_grains) + " grains, available memory unknown: krylov-schur";
+    return choice;
+  }
   const bool fits = choice.estimated_direct_bytes <= 0.5 * available_bytes;
   choice.solver = fits ? "krylov-schur" : "lobpcg-multigrid";
   choice.reason = memory + (fits ? ": krylov-schur on the factored shift and invert"

@@ -49,10 +49,10 @@ ModeSpectrum compute_modes(const network::VibrationSystem& system, const network
                    "frequency window: needs 0 <= wmin < wmax");
   GRANET_REQUIRE(options.factorization == "cholmod" || options.factorization == "mumps",
                  "modes: the factorization must be cholmod or mumps, got '" + options.factorization + "'");
-  // Read (and checked) whatever the method, so that a wrong file is never silently ignored.
-  if (!options.parameter_file.empty())
-    merged_solver_parameters(read_solver_parameter_file(options.parameter_file, *system.map->getComm()),
-                             options.parameter_file);
+  // Read (and its keys checked) whatever the method, so that a wrong file is never silently
+  // ignored; MueLu checks its own sublist when lobpcg-multigrid builds the hierarchy.
+  const Teuchos::ParameterList parameters = merged_solver_parameters(
+      read_solver_parameter_file(options.parameter_file, *system.map->getComm()), options.parameter_file);
   ModeSpectrum out;
   out.structural_zero_modes = kernel.in_matrix();
   out.springless_zero_modes = kernel.springless_modes();
@@ -64,7 +64,9 @@ ModeSpectrum compute_modes(const network::VibrationSystem& system, const network
     // Rank 0's memory decides, the same choice on every rank.
     double available = available_memory_bytes();
     Teuchos::broadcast<int, double>(*system.map->getComm(), 0, 1, &available);
-    const SolverChoice choice = choose_modes_method(system.n_unknowns(), system.dofs.n_nodes(), options.dense_limit, available);
+    // The model counts grains of 6 unknowns (K~'s): a frictionless network's 3 count for half.
+    const SolverChoice choice =
+        choose_modes_method(system.n_unknowns(), (system.n_unknowns() + 5) / 6, options.dense_limit, available);
     method = parse_eigen_method(choice.solver);
     out.method_reason = choice.reason;
     if (options.window && method == EigenMethod::lobpcg_multigrid) {
@@ -76,14 +78,17 @@ ModeSpectrum compute_modes(const network::VibrationSystem& system, const network
   GRANET_REQUIRE(!(options.window && method == EigenMethod::lobpcg_multigrid),
                  "modes: lobpcg-multigrid finds the lowest modes only; a frequency window needs a factorization "
                  "(--method krylov-schur)");
-  if (options.window && method != EigenMethod::dense) method = EigenMethod::krylov_schur;
+  if (options.window && method != EigenMethod::dense && method != EigenMethod::krylov_schur) {
+    method = EigenMethod::krylov_schur;
+    out.method_reason += "; a window is searched by krylov-schur";
+  }
   out.method = eigen_method_name(method);
   if (system.n_unknowns() == 0) {
     out.kernel_complete = true;
   } else if (method == EigenMethod::dense) {
     detail::dense_modes(system, kernel, options, out);
   } else {
-    detail::krylov_modes(system, kernel, method, options, out);
+    detail::krylov_modes(system, kernel, method, options, parameters.sublist("Multigrid"), out);
   }
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;

@@ -55,5 +55,7 @@ def test_granet_errors_are_exceptions_with_granets_messages(arrays, tmp_path):
         granet.moduli(granet.Packing(*arrays), no_such_option=1)
     with pytest.raises(granet.InputError, match="--all-states needs a granet HDF5 series"):
         granet.info(granet.Packing(*arrays), all_states=True)
+    with pytest.raises(granet.InputError, match="--dilation applies to the DL states .* not LLi"):
+        granet.prepare(state="LLi", n=20, dilation=0.01, out=tmp_path / "refused.h5")
     with pytest.raises(TypeError, match="packing"):
         granet.info(42)

@@ -3,6 +3,7 @@
 // with known kernels, Anasazi against the dense reference, each on 1 and 2 ranks.
 #include <gtest/gtest.h>
 
+#include <Teuchos_CommHelpers.hpp>
 #include <Teuchos_DefaultMpiComm.hpp>
 #include <Tpetra_Core.hpp>
 #include <Tpetra_CrsMatrix.hpp>
@@ -268,17 +269,23 @@ TEST(Floppy, HyperstaticityOfTheFccCrystalAndItsIndependenceOfRattlerContacts) {
 
 /// A solver parameter file whose multigrid coarsens the test networks (a few hundred unknowns,
 /// below the default coarse size of 500, which would make the "V-cycle" one exact solve on one
-/// rank): written by rank 0, which alone reads it.
+/// rank): written by rank 0, which alone reads it, under a name of this run's rank count (the
+/// one- and two-rank runs of this binary go side by side under ctest -j).
 std::string several_levels_parameters() {
-  const std::string path = ::testing::TempDir() + "granet_modes_several_levels.xml";
   const auto comm = Tpetra::getDefaultComm();
+  const std::string path =
+      ::testing::TempDir() + "granet_modes_several_levels_np" + std::to_string(comm->getSize()) + ".xml";
+  int written = 1;
   if (comm->getRank() == 0) {
     std::ofstream out(path);
     out << "<ParameterList name=\"granet\"><ParameterList name=\"Multigrid\"><ParameterList name=\"MueLu\">"
            "<Parameter name=\"coarse: max size\" type=\"int\" value=\"60\"/>"
            "</ParameterList></ParameterList></ParameterList>\n";
+    out.close();
+    written = out.good() ? 1 : 0;
   }
-  comm->barrier();
+  Teuchos::broadcast<int, int>(*comm, 0, 1, &written);
+  EXPECT_EQ(written, 1) << path;
   return path;
 }
 
@@ -367,20 +374,22 @@ INSTANTIATE_TEST_SUITE_P(Methods, AnasaziAgainstDense,
                          method_test_name);
 
 // Without a factorization on a network with local modes in its kernel (the spins of
-// two-coordinated grains, loose frictional FCC) and frictionless (3 unknowns per grain, no block
-// scaling): the lowest modes as the dense path has them, the preconditioner named, nothing
-// factored.
+// two-coordinated grains, loose frictional FCC), frictionless (3 unknowns per grain, no block
+// scaling) and the plain stiffness problem (S = 1): the lowest modes as the dense path has them,
+// the preconditioner named, nothing factored.
 TEST(Modes, MultigridPreconditionedLobpcgMatchesTheDenseSpectrum) {
-  network::VibrationOptions frictionless;
+  network::VibrationOptions frictionless, stiffness;
   frictionless.frictionless = true;
+  stiffness.mass_weighted = false;
   const std::pair<Packing, network::VibrationOptions> cases[] = {
       {testing::perturbed_fcc(3, 1e-3, 2e-3, 0.06, 0.02, 5), network::VibrationOptions{}},
-      {testing::perturbed_fcc(3, 1e-3, 3e-3, 0.04, 0.01, 3), frictionless}};
+      {testing::perturbed_fcc(3, 1e-3, 3e-3, 0.04, 0.01, 3), frictionless},
+      {testing::perturbed_fcc(3, 1e-3, 3e-3, 0.04, 0.01, 3), stiffness}};
   for (const auto& [p, vibration] : cases) {
     ModesOptions dense;
     dense.method = EigenMethod::dense;
     const Analysis reference = analyse(p, vibration, dense);
-    if (!vibration.frictionless) {
+    if (!vibration.frictionless && vibration.mass_weighted) {
       ASSERT_GT(reference.kernel.local_modes(), 0u);
     }
     ModesOptions lowest;
@@ -388,12 +397,16 @@ TEST(Modes, MultigridPreconditionedLobpcgMatchesTheDenseSpectrum) {
     lowest.nev = 12;
     lowest.parameter_file = several_levels_parameters();
     const Analysis a = analyse(p, vibration, lowest);
+    // The stiffness problem's lowest modes lie far below ||A|| (K~ mixes N/m and N m/rad
+    // entries, unscaled), so the default residual bound, 1e-11 ||A||, gives them to ~1e-7 of
+    // themselves (measured: at most 1.1e-7), where the mass-weighted problem's are to 1e-8.
+    const double agreement = vibration.mass_weighted ? 1e-8 : 1e-6;
     EXPECT_GE(levels_of(a.spectrum.preconditioner), 2) << a.spectrum.preconditioner;
     EXPECT_TRUE(a.spectrum.shift_invert_solver.empty());
     EXPECT_GT(a.spectrum.operator_applications, 0);
     ASSERT_EQ(a.spectrum.modes.size(), 12u);
     for (std::size_t k = 0; k < 12; ++k)
-      EXPECT_NEAR(a.spectrum.modes[k].eigenvalue / reference.spectrum.modes[k].eigenvalue, 1.0, 1e-8) << k;
+      EXPECT_NEAR(a.spectrum.modes[k].eigenvalue / reference.spectrum.modes[k].eigenvalue, 1.0, agreement) << k;
     EXPECT_LT(a.spectrum.max_residual, lowest.tolerance);
     EXPECT_EQ(a.spectrum.numerical_zero_modes, reference.spectrum.numerical_zero_modes);
   }

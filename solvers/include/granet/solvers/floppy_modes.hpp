@@ -35,6 +35,7 @@ struct FloppyReport {
   double isostatic_coordination = 0.0;  ///< 4 frictional, 6 frictionless
   bool kernel_complete = false;
   std::string method;
+  std::string method_reason;  ///< ModeSpectrum::method_reason
 };
 
 /// `spectrum` from compute_modes() (its zero-mode count and mechanism vectors). Not collective:

@@ -31,8 +31,9 @@ Teuchos::ParameterList default_solver_parameters();
 /// package's to check.
 Teuchos::ParameterList merged_solver_parameters(const Teuchos::ParameterList& given);
 
-/// The parameter list of a Teuchos XML file, read on rank 0 and broadcast (empty for an empty
-/// path); InputError naming the file if it is missing or not a parameter list. Collective.
+/// The parameter list of a Teuchos XML file, read on rank 0, its text broadcast and parsed on
+/// every rank (empty for an empty path); InputError naming the file, on every rank, if it is
+/// missing or not a parameter list. Collective.
 Teuchos::ParameterList read_solver_parameter_file(const std::string& path, const tpetra::Comm& comm);
 
 /// merged_solver_parameters(given), its errors naming `source` (the file `given` was read from).

@@ -1,13 +1,14 @@
 #pragma once
-// `--solver auto`: CHOLMOD on rank 0 for small networks where its factor fits in memory, the
-// multigrid-preconditioned block CG beyond. Trilinos-free.
+// `--solver auto` of the moduli: CHOLMOD on rank 0 for small networks where its factor fits in
+// memory, the multigrid-preconditioned block CG beyond; `--method auto` of the modes likewise
+// (dense, the factored shift and invert, or LOBPCG preconditioned by multigrid). Trilinos-free.
 #include <cstddef>
 #include <string>
 
 namespace granet::solvers {
 
 struct SolverChoice {
-  std::string solver;                   ///< "direct" or "multigrid"
+  std::string solver;                   ///< "direct" or "multigrid"; the modes: the method's name
   std::string reason;                   ///< one line, printed with the result
   double estimated_direct_bytes = 0.0;  ///< the model's peak memory of the direct solve
   double available_bytes = 0.0;         ///< what the machine of rank 0 has
@@ -27,8 +28,9 @@ SolverChoice choose_solver(std::size_t backbone_grains, double available_bytes);
 
 /// `granet modes --method auto`: "dense" up to `dense_limit` unknowns; above, "krylov-schur"
 /// (shift and invert, CHOLMOD on rank 0: the quicker, 1.5x at 10^5 grains) while the factor's
-/// estimated memory (that of the direct solve of `network_grains`) stays below half of
-/// `available_bytes`, "lobpcg-multigrid" (no factorization) beyond. `solver` holds the method.
+/// estimated memory (that of the direct solve of `network_grains`, 6 unknowns each) stays below
+/// half of `available_bytes` (0: unknown, krylov-schur), "lobpcg-multigrid" (no factorization)
+/// beyond. `solver` holds the method.
 SolverChoice choose_modes_method(std::size_t unknowns, std::size_t network_grains, std::size_t dense_limit,
                                  double available_bytes);
 
