@@ -6,23 +6,11 @@
 # makes the table. Not a test.
 #   bench/run_scale_bench.sh CELL.h5 "n1 n2 n3" "direct mumps:2 multigrid:1 multigrid:2:FILE.xml" [results.jsonl]
 set -euo pipefail
-root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-build=${GRANET_BUILD_DIR:-$root/build}
-granet=$build/apps/granet
-# BENCH_BLAS_THREADS: OpenBLAS threads of each process (1 unless set: one rank per core).
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_NUM_THREADS=1
-export OPENBLAS_NUM_THREADS=${BENCH_BLAS_THREADS:-1}
 cell=$1
 times=$2
 variants=$3
+source "$(dirname "${BASH_SOURCE[0]}")/scale_replica.sh"
 results=${4:-$build/bench/scale-results.jsonl}
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-# Open MPI session directories of its own: a shared /tmp/ompi.* being cleaned by other jobs
-# makes a singleton MPI_Init fail now and then on this machine.
-export OMPI_MCA_orte_tmpdir_base=$work
-replica=$work/replica.h5
-"$granet" replicate "$cell" --times $times --out "$replica" > /dev/null
 "$granet" moduli --json --solver direct "$cell" 2> /dev/null > "$work/cell.json"
 # A variant is SOLVER[:RANKS[:PARAMS.xml]]; with a parameter file its label is SOLVER+PARAMS.
 for variant in $variants; do

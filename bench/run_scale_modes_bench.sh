@@ -8,21 +8,12 @@
 #   bench/run_scale_modes_bench.sh CELL.h5 "n1 n2 n3" "krylov-schur lobpcg-multigrid:2 krylov-schur:1:mumps" [results.jsonl]
 #   NEV (default 20) modes.
 set -euo pipefail
-root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-build=${GRANET_BUILD_DIR:-$root/build}
-granet=$build/apps/granet
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_NUM_THREADS=1
-export OPENBLAS_NUM_THREADS=${BENCH_BLAS_THREADS:-1}
 cell=$1
 times=$2
 variants=$3
-results=${4:-$build/bench/scale-modes-results.jsonl}
 nev=${NEV:-20}
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-export OMPI_MCA_orte_tmpdir_base=$work
-replica=$work/replica.h5
-"$granet" replicate "$cell" --times $times --out "$replica" > /dev/null
+source "$(dirname "${BASH_SOURCE[0]}")/scale_replica.sh"
+results=${4:-$build/bench/scale-modes-results.jsonl}
 reference=
 # A variant is METHOD[:RANKS[:FACTORIZATION]].
 for variant in $variants; do

@@ -152,15 +152,15 @@ void krylov_modes(const network::VibrationSystem& system, const network::Structu
   // at most a tenth of the zero threshold, so that no Rayleigh quotient is put on the wrong side
   // of it (a mode near a mechanism, in a loose network, is ~1e-9 ||A||).
   if (preconditioned) request.tolerance = std::min(options.tolerance, 0.1 * options.zero_threshold) * system.norm_bound;
+  const Projection projection = structural_projection(system, kernel);
+  const auto deflated = static_cast<long long>(kernel.in_matrix());
   std::shared_ptr<ShiftInvert> shift_invert;
   std::shared_ptr<PreconditionedProblem> preconditioned_problem;
   if (preconditioned)
-    preconditioned_problem = make_preconditioned_problem(system, request.shift, multigrid, structural_projection(system, kernel),
-                                                         static_cast<long long>(kernel.in_matrix()), statistics);
+    preconditioned_problem = make_preconditioned_problem(system, request.shift, multigrid, projection, deflated, statistics);
   else
-    shift_invert = make_shift_invert(system.matrix, request.shift, request.definite, options.factorization,
-                                     structural_projection(system, kernel), static_cast<long long>(kernel.in_matrix()),
-                                     statistics);
+    shift_invert = make_shift_invert(system.matrix, request.shift, request.definite, options.factorization, projection,
+                                     deflated, statistics);
   std::vector<Teuchos::RCP<const MV>> batches;
   std::vector<FoundPair> found;
   for (bool done = false; !done;) {
@@ -168,11 +168,12 @@ void krylov_modes(const network::VibrationSystem& system, const network::Structu
     // Default blocks: 1 for Krylov-Schur (the cheapest here, bench/run_modes_bench.sh; copies of
     // a degenerate eigenvalue still come out, as rounding seeds them and later runs look for the
     // rest), 4 for Block Davidson, 10 for LOBPCG (which needs a block to converge well).
-    const int default_block = method == EigenMethod::lobpcg || preconditioned ? 10 : method == EigenMethod::block_davidson ? 4 : 1;
-    request.block_size = options.block_size > 0 ? options.block_size : std::min(request.nev, default_block);
     // The preconditioner's hierarchy works on blocks of its first width (a narrower block is
-    // padded to it): keep the block of every run, even when a run asks for fewer pairs.
-    if (preconditioned) request.block_size = options.block_size > 0 ? options.block_size : default_block;
+    // padded to it): lobpcg-multigrid keeps the block of every run, even when a run asks for
+    // fewer pairs.
+    const int default_block = method == EigenMethod::lobpcg || preconditioned ? 10 : method == EigenMethod::block_davidson ? 4 : 1;
+    const int block = preconditioned ? default_block : std::min(request.nev, default_block);
+    request.block_size = options.block_size > 0 ? options.block_size : block;
     // The structural kernel is projected out by the operator; what earlier runs found is
     // handed to Anasazi as auxiliary vectors.
     const Teuchos::RCP<const MV> aux = side_by_side(system.map, batches);
