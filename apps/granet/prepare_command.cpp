@@ -122,7 +122,7 @@ void declare_prepare_options(CLI::App& command, PrepareCommandOptions& o) {
                      "Cundall's local damping of frictionless stages")
       ->capture_default_str();
   command.add_flag("--minimise", p.minimise,
-                   "Frictionless stages, once jammed, minimised by FIRE 2.0 instead of damped dynamics");
+                   "Frictionless stages minimised by FIRE 2.0 from the gas on instead of compressed and settled by damped dynamics");
   command.add_option("--settling-damping", p.settling_damping, "Cundall damping of frictionless stages once jammed")
       ->capture_default_str();
   command.add_option("--frictional-damping", p.frictional_damping, "Cundall damping of stages with friction")

@@ -31,7 +31,11 @@ void Engine::update_cell_rate() {
   // a normal stress does.
   const double omega_volume = volume();
   const Eigen::Vector3d widths = Cell(h_, origin_).widths();
-  const double zeta = parameters_.cell_damping, cap = parameters_.max_strain_rate;
+  const double zeta = parameters_.cell_damping;
+  // Minimising, the cap is FIRE's (fire.hpp: a strain step, not the inertia number's rate).
+  const double cap = fire_.active && dt_ > 0.0
+                         ? std::max(parameters_.max_strain_rate, FireParameters::cell_step * reference_overlap_strain() / dt_)
+                         : parameters_.max_strain_rate;
   for (int a = 0; a < 3; ++a) {
     if (!control_.stress_controlled(a)) {
       velocity_gradient_(a, a) = -control_.strain_rate(a, a);

@@ -20,7 +20,20 @@ namespace {
 // The protocols of docs/preparation.md as data: each is its loading (isotropic or oedometric,
 // imposed throughout) and a list of stages, which one loop (`prepare`) runs in order. A stage
 // is relaxed to equilibrium under the protocol's target; its damping follows from its friction
-// (frictionless: undamped until jammed, then settling damping; frictional: frictional damping).
+// (frictionless: undamped until jammed, then settling damping, or FIRE from the gas on;
+// frictional: frictional damping).
+
+/// The minimised frictionless stage jams the gas under kOverpressure times the target first,
+/// to force and torque imbalances of kOverpressureTolerance, then relieves it to the target.
+/// Minimised straight at 10 kPa (kappa ~ 39 000), a packing this close to jamming creeps: it
+/// keeps rearranging and densifying under the barostat, z below 6, without settling (a
+/// 4000-grain DHi: not in equilibrium after 0.67 M steps, 450 s); at 1 MPa it jams as a solid
+/// and, relieved, settles near where it was (210 000 steps in all; 146 000 and 86 s with
+/// FIRE's present dt_max). 10 MPa gave Phi
+/// 0.640, above the seed's 0.637-0.639; 100 kPa crept too; a looser 0.1 crept after the relief
+/// (docs/preparation.md, "DH by minimisation").
+constexpr double kOverpressure = 100.0;
+constexpr double kOverpressureTolerance = 1e-2;
 
 enum class StageFriction { none, final };  ///< mu = 0, or the final state's mu
 enum class BeforeStage { nothing, dilate_and_agitate };
@@ -37,8 +50,10 @@ struct Stage {
 std::string compressed_with_friction(const PreparationOptions&, const std::string& loading) {
   return "gas compressed " + loading + " with friction to equilibrium";
 }
-std::string compressed_without_friction(const PreparationOptions&, const std::string& loading) {
-  return "gas compressed " + loading + " without friction to equilibrium";
+std::string compressed_without_friction(const PreparationOptions& o, const std::string& loading) {
+  return o.minimise ? "gas minimised " + loading + " without friction (FIRE), jammed at " +
+                          std::to_string(static_cast<int>(kOverpressure)) + " sigma1, relieved to equilibrium"
+                    : "gas compressed " + loading + " without friction to equilibrium";
 }
 std::string friction_restored(const PreparationOptions&, const std::string&) {
   return "friction restored, equilibrium checked";
@@ -97,6 +112,18 @@ const Protocol& find_protocol(const std::string& name) {
   throw InputError("prepare: unknown state '" + name + "' (expected DHi, DHo, DLi, DLo, LLi or LLo)");
 }
 
+/// The protocol's target: sigma1 imposed isotropically or oedometrically, zero shear stress
+/// (or the shear strains held).
+CellControl protocol_control(const Protocol& p, const PreparationOptions& o) {
+  const CellControl c = p.oedometric ? CellControl::oedometric(o.sigma1) : CellControl::isotropic(o.sigma1);
+  return o.fixed_shear ? c.with_fixed_shear() : c;
+}
+
+CellControl overpressured(CellControl c) {
+  c.stress *= kOverpressure;
+  return c;
+}
+
 bool agitates(const Protocol& p) {
   return std::any_of(p.stages.begin(), p.stages.end(),
                      [](const Stage& s) { return s.before == BeforeStage::dilate_and_agitate; });
@@ -150,7 +177,9 @@ OptionNumbers preparation_options(const PreparationOptions& o) {
   n["prepare_frictional_damping"] = o.frictional_damping;
   n["prepare_settling_damping"] = o.settling_damping;
   n["prepare_fixed_shear"] = o.fixed_shear;
-  n["prepare_minimise"] = o.minimise;
+  // 2: FIRE from the gas on, jammed under the overpressure; a checkpoint of the former
+  // --minimise (1: FIRE once jammed, a different path) is refused rather than resumed.
+  n["prepare_minimise"] = o.minimise ? 2.0 : 0.0;
   n["prepare_max_steps_per_stage"] = static_cast<double>(o.max_steps_per_stage);
   add_engine_options("prepare_", o.criteria, o.parameters, n);
   return n;
@@ -246,9 +275,7 @@ PreparationResult prepare(const PreparationOptions& o, const StageProgress& prog
     EngineParameters parameters = o.parameters;
     parameters.max_strain_rate = rate_cap;
     parameters.reference_stress = o.sigma1;
-    CellControl target = protocol.oedometric ? CellControl::oedometric(o.sigma1) : CellControl::isotropic(o.sigma1);
-    if (o.fixed_shear) target = target.with_fixed_shear();
-    fresh.emplace(*gas_start, parameters, target);
+    fresh.emplace(*gas_start, parameters, protocol_control(protocol, o));
   }
   Engine& engine = resumed ? *resumed : *fresh;
   const double final_friction = o.material.friction;
@@ -284,10 +311,31 @@ PreparationResult prepare(const PreparationOptions& o, const StageProgress& prog
       }
       engine.set_friction(friction);
       engine.set_local_damping(friction > 0.0 ? o.frictional_damping : o.parameters.local_damping);
-      cursor.phase = friction == 0.0 && (o.minimise || o.settling_damping > 0.0) ? StageCursor::jam : StageCursor::settle;
+      const bool minimised = friction == 0.0 && o.minimise;
+      cursor.phase = minimised || (friction == 0.0 && o.settling_damping > 0.0) ? StageCursor::jam : StageCursor::settle;
+      if (minimised) {
+        // The whole frictionless stage minimised: FIRE takes the grains at rest (its first
+        // step stops them anyway) and the cell at its own step (fire.hpp), from the gas to the
+        // enthalpy minimum, jammed under the overpressure first. No Cundall damping: it would
+        // fight FIRE's mixing.
+        engine.stop_motion();
+        engine.set_local_damping(0.0);
+        engine.set_minimisation(true);
+        engine.set_control(overpressured(protocol_control(protocol, o)));
+      }
     }
     relaxation.max_steps = cursor.stage_first_step + o.max_steps_per_stage;
-    if (cursor.phase == StageCursor::jam) {
+    if (cursor.phase == StageCursor::jam && engine.minimisation().active) {
+      // Minimised: jam under the overpressure (a checkpoint keeps the engine's target), then
+      // relieve it to the protocol's target.
+      RelaxationOptions jam = relaxation;
+      jam.criteria.force = jam.criteria.torque = jam.criteria.stress = kOverpressureTolerance;
+      jam.criteria.kinetic = std::numeric_limits<double>::infinity();
+      relax(engine, jam, report, &cursor.relax);
+      engine.set_control(protocol_control(protocol, o));
+      cursor.phase = StageCursor::settle;
+      cursor.relax = {};
+    } else if (cursor.phase == StageCursor::jam) {
       // Frictionless: compress undamped until the stress is within 10 % of the target (the
       // packing has jammed near random close packing), then let it settle with Cundall damping,
       // which shortens the slow creep of a frictionless packing to its target stress without
@@ -296,14 +344,7 @@ PreparationResult prepare(const PreparationOptions& o, const StageProgress& prog
       jam.criteria.force = jam.criteria.torque = jam.criteria.kinetic = std::numeric_limits<double>::infinity();
       jam.criteria.stress = 0.1;
       relax(engine, jam, report, &cursor.relax);
-      if (o.minimise) {
-        // FIRE brings the jammed packing down to its enthalpy minimum; Cundall damping would
-        // fight its velocity mixing.
-        engine.set_local_damping(0.0);
-        engine.set_minimisation(true);
-      } else {
-        engine.set_local_damping(o.settling_damping);
-      }
+      engine.set_local_damping(o.settling_damping);
       cursor.phase = StageCursor::settle;
       cursor.relax = {};
     }
@@ -352,6 +393,7 @@ PreparationResult prepare(const PreparationOptions& o, const StageProgress& prog
     state.run_numbers["minimised"] = 1.0;
     state.run_numbers["minimisation_steps"] = static_cast<double>(cursor.minimisation_steps);
     state.run_numbers["minimisation_uphill_steps"] = static_cast<double>(cursor.uphill_steps);
+    state.run_numbers["minimisation_overpressure"] = kOverpressure;
   }
   if (agitates(protocol)) {
     state.run_numbers["dilation"] = o.dilation;

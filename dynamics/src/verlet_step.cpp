@@ -8,18 +8,22 @@
 
 namespace granet::dynamics {
 
-void Engine::update_time_step() {
-  // fraction * min sqrt(m*/K_N) over the contacts of the new list (and over a reference contact
-  // between the smallest grains, so that a gas, without contacts, still gets a sensible step).
+double Engine::reference_overlap_strain() const {
   double reference = parameters_.reference_stress;
   if (reference <= 0.0) {
     reference = 1e4;
     for (int a = 0; a < 3; ++a)
       if (control_.stress_controlled(a)) reference = std::max(reference, control_.stress[a]);
   }
+  return std::pow(reference / law_.effective_modulus(), 2.0 / 3.0);
+}
+
+void Engine::update_time_step() {
+  // fraction * min sqrt(m*/K_N) over the contacts of the new list (and over a reference contact
+  // between the smallest grains, so that a gas, without contacts, still gets a sensible step).
   const double d_small = 2.0 * smallest_radius_;
-  // Overlap of a contact between small grains under `reference`: h/d ~ (sigma/E~)^(2/3).
-  const double h_reference = d_small * std::pow(reference / law_.effective_modulus(), 2.0 / 3.0);
+  // Overlap of a contact between small grains under the reference stress.
+  const double h_reference = d_small * reference_overlap_strain();
   const double m_small = grain_mass(d_small, material_.density) / 2.0;
   double smallest2 = m_small / law_.normal_stiffness(d_small, h_reference);
   for (std::size_t p = 0; p < pairs_.size(); ++p) {

@@ -4,12 +4,15 @@
 // resumed from a checkpoint taken mid-minimisation ends bitwise as the uninterrupted one.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
 #include <optional>
+#include <random>
 #include <utility>
 
+#include "granet/dynamics/granular_gas.hpp"
 #include "granet/dynamics/relaxation.hpp"
 #include "checkpointed_run.hpp"
 #include "lattice_factory.hpp"
@@ -96,6 +99,40 @@ TEST(Minimisation, LandsWhereDampedDynamicsLands) {
   EXPECT_LT(by_fire.steps, by_dynamics.steps) << "FIRE " << by_fire.steps << " steps, dynamics " << by_dynamics.steps;
   std::printf("FIRE %lld steps, damped dynamics %lld steps\n", static_cast<long long>(by_fire.steps),
               static_cast<long long>(by_dynamics.steps));
+}
+
+TEST(Minimisation, CompressesAGasAtItsOwnCellStepNotTheDynamicsRateCap) {
+  // The preparation's FIRE starts from the gas (docs/preparation.md): its cell moves by at
+  // most FireParameters::cell_step of a contact's overlap under the target a step, however
+  // low the dynamics' rate cap (here the preparation's at I = 1e-3), and so compresses the gas
+  // in a given number of steps many times further than the dynamics at that cap.
+  std::mt19937_64 rng(11);
+  GasOptions gas;
+  gas.n = 200;
+  gas.material.friction = 0.0;
+  const Packing start = granular_gas(gas, rng);
+  const double pressure = 1e4, mean_diameter = 1.1e-3;
+  EngineParameters parameters;
+  parameters.reference_stress = pressure;
+  parameters.max_strain_rate = 1e-3 / (mean_diameter * std::sqrt(start.material.density / pressure));
+  Engine fire(start, parameters, CellControl::isotropic(pressure));
+  fire.set_minimisation(true);
+  Engine dynamics(start, parameters, CellControl::isotropic(pressure));
+  const double overlap_strain = std::pow(pressure / start.material.effective_modulus(), 2.0 / 3.0);
+  const int steps = 2000;
+  double largest_step = 0.0, previous = 0.0;
+  for (int k = 0; k < steps; ++k) {
+    fire.step();
+    largest_step = std::max(largest_step, std::abs(fire.strain()(0, 0) - previous));
+    previous = fire.strain()(0, 0);
+  }
+  dynamics.run(steps);
+  EXPECT_LE(largest_step, FireParameters::cell_step * overlap_strain * (1.0 + 1e-12));
+  EXPECT_GT(largest_step, 0.99 * FireParameters::cell_step * overlap_strain) << "the cell ran at its cap";
+  // Measured: 19 times (the dynamics' cell at its cap moves 3e-7 a step, FIRE's 1e-5).
+  EXPECT_GT(fire.strain()(0, 0), 10.0 * dynamics.strain()(0, 0))
+      << "FIRE " << fire.strain()(0, 0) << ", the dynamics " << dynamics.strain()(0, 0);
+  EXPECT_GT(fire.solid_fraction(), 0.36) << "the gas, at 0.35, was compressed";
 }
 
 TEST(Minimisation, ResumedFromACheckpointEndsBitwise) {

@@ -102,9 +102,10 @@ TEST(PreparationOedometric, DloIsStronglyAnisotropicAsTheSeeds) {
 }
 
 TEST(PreparationIsotropic, MinimisedDhMeetsTheCriteriaAtTheDensityOfTheDynamicsOne) {
-  // DHi with its frictionless stage minimised by FIRE once jammed, from the same gas as the
-  // cached dynamic one: equilibrium met, and the jammed state it settles is as dense (at 150
-  // grains, Phi of one gas settled two ways differs by < 0.005; samples differ by ~0.01).
+  // DHi with its frictionless stage minimised by FIRE from the gas on (jammed under the
+  // overpressure, then relieved), the same gas as the cached dynamic one's: equilibrium met, as
+  // dense (at 150 grains samples differ by ~0.01; measured 0.6330 against 0.6352), and in
+  // fewer steps.
   PreparationOptions o = small("DHi", 150, 3, 1e-2);  // made("DHi")'s options
   o.minimise = true;
   const Made m = prepare_and_summarise(o);
@@ -117,6 +118,9 @@ TEST(PreparationIsotropic, MinimisedDhMeetsTheCriteriaAtTheDensityOfTheDynamicsO
   EXPECT_LT(minimised.force_imbalance, 1e-4);
   EXPECT_NEAR(minimised.solid_fraction, dynamic.solid_fraction, 0.005);
   EXPECT_GT(minimised.backbone_coordination, 5.8);
+  EXPECT_LT(m.result.stages.front().steps, made("DHi").result.stages.front().steps)
+      << "the frictionless stage: minimised " << m.result.stages.front().steps << " steps, dynamics "
+      << made("DHi").result.stages.front().steps;
   std::printf("DHi 150 grains: minimised phi %.4f z* %.3f, dynamics phi %.4f z* %.3f\n", minimised.solid_fraction,
               minimised.backbone_coordination, dynamic.solid_fraction, dynamic.backbone_coordination);
 }

@@ -94,6 +94,42 @@ TEST(ProtocolCheckpoints, PreparationResumedInEitherStageEndsBitwiseAsUninterrup
   }
 }
 
+TEST(ProtocolCheckpoints, MinimisedPreparationResumedUnderOrAfterTheOverpressureEndsBitwise) {
+  // --minimise: FIRE from the gas, jammed under the overpressure (cursor phase 1, the engine's
+  // target raised), then relieved to the target (phase 2). A checkpoint of either phase
+  // resumes to the uninterrupted state, FIRE's state and the raised target included.
+  PreparationOptions o = small_dlo();
+  o.state = "DHi";
+  o.minimise = true;
+  const std::string path = testing::scratch_path("prepare-minimised.checkpoint.h5");
+  std::filesystem::remove(path);
+  ProtocolCheckpoints checkpoints;
+  checkpoints.schedule = {path, 200, 0.0};
+  std::map<int, std::string> copies;  // by cursor phase, the first checkpoint of each
+  const PreparationResult whole = prepare(
+      o,
+      [&](const std::string& stage, const Engine&, const EquilibriumReport&) {
+        if (stage != "compress" || !std::filesystem::exists(path)) return;
+        const PackingState cp = read_granet_hdf5_state(path, -1);
+        const int phase = static_cast<int>(cp.run_numbers.at("prepare_cursor_phase"));
+        if (copies.count(phase)) return;
+        copies[phase] = testing::scratch_path("prepare-minimised-" + std::to_string(phase) + ".checkpoint.h5");
+        std::filesystem::copy_file(path, copies[phase], std::filesystem::copy_options::overwrite_existing);
+      },
+      checkpoints);
+  ASSERT_TRUE(whole.converged);
+  ASSERT_TRUE(copies.count(1) && copies.count(2)) << "checkpoints under and after the overpressure";
+  EXPECT_GT(read_granet_hdf5_state(copies[1], -1).run_numbers.at("control_stress_1"), 50.0 * o.sigma1)
+      << "the checkpoint under the overpressure holds the raised target";
+  for (const auto& [phase, copy] : copies) {
+    ProtocolCheckpoints resume;
+    resume.schedule = {copy, 200, 0.0};
+    resume.resume = true;
+    const PreparationResult resumed = prepare(o, {}, resume);
+    expect_same_state(whole.state, resumed.state, "resumed in phase " + std::to_string(phase));
+  }
+}
+
 TEST(ProtocolCheckpoints, PathResumedInAnyPhaseEndsBitwiseAsUninterrupted) {
   const Packing start = testing::perturbed_fcc(3, 1e-3, 6e-4, 0.003, 2e-4, 11);
   CompressionOptions o;

@@ -134,6 +134,9 @@ private:
   void finish_step();
   void update_cell_rate();
   void update_time_step();
+  /// h/d of a contact under the reference stress, (sigma_ref / E~)^(2/3): the overlap scale
+  /// of the time step (verlet_step.cpp) and of FIRE's cell step (cell_controller.cpp).
+  double reference_overlap_strain() const;
   void kick(double half_step);
   /// F.v + T.omega over the grains plus Omega (sigma - sigma*) : L over the stress-controlled
   /// cell components [W].

@@ -16,15 +16,26 @@ struct FireParameters {
   static constexpr double shrink = 0.5;            ///< f_dec
   static constexpr double alpha_start = 0.25;      ///< alpha_start
   static constexpr double alpha_shrink = 0.99;     ///< f_alpha
-  /// dt_max / dt_MD. The engine's dt_MD is 0.1 sqrt(m*/K_N) of the stiffest contact at the
-  /// default --dt-fraction, and velocity Verlet on a grain with z = 6 such contacts is stable
-  /// below 2 sqrt(m/(z K_N)) ~ 0.8-1.2 sqrt(m*/K_N) (m between m* and 2 m*): 5 dt_MD keeps
-  /// FIRE's largest step at half of that (Guenole's 10 assumes dt_MD near the MD optimum)...
-  static constexpr double largest_step = 5.0;
+  /// dt_max / dt_MD: Guenole's 10. The engine's dt_MD is 0.1 sqrt(m*/K_N) of the stiffest
+  /// contact at the default --dt-fraction; velocity Verlet on a grain with z = 6 such contacts
+  /// is stable below 2 sqrt(m/(z K_N)) ~ 0.8-1.2 sqrt(m*/K_N) (m between m* and 2 m*), so the
+  /// longest step can be unstable for the stiffest modes: FIRE's power test sees the energy
+  /// rise and halves the step. Most contacts are softer than the stiffest (K_N ~ F^(1/3)), and
+  /// on DHi from the gas 10 took 39 % fewer steps than the 5 of before (1000 grains, seeds
+  /// 1-3: 76-90 thousand against 97-176; 4000 grains: 129-146 against 210; docs/dynamics.md)...
+  static constexpr double largest_step = 10.0;
   /// ...and so does this cap in units of sqrt(m*/K_N), whatever --dt-fraction is (K_N grows as
   /// a Hertz contact is pressed between the rebuilds that update dt_MD).
-  static constexpr double largest_step_fraction = 0.5;
+  static constexpr double largest_step_fraction = 1.0;
   static constexpr double smallest_step = 0.02;    ///< dt_min / dt_MD
+  /// The cell's strain in one step, at most this fraction of a contact's overlap under the
+  /// reference stress, (sigma_ref / E~)^(2/3) (or the dynamics' rate cap times dt, if that is
+  /// larger). The dynamics' cap follows from the inertia number, a physical rate that would
+  /// make FIRE compress a gas as slowly as the dynamics does; FIRE's path is fictitious, and
+  /// what keeps it stable is that no step presses a contact by more than a fraction of the
+  /// overlap it will carry. 0.25 and 1 both gave a 1000-grain DHi in the seed's class, 0.25 in
+  /// fewer steps (one sample each, straight to 10 kPa: 274 000 against 394 400; docs/dynamics.md).
+  static constexpr double cell_step = 0.25;
 };
 
 /// What FIRE carries from step to step (stored in checkpoints, run/fire_*).

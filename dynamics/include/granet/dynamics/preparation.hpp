@@ -42,8 +42,9 @@ struct PreparationOptions {
   double settling_damping = 0.3;
   /// Hold the shear strains (the cell does not tilt) instead of imposing zero shear stress.
   bool fixed_shear = false;
-  /// Frictionless stages, once jammed, minimised by FIRE 2.0 (fire.hpp) over the grains and
-  /// the cell instead of settled by Cundall-damped dynamics (`settling_damping` unused then).
+  /// Frictionless stages (DH's, DL's first) minimised by FIRE 2.0 (fire.hpp) over the grains
+  /// and the cell from the gas on, instead of compressed by the dynamics and settled with
+  /// Cundall damping (`settling_damping` unused then).
   bool minimise = false;
   EquilibriumCriteria criteria;
   std::int64_t max_steps_per_stage = 50'000'000;
