@@ -123,7 +123,7 @@ void declare_prepare_options(CLI::App& command, PrepareCommandOptions& o) {
       ->capture_default_str();
   command.add_flag("--minimise", p.minimise,
                    "Frictionless stages minimised by FIRE 2.0 from the gas on instead of compressed and settled by damped dynamics");
-  command.add_option("--settling-damping", p.settling_damping, "Cundall damping of frictionless stages once jammed")
+  command.add_option("--settling-damping", p.settling_damping, "Cundall damping of frictionless stages once jammed (unused with --minimise)")
       ->capture_default_str();
   command.add_option("--frictional-damping", p.frictional_damping, "Cundall damping of stages with friction")
       ->capture_default_str();

@@ -33,6 +33,8 @@ void Engine::update_cell_rate() {
   const Eigen::Vector3d widths = Cell(h_, origin_).widths();
   const double zeta = parameters_.cell_damping;
   // Minimising, the cap is FIRE's (fire.hpp: a strain step, not the inertia number's rate).
+  // dt_ is 0 only in compute_forces_without_history, which does not move the cell; the test
+  // keeps the division safe should that change.
   const double cap = fire_.active && dt_ > 0.0
                          ? std::max(parameters_.max_strain_rate, FireParameters::cell_step * reference_overlap_strain() / dt_)
                          : parameters_.max_strain_rate;

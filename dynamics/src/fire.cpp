@@ -52,7 +52,8 @@ void Engine::fire_check() {
   fire_.alpha = FireParameters::alpha_start;
   dt_ = fire_.step_scale * pending_dt_;
   // Half a step (the new, shorter one, as LAMMPS' min_style fire does) back, then stop: the
-  // grains (not the cell, whose step is small) return to about where the power changed sign.
+  // grains (not the cell, whose step is at most FireParameters::cell_step of a contact's
+  // overlap) return to about where the power changed sign.
   // The neighbour list follows at its next check.
   for (std::size_t k = 0; k < position_.size(); ++k) position_[k] -= 0.5 * dt_ * velocity_[k];
   for (auto& v : velocity_) v.setZero();
@@ -67,7 +68,7 @@ void Engine::fire_check() {
 }
 
 double Engine::largest_step_scale() const {
-  // FIRE's dt_max: 5 dt_MD at the default fraction 0.1, and never above 0.5 sqrt(m*/K_N) of
+  // FIRE's dt_max: 10 dt_MD at the default fraction 0.1, and never above 1.0 sqrt(m*/K_N) of
   // the stiffest contact whatever --dt-fraction is (fire.hpp).
   return std::min(FireParameters::largest_step, FireParameters::largest_step_fraction / parameters_.time_step_fraction);
 }

@@ -29,9 +29,8 @@ namespace {
 /// keeps rearranging and densifying under the barostat, z below 6, without settling (a
 /// 4000-grain DHi: not in equilibrium after 0.67 M steps, 450 s); at 1 MPa it jams as a solid
 /// and, relieved, settles near where it was (210 000 steps in all; 146 000 and 86 s with
-/// FIRE's present dt_max). 10 MPa gave Phi
-/// 0.640, above the seed's 0.637-0.639; 100 kPa crept too; a looser 0.1 crept after the relief
-/// (docs/preparation.md, "DH by minimisation").
+/// FIRE's present dt_max). 10 MPa gave Phi 0.640, above the seed's 0.637-0.639; 100 kPa crept
+/// too; a looser 0.1 crept after the relief (docs/preparation.md, "DH by minimisation").
 constexpr double kOverpressure = 100.0;
 constexpr double kOverpressureTolerance = 1e-2;
 
@@ -144,7 +143,9 @@ namespace {
 
 /// Where the protocol's loop is, stored in each checkpoint: the stage, and within it the phase —
 /// its preliminaries (DL's dilation and agitation, the stage's friction and damping) still to
-/// do, the undamped frictionless compression until jammed, or the relaxation to equilibrium.
+/// do, the frictionless jamming (the undamped compression until the stress is within 10 % of
+/// the target, or with --minimise FIRE under the overpressure), or the relaxation to
+/// equilibrium.
 struct StageCursor {
   enum Phase { begin = 0, jam = 1, settle = 2 };
   std::size_t stage = 0;
@@ -224,6 +225,10 @@ PreparationResult prepare(const PreparationOptions& o, const StageProgress& prog
   if (checkpoints.resume) {
     const std::string& where = checkpoints.schedule.path;
     const PackingState checkpoint = read_checkpoint(where);
+    const auto minimise = checkpoint.run_numbers.find("prepare_minimise");
+    if (minimise != checkpoint.run_numbers.end() && minimise->second == 1.0)
+      throw InputError(where + ": run/prepare_minimise: written by the former --minimise (FIRE once jammed), which "
+                               "this version does not resume (its --minimise starts FIRE from the gas); prepare again");
     require_same_options(checkpoint, options, where);
     const auto number = [&](const std::string& name) { return checkpoint_number(checkpoint, name, where, "prepare"); };
     cursor.stage = static_cast<std::size_t>(number("prepare_cursor_stage"));
@@ -311,15 +316,16 @@ PreparationResult prepare(const PreparationOptions& o, const StageProgress& prog
       }
       engine.set_friction(friction);
       engine.set_local_damping(friction > 0.0 ? o.frictional_damping : o.parameters.local_damping);
-      const bool minimised = friction == 0.0 && o.minimise;
+      // The stage's kind, not its friction's value: with --mu 0 the stages with friction have
+      // mu = 0 too, and stay what they are.
+      const bool minimised = stage.friction == StageFriction::none && o.minimise;
       cursor.phase = minimised || (friction == 0.0 && o.settling_damping > 0.0) ? StageCursor::jam : StageCursor::settle;
       if (minimised) {
         // The whole frictionless stage minimised: FIRE takes the grains at rest (its first
         // step stops them anyway) and the cell at its own step (fire.hpp), from the gas to the
-        // enthalpy minimum, jammed under the overpressure first. No Cundall damping: it would
-        // fight FIRE's mixing.
+        // enthalpy minimum, jammed under the overpressure first. (The engine skips Cundall's
+        // damping while minimising: it would fight FIRE's mixing.)
         engine.stop_motion();
-        engine.set_local_damping(0.0);
         engine.set_minimisation(true);
         engine.set_control(overpressured(protocol_control(protocol, o)));
       }
@@ -329,7 +335,10 @@ PreparationResult prepare(const PreparationOptions& o, const StageProgress& prog
       // Minimised: jam under the overpressure (a checkpoint keeps the engine's target), then
       // relieve it to the protocol's target.
       RelaxationOptions jam = relaxation;
-      jam.criteria.force = jam.criteria.torque = jam.criteria.stress = kOverpressureTolerance;
+      // Never stricter than the user's own criteria.
+      jam.criteria.force = std::max(kOverpressureTolerance, relaxation.criteria.force);
+      jam.criteria.torque = std::max(kOverpressureTolerance, relaxation.criteria.torque);
+      jam.criteria.stress = std::max(kOverpressureTolerance, relaxation.criteria.stress);
       jam.criteria.kinetic = std::numeric_limits<double>::infinity();
       relax(engine, jam, report, &cursor.relax);
       engine.set_control(protocol_control(protocol, o));

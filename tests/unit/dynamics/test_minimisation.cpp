@@ -129,7 +129,7 @@ TEST(Minimisation, CompressesAGasAtItsOwnCellStepNotTheDynamicsRateCap) {
   dynamics.run(steps);
   EXPECT_LE(largest_step, FireParameters::cell_step * overlap_strain * (1.0 + 1e-12));
   EXPECT_GT(largest_step, 0.99 * FireParameters::cell_step * overlap_strain) << "the cell ran at its cap";
-  // Measured: 19 times (the dynamics' cell at its cap moves 3e-7 a step, FIRE's 1e-5).
+  // Measured: 19 times (the dynamics' cell at its cap moves 3e-7 a step, FIRE's 6.4e-6).
   EXPECT_GT(fire.strain()(0, 0), 10.0 * dynamics.strain()(0, 0))
       << "FIRE " << fire.strain()(0, 0) << ", the dynamics " << dynamics.strain()(0, 0);
   EXPECT_GT(fire.solid_fraction(), 0.36) << "the gas, at 0.35, was compressed";

@@ -125,6 +125,25 @@ TEST(PreparationIsotropic, MinimisedDhMeetsTheCriteriaAtTheDensityOfTheDynamicsO
               minimised.backbone_coordination, dynamic.solid_fraction, dynamic.backbone_coordination);
 }
 
+TEST(PreparationIsotropic, MinimisedDlRecompressesWithFrictionAtTheTargetWithoutFire) {
+  // DL's first stage minimised (FIRE under the overpressure, then sigma1), then dilated,
+  // agitated and recompressed with friction by the dynamics: the second stage runs at the
+  // protocol's target with FIRE off, and lands in DL's class (z* well below DH's 6).
+  PreparationOptions o = small("DLi", 150, 3, 1e-2);
+  o.minimise = true;
+  const Made m = prepare_and_summarise(o);
+  EXPECT_TRUE(m.result.converged);
+  EXPECT_EQ(m.result.state.run_texts.at("equilibrium"), "met");
+  EXPECT_EQ(m.result.state.run_numbers.at("control_stress_1"), 1e4);
+  EXPECT_EQ(m.result.state.run_numbers.count("fire_active"), 0u) << "FIRE was left on";
+  EXPECT_GT(m.result.state.run_numbers.at("minimisation_steps"), 0.0);
+  EXPECT_EQ(m.result.state.packing.material.friction, 0.3);
+  EXPECT_NEAR(m.summary.stress(0, 0) / 1e4, 1.0, 1e-3);
+  EXPECT_LT(m.summary.backbone_coordination, made("DHi").summary.backbone_coordination - 0.5);
+  std::printf("DLi 150 grains, minimised first stage: phi %.4f z* %.3f\n", m.summary.solid_fraction,
+              m.summary.backbone_coordination);
+}
+
 TEST(Preparation, SameSeedSameState) {
   const PreparationOptions o = small("LLi", 100, 9, 3e-2);
   const Packing a = prepare(o).state.packing, b = prepare(o).state.packing;

@@ -121,12 +121,30 @@ TEST(ProtocolCheckpoints, MinimisedPreparationResumedUnderOrAfterTheOverpressure
   ASSERT_TRUE(copies.count(1) && copies.count(2)) << "checkpoints under and after the overpressure";
   EXPECT_GT(read_granet_hdf5_state(copies[1], -1).run_numbers.at("control_stress_1"), 50.0 * o.sigma1)
       << "the checkpoint under the overpressure holds the raised target";
+  EXPECT_EQ(read_granet_hdf5_state(copies[2], -1).run_numbers.at("control_stress_1"), o.sigma1)
+      << "after the relief, the protocol's target";
+  EXPECT_EQ(whole.state.run_numbers.at("control_stress_1"), o.sigma1);
   for (const auto& [phase, copy] : copies) {
     ProtocolCheckpoints resume;
     resume.schedule = {copy, 200, 0.0};
     resume.resume = true;
     const PreparationResult resumed = prepare(o, {}, resume);
     expect_same_state(whole.state, resumed.state, "resumed in phase " + std::to_string(phase));
+  }
+  // A checkpoint of the former --minimise (FIRE once jammed, prepare_minimise = 1): refused,
+  // saying why, rather than resumed on another path or refused as if the options differed.
+  PackingState former = read_granet_hdf5_state(copies[1], -1);
+  former.run_numbers["prepare_minimise"] = 1.0;
+  const std::string former_path = testing::scratch_path("prepare-former-minimise.checkpoint.h5");
+  write_granet_hdf5(former_path, {former});
+  ProtocolCheckpoints resume;
+  resume.schedule = {former_path, 200, 0.0};
+  resume.resume = true;
+  try {
+    prepare(o, {}, resume);
+    FAIL() << "a checkpoint of the former --minimise was resumed";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("former --minimise"), std::string::npos) << e.what();
   }
 }
 

@@ -9,7 +9,8 @@
 
 namespace granet::dynamics {
 
-/// Guenole et al.'s Table 1 values, with dt_max set for a DEM time step (below).
+/// Guenole et al.'s Table 1 values (dt_max in units of the DEM's step, below), and the cell's
+/// step.
 struct FireParameters {
   static constexpr int delay = 20;                 ///< N_delay: downhill steps before dt grows
   static constexpr double grow = 1.1;              ///< f_inc
@@ -20,12 +21,13 @@ struct FireParameters {
   /// contact at the default --dt-fraction; velocity Verlet on a grain with z = 6 such contacts
   /// is stable below 2 sqrt(m/(z K_N)) ~ 0.8-1.2 sqrt(m*/K_N) (m between m* and 2 m*), so the
   /// longest step can be unstable for the stiffest modes: FIRE's power test sees the energy
-  /// rise and halves the step. Most contacts are softer than the stiffest (K_N ~ F^(1/3)), and
-  /// on DHi from the gas 10 took 39 % fewer steps than the 5 of before (1000 grains, seeds
-  /// 1-3: 76-90 thousand against 97-176; 4000 grains: 129-146 against 210; docs/dynamics.md)...
+  /// rise and halves the step: stability rests on that test, not on a margin. Most contacts are
+  /// softer than the stiffest (K_N ~ F^(1/3)), and on DHi from the gas 10 took 39 % fewer
+  /// steps than the 5 of before (1000 grains, seeds 1-3: 76-90 thousand against 97-176; 4000
+  /// grains: 129-146 against 210; docs/dynamics.md).
   static constexpr double largest_step = 10.0;
-  /// ...and so does this cap in units of sqrt(m*/K_N), whatever --dt-fraction is (K_N grows as
-  /// a Hertz contact is pressed between the rebuilds that update dt_MD).
+  /// The same bound in units of sqrt(m*/K_N), whatever --dt-fraction is (K_N grows as a Hertz
+  /// contact is pressed between the rebuilds that update dt_MD).
   static constexpr double largest_step_fraction = 1.0;
   static constexpr double smallest_step = 0.02;    ///< dt_min / dt_MD
   /// The cell's strain in one step, at most this fraction of a contact's overlap under the
