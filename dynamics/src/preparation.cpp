@@ -331,29 +331,27 @@ PreparationResult prepare(const PreparationOptions& o, const StageProgress& prog
       }
     }
     relaxation.max_steps = cursor.stage_first_step + o.max_steps_per_stage;
-    if (cursor.phase == StageCursor::jam && engine.minimisation().active) {
-      // Minimised: jam under the overpressure (a checkpoint keeps the engine's target), then
-      // relieve it to the protocol's target.
+    if (cursor.phase == StageCursor::jam) {
       RelaxationOptions jam = relaxation;
-      // Never stricter than the user's own criteria.
-      jam.criteria.force = std::max(kOverpressureTolerance, relaxation.criteria.force);
-      jam.criteria.torque = std::max(kOverpressureTolerance, relaxation.criteria.torque);
-      jam.criteria.stress = std::max(kOverpressureTolerance, relaxation.criteria.stress);
       jam.criteria.kinetic = std::numeric_limits<double>::infinity();
-      relax(engine, jam, report, &cursor.relax);
-      engine.set_control(protocol_control(protocol, o));
-      cursor.phase = StageCursor::settle;
-      cursor.relax = {};
-    } else if (cursor.phase == StageCursor::jam) {
-      // Frictionless: compress undamped until the stress is within 10 % of the target (the
-      // packing has jammed near random close packing), then let it settle with Cundall damping,
-      // which shortens the slow creep of a frictionless packing to its target stress without
-      // changing its density (docs/preparation.md).
-      RelaxationOptions jam = relaxation;
-      jam.criteria.force = jam.criteria.torque = jam.criteria.kinetic = std::numeric_limits<double>::infinity();
-      jam.criteria.stress = 0.1;
-      relax(engine, jam, report, &cursor.relax);
-      engine.set_local_damping(o.settling_damping);
+      if (engine.minimisation().active) {
+        // Minimised: jam under the overpressure (a checkpoint keeps the engine's target), never
+        // to stricter criteria than the user's own, then relieve it to the protocol's target.
+        jam.criteria.force = std::max(kOverpressureTolerance, relaxation.criteria.force);
+        jam.criteria.torque = std::max(kOverpressureTolerance, relaxation.criteria.torque);
+        jam.criteria.stress = std::max(kOverpressureTolerance, relaxation.criteria.stress);
+        relax(engine, jam, report, &cursor.relax);
+        engine.set_control(protocol_control(protocol, o));
+      } else {
+        // Frictionless: compress undamped until the stress is within 10 % of the target (the
+        // packing has jammed near random close packing), then let it settle with Cundall
+        // damping, which shortens the slow creep of a frictionless packing to its target stress
+        // without changing its density (docs/preparation.md).
+        jam.criteria.force = jam.criteria.torque = std::numeric_limits<double>::infinity();
+        jam.criteria.stress = 0.1;
+        relax(engine, jam, report, &cursor.relax);
+        engine.set_local_damping(o.settling_damping);
+      }
       cursor.phase = StageCursor::settle;
       cursor.relax = {};
     }
