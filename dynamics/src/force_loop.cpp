@@ -38,13 +38,16 @@ void Engine::allocate_threads() {
 }
 
 void Engine::accumulate_pairs(std::size_t begin, std::size_t end, bool need_modulus, Eigen::Vector3d* force,
-                              Eigen::Vector3d* torque, PairSums& sums) {
+                              Eigen::Vector3d* torque, PairSums& slice_sums) {
   const std::size_t n = position_.size();
   for (std::size_t k = 0; k < n; ++k) {
     force[k].setZero();
     torque[k].setZero();
   }
-  sums = PairSums{};
+  // Summed here and stored once at the end: the slices' PairSums lie side by side in memory,
+  // and two threads adding into neighbouring ones at every contact kept a cache line moving
+  // between the cores (a stress-controlled run on two threads was slower than on one).
+  PairSums sums;
   const Eigen::Matrix3d& grad = velocity_gradient_;
   const bool deforming = !grad.isZero(0.0);
   ContactConstants constants;
@@ -105,6 +108,7 @@ void Engine::accumulate_pairs(std::size_t begin, std::size_t end, bool need_modu
       }
     }
   }
+  slice_sums = sums;
 }
 
 void Engine::damp_locally(std::size_t k) {

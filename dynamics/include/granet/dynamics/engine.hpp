@@ -124,9 +124,9 @@ private:
   bool neighbours_stale() const;
   void compute_forces();
   /// The pairs [begin, end) through the contact kernel: forces and torques summed into
-  /// `force` and `torque` (zeroed first) in pair order, the cell's sums into `sums`.
+  /// `force` and `torque` (zeroed first) in pair order, the cell's sums into `slice_sums`.
   void accumulate_pairs(std::size_t begin, std::size_t end, bool need_modulus, Eigen::Vector3d* force,
-                        Eigen::Vector3d* torque, PairSums& sums);
+                        Eigen::Vector3d* torque, PairSums& slice_sums);
   /// Cundall's local damping of grain k.
   void damp_locally(std::size_t k);
   void allocate_threads();
