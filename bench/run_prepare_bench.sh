@@ -1,6 +1,6 @@
 #!/bin/bash
-# Preparation wall time, the damped dynamics (the default) against --minimise (FIRE from the
-# gas, docs/preparation.md "DH by minimisation"), the two of each state side by side on the two
+# Preparation wall time, the damped dynamics (--damped-dynamics) against FIRE from the gas (the
+# default, docs/preparation.md "DH by minimisation"), the two of each state side by side on the two
 # cores, one force-loop thread each; a Markdown table on stdout (docs/benchmarks.md).
 #   bash bench/run_prepare_bench.sh [N] [SEED] [STATES]
 #   e.g. bash bench/run_prepare_bench.sh 1000 1 "DHi DHo DLi DLo"
@@ -17,8 +17,8 @@ trap 'rm -rf "$work"' EXIT
 
 for state in $states; do
   for route in dynamics minimise; do
-    flag=""
-    [ "$route" = minimise ] && flag=--minimise
+    flag=--minimise
+    [ "$route" = dynamics ] && flag=--damped-dynamics
     "$granet" prepare --state "$state" --n "$n" --seed "$seed" --threads 1 $flag --quiet --json \
       --out "$work/$state-$route.h5" > "$work/$state-$route.json" &
   done

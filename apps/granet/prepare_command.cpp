@@ -28,6 +28,8 @@ struct PrepareCommandOptions {
   /// The options of one protocol only, refused with another state rather than ignored (flags:
   /// the parsed CLI::App may be gone when the command runs, as in the Python module).
   bool dilation_given = false, agitation_given = false, axial_dilation_given = false;
+  /// The frictionless stages' route: FIRE (the default, also --minimise) or the damped dynamics.
+  bool damped_dynamics = false, minimise = false;
 };
 
 /// An option given with a state whose protocol has no use for it is bad input.
@@ -42,6 +44,7 @@ void require_state_options(const PrepareCommandOptions& o) {
 /// The report's JSON on rank 0 (null elsewhere); printed (as JSON or a table) if `print`.
 nlohmann::json run_prepare(PrepareCommandOptions& o, bool root, const ReadResult* /*prepare reads no packing*/, bool print) {
   require_state_options(o);
+  o.preparation.minimise = !o.damped_dynamics;
   if (!root) return nullptr;  // the DEM is serial
   o.checkpoints.default_path(o.out);
   require_writable_outputs({{"--out", o.out}, {"--checkpoint", o.checkpoints.schedule.path}});
@@ -121,9 +124,12 @@ void declare_prepare_options(CLI::App& command, PrepareCommandOptions& o) {
   command.add_option("--local-damping,--global-damping", p.parameters.local_damping,
                      "Cundall's local damping of frictionless stages")
       ->capture_default_str();
-  command.add_flag("--minimise", p.minimise,
-                   "Frictionless stages minimised by FIRE 2.0 from the gas on instead of compressed and settled by damped dynamics");
-  command.add_option("--settling-damping", p.settling_damping, "Cundall damping of frictionless stages once jammed (unused with --minimise)")
+  // --minimise chose FIRE before it was the default; it is still taken.
+  CLI::Option* dynamics_flag = command.add_flag(
+      "--damped-dynamics", o.damped_dynamics,
+      "Frictionless stages (DH's, DL's first) compressed and settled by damped dynamics, the route until 24 December 2026, instead of minimised by FIRE 2.0 from the gas on");
+  command.add_flag("--minimise", o.minimise, "Frictionless stages minimised by FIRE 2.0 (the default)")->excludes(dynamics_flag);
+  command.add_option("--settling-damping", p.settling_damping, "Cundall damping of frictionless stages once jammed (with --damped-dynamics)")
       ->capture_default_str();
   command.add_option("--frictional-damping", p.frictional_damping, "Cundall damping of stages with friction")
       ->capture_default_str();

@@ -42,6 +42,7 @@ struct StudyCommandOptions {
   std::optional<std::string> solver;
   bool fixed_shear = false;
   bool axial_dilation = false;
+  bool damped_dynamics = false;
   std::size_t jobs = 0;
   bool no_plots = false;
   std::string python = GRANET_PYTHON;
@@ -67,12 +68,14 @@ StudyDescription describe_study(const StudyCommandOptions& o) {
   const bool stored = std::filesystem::exists(stored_path);
   // A study.json without fixed_shear was written before shear-stress control: its states were
   // made with the shear strains held, and its rerun continues it so; one without
-  // axial_dilation, before DLo was dilated along every axis.
+  // axial_dilation, before DLo was dilated along every axis; one without damped_dynamics, before
+  // the frictionless stages were minimised by FIRE.
   auto read_stored = [&](StudyDescription& into) {
     const nlohmann::json j = read_json_file(stored_path);
     read_study_description(j, stored_path, into);
     if (j.is_object() && !j.contains("fixed_shear")) into.fixed_shear = true;
     if (j.is_object() && !j.contains("axial_dilation")) into.axial_dilation = true;
+    if (j.is_object() && !j.contains("damped_dynamics")) into.damped_dynamics = true;
   };
   StudyDescription d;
   if (stored) read_stored(d);
@@ -90,6 +93,7 @@ StudyDescription describe_study(const StudyCommandOptions& o) {
   if (o.solver) d.solver = *o.solver;
   if (o.fixed_shear) d.fixed_shear = true;
   if (o.axial_dilation) d.axial_dilation = true;
+  if (o.damped_dynamics) d.damped_dynamics = true;
   d.validate();
   if (stored) {
     StudyDescription before;
@@ -253,6 +257,8 @@ void register_study_command(CLI::App& app, const MpiSession& mpi) {
               "Hold the shear strains instead of imposing zero shear stress (prepare --fixed-shear)");
   c->add_flag("--axial-dilation", o->axial_dilation,
               "DLo dilated along axis 1 only, the former DLo (prepare --axial-dilation)");
+  c->add_flag("--damped-dynamics", o->damped_dynamics,
+              "Frictionless stages by damped dynamics instead of FIRE, the former route (prepare --damped-dynamics)");
   c->add_option("--preparation-inertia", o->preparation_inertia, "Inertia number of the preparation (default 1e-3)")->check(positive_number());
   c->add_option("--path-inertia", o->path_inertia, "Inertia number of the path (default 1e-3)")->check(positive_number());
   c->add_option("--stabilization", o->stabilization_steps, "Steps at fixed stress before a level is stored (default 2000)");

@@ -60,6 +60,7 @@ void read_study_description(const nlohmann::json& j, const std::string& source, 
       else if (key == "solver") d.solver = value.get<std::string>();
       else if (key == "fixed_shear") d.fixed_shear = value.get<bool>();
       else if (key == "axial_dilation") d.axial_dilation = value.get<bool>();
+      else if (key == "damped_dynamics") d.damped_dynamics = value.get<bool>();
       else throw InputError(source + ": unknown field '" + key + "' (docs/study.md lists the fields)");
     }
   } catch (const nlohmann::json::exception& e) {
@@ -80,7 +81,8 @@ nlohmann::json to_json(const StudyDescription& d) {
           {"stabilization_steps", d.stabilization_steps},
           {"solver", d.solver},
           {"fixed_shear", d.fixed_shear},
-          {"axial_dilation", d.axial_dilation}};
+          {"axial_dilation", d.axial_dilation},
+          {"damped_dynamics", d.damped_dynamics}};
 }
 
 }  // namespace granet::apps

@@ -28,6 +28,9 @@ struct StudyDescription {
   /// DLo dilated along axis 1 only, the protocol until 24 December 2026 (the studies made before
   /// it: their study.json lacks the field).
   bool axial_dilation = false;
+  /// Frictionless stages by the damped dynamics instead of FIRE (prepare --damped-dynamics), the
+  /// route until 24 December 2026 (the studies made before: their study.json lacks the field).
+  bool damped_dynamics = false;
 
   StudyDescription();
   /// Throws InputError naming the field for a bad value.

@@ -91,6 +91,7 @@ void run_series_dem(const StudyDescription& d, const StudySeries& s, std::mutex&
     o.inertia = d.preparation_inertia;
     o.fixed_shear = d.fixed_shear;
     o.axial_dilation = d.axial_dilation;
+    o.minimise = !d.damped_dynamics;
     const dynamics::PreparationResult made =
         dynamics::prepare(o, [&](const std::string& stage, const dynamics::Engine& e, const dynamics::EquilibriumReport& r) {
           if (!progress.running) return;

@@ -195,6 +195,7 @@ TEST_F(StudyCli, ANewStudyRecordsTodaysProtocols) {
   const auto stored = nlohmann::json::parse(read_text(directory_ + "/study.json"));
   EXPECT_EQ(stored.at("fixed_shear"), false);
   EXPECT_EQ(stored.at("axial_dilation"), false);
+  EXPECT_EQ(stored.at("damped_dynamics"), false);
 }
 
 TEST_F(StudyCli, AnotherDescriptionInTheSameDirectoryIsRefused) {
@@ -204,9 +205,10 @@ TEST_F(StudyCli, AnotherDescriptionInTheSameDirectoryIsRefused) {
   EXPECT_NE(r.out.find("describes another study"), std::string::npos) << r.out;
 }
 
-// A study.json from before shear-stress control and before DLo's dilation along every axis
-// lacks both fields: its states were made with the shear strains held and DLo dilated along axis
-// 1, and the description it stands for says so (a rerun would continue it so).
+// A study.json from before shear-stress control, DLo's dilation along every axis and FIRE's
+// frictionless stages lacks the three fields: its states were made with the shear strains held,
+// DLo dilated along axis 1 and the frictionless stages by damped dynamics, and the description
+// it stands for says so (a rerun would continue it so).
 TEST(StudyCliStored, AStoredDescriptionWithoutTheNewerFieldsKeepsTheFormerProtocols) {
   const std::string directory = testing::scratch_path("study-former");
   std::filesystem::remove_all(directory);
@@ -217,6 +219,7 @@ TEST(StudyCliStored, AStoredDescriptionWithoutTheNewerFieldsKeepsTheFormerProtoc
   EXPECT_NE(r.out.find("describes another study"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("\"fixed_shear\":true"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("\"axial_dilation\":true"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"damped_dynamics\":true"), std::string::npos) << r.out;
 }
 
 }  // namespace

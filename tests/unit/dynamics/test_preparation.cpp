@@ -86,9 +86,11 @@ TEST(PreparationOedometric, EquilibriumUnderTenKilopascalsInTheSeedsClasses) {
 
 TEST(PreparationOedometric, DloIsStronglyAnisotropicAsTheSeeds) {
   // The seed's DLo: K0 = 0.51, c2 ~ 0.08 (issue 16). Dilated along every axis and recompressed
-  // oedometrically, 150 grains at I = 1e-2 gave K0 0.44-0.58 and c2 0.080-0.114 over seeds 1-4
-  // (0.79-0.88 and 0.016-0.030 with the former axial dilation), Phi 0.627-0.633 and z* 4.55-4.60:
-  // bounds with room for that spread.
+  // oedometrically, 150 grains at I = 1e-2 gave K0 0.49-0.54 and c2 0.096-0.116 over seeds 1-4
+  // with the first stage minimised (the default; 0.66-0.82 and 0.008-0.051 with the former axial
+  // dilation), Phi 0.624-0.634 and z* 4.44-4.65; with the damped dynamics' first stage K0
+  // 0.44-0.58, c2 0.080-0.114 (0.79-0.88, 0.016-0.030 axial), Phi 0.627-0.633, z* 4.55-4.60:
+  // bounds with room for either spread.
   const network::StateSummary& dlo = made("DLo").summary;
   EXPECT_LT(dlo.k0, 0.7);
   EXPECT_GT(dlo.c2, 0.03);
@@ -103,24 +105,25 @@ TEST(PreparationOedometric, DloIsStronglyAnisotropicAsTheSeeds) {
 
 TEST(PreparationIsotropic, MinimisedDhMeetsTheCriteriaAtTheDensityOfTheDynamicsOne) {
   // DHi with its frictionless stage minimised by FIRE from the gas on (jammed under the
-  // overpressure, then relieved), the same gas as the cached dynamic one's: equilibrium met, as
-  // dense (at 150 grains samples differ by ~0.01; measured 0.6330 against 0.6352), and in
-  // fewer steps.
+  // overpressure, then relieved; the default), against the same gas compressed and settled by
+  // the damped dynamics (--damped-dynamics): equilibrium met, as dense (at 150 grains samples
+  // differ by ~0.01; measured 0.6330 against 0.6352), and in fewer steps.
+  const Made& m = made("DHi");
   PreparationOptions o = small("DHi", 150, 3, 1e-2);  // made("DHi")'s options
-  o.minimise = true;
-  const Made m = prepare_and_summarise(o);
+  o.minimise = false;
+  const Made by_dynamics = prepare_and_summarise(o);
   EXPECT_TRUE(m.result.converged);
   EXPECT_EQ(m.result.state.run_texts.at("equilibrium"), "met");
   EXPECT_GT(m.result.state.run_numbers.at("minimisation_steps"), 0.0);
   const network::StateSummary& minimised = m.summary;
-  const network::StateSummary& dynamic = made("DHi").summary;
+  const network::StateSummary& dynamic = by_dynamics.summary;
   EXPECT_NEAR(minimised.stress(0, 0) / 1e4, 1.0, 1e-3);
   EXPECT_LT(minimised.force_imbalance, 1e-4);
   EXPECT_NEAR(minimised.solid_fraction, dynamic.solid_fraction, 0.005);
   EXPECT_GT(minimised.backbone_coordination, 5.8);
-  EXPECT_LT(m.result.stages.front().steps, made("DHi").result.stages.front().steps)
+  EXPECT_LT(m.result.stages.front().steps, by_dynamics.result.stages.front().steps)
       << "the frictionless stage: minimised " << m.result.stages.front().steps << " steps, dynamics "
-      << made("DHi").result.stages.front().steps;
+      << by_dynamics.result.stages.front().steps;
   std::printf("DHi 150 grains: minimised phi %.4f z* %.3f, dynamics phi %.4f z* %.3f\n", minimised.solid_fraction,
               minimised.backbone_coordination, dynamic.solid_fraction, dynamic.backbone_coordination);
 }
@@ -129,9 +132,7 @@ TEST(PreparationIsotropic, MinimisedDlRecompressesWithFrictionAtTheTargetWithout
   // DL's first stage minimised (FIRE under the overpressure, then sigma1), then dilated,
   // agitated and recompressed with friction by the dynamics: the second stage runs at the
   // protocol's target with FIRE off, and lands in DL's class (z* well below DH's 6).
-  PreparationOptions o = small("DLi", 150, 3, 1e-2);
-  o.minimise = true;
-  const Made m = prepare_and_summarise(o);
+  const Made& m = made("DLi");  // minimised: the default
   EXPECT_TRUE(m.result.converged);
   EXPECT_EQ(m.result.state.run_texts.at("equilibrium"), "met");
   EXPECT_EQ(m.result.state.run_numbers.at("control_stress_1"), 1e4);

@@ -109,13 +109,15 @@ TEST(PreparationStages, EveryProtocolGivesTheStateOfTheFormerCodeBitForBit) {
     o.fixed_shear = true;
     o.parameters.cell_damping = 1.0;  // the default then
     o.axial_dilation = true;          // DLo's dilation then
+    o.minimise = false;               // the damped dynamics, the only route then
     const PreparationResult r = prepare(o);
     EXPECT_EQ(fingerprint(r.state), value) << state << " (" << r.state.step << " steps)";
   }
 }
 
-// DLo as prepared since 24 December 2026 (dilated along every axis, today's defaults), pinned
-// bit for bit like the former protocols above: a change of it must be deliberate.
+// DLo as prepared since 24 December 2026 (dilated along every axis, today's defaults but the
+// route of its first stage: the damped dynamics, the default until FIRE's), pinned bit for bit
+// like the former protocols above: a change of it must be deliberate.
 TEST(PreparationStages, TodaysDloIsPinnedBitForBit) {
   PreparationOptions o;
   o.state = "DLo";
@@ -123,8 +125,26 @@ TEST(PreparationStages, TodaysDloIsPinnedBitForBit) {
   o.seed = 5;
   o.inertia = 3e-2;
   o.max_steps_per_stage = 200'000;
+  o.minimise = false;
   const PreparationResult r = prepare(o);
   EXPECT_EQ(fingerprint(r.state), 17768140614536736110ull) << r.state.step << " steps";
+}
+
+// DHi and DLo by today's defaults, their frictionless stage minimised by FIRE, pinned the same
+// way (the values this test printed on its first run, on the commit that added it; Release
+// build of tools/setup.sh, GCC 12, x86-64).
+TEST(PreparationStages, TodaysMinimisedStatesArePinnedBitForBit) {
+  const std::pair<const char*, std::uint64_t> expected[] = {{"DHi", 776435734059675968ull}, {"DLo", 2865390096032616896ull}};
+  for (const auto& [state, value] : expected) {
+    PreparationOptions o;
+    o.state = state;
+    o.n = 60;
+    o.seed = 5;
+    o.inertia = 3e-2;
+    o.max_steps_per_stage = 200'000;
+    const PreparationResult r = prepare(o);
+    EXPECT_EQ(fingerprint(r.state), value) << state << " (" << r.state.step << " steps)";
+  }
 }
 
 }  // namespace

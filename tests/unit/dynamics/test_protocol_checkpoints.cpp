@@ -47,6 +47,7 @@ PreparationOptions small_dlo() {
   o.inertia = 3e-2;
   o.max_steps_per_stage = 200'000;
   o.parameters.skin_fraction = 0.005;  // frequent rebuilds, so that checkpoints fall in both stages
+  o.minimise = false;  // the damped dynamics' phases (the minimised ones: below)
   return o;
 }
 

@@ -43,9 +43,10 @@ struct PreparationOptions {
   /// Hold the shear strains (the cell does not tilt) instead of imposing zero shear stress.
   bool fixed_shear = false;
   /// Frictionless stages (DH's, DL's first) minimised by FIRE 2.0 (fire.hpp) over the grains
-  /// and the cell from the gas on, instead of compressed by the dynamics and settled with
-  /// Cundall damping (`settling_damping` unused then).
-  bool minimise = false;
+  /// and the cell from the gas on (`settling_damping` unused then); false: compressed by the
+  /// damped dynamics and settled with Cundall damping, the route until 24 December 2026
+  /// (`granet prepare --damped-dynamics`), 10-60 times slower (docs/preparation.md).
+  bool minimise = true;
   EquilibriumCriteria criteria;
   std::int64_t max_steps_per_stage = 50'000'000;
   EngineParameters parameters;  ///< damping etc.; the strain-rate cap is set by `inertia`
