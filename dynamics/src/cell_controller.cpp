@@ -32,12 +32,13 @@ void Engine::update_cell_rate() {
   const double omega_volume = volume();
   const Eigen::Vector3d widths = Cell(h_, origin_).widths();
   const double zeta = parameters_.cell_damping;
-  // Minimising, the cap is FIRE's (fire.hpp: a strain step, not the inertia number's rate).
+  // Minimising, the cap is FIRE's (fire.hpp: a strain step, not the inertia number's rate),
+  // whatever the inertia number: the rate cap of a fast assembly (I = 3e-2) times FIRE's long
+  // steps (up to 10 dt_MD) is several of FIRE's strain steps, and a 20-grain gas blew up so.
   // dt_ is 0 only in compute_forces_without_history, which does not move the cell; the test
   // keeps the division safe should that change.
-  const double cap = fire_.active && dt_ > 0.0
-                         ? std::max(parameters_.max_strain_rate, FireParameters::cell_step * reference_overlap_strain() / dt_)
-                         : parameters_.max_strain_rate;
+  const double cap = fire_.active && dt_ > 0.0 ? FireParameters::cell_step * reference_overlap_strain() / dt_
+                                               : parameters_.max_strain_rate;
   for (int a = 0; a < 3; ++a) {
     if (!control_.stress_controlled(a)) {
       velocity_gradient_(a, a) = -control_.strain_rate(a, a);

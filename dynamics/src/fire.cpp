@@ -73,6 +73,19 @@ double Engine::largest_step_scale() const {
   return std::min(FireParameters::largest_step, FireParameters::largest_step_fraction / parameters_.time_step_fraction);
 }
 
+void Engine::limit_fire_displacement() {
+  // LAMMPS' min_style fire does the same with its dmax: no grain moves more than a tenth of the
+  // smallest radius in one step, whatever FIRE's step. The power test alone let a 20-grain gas
+  // blow up under the overpressure, where the cell's share of the power, large and positive
+  // while it compresses, hid the grains' uphill steps; a healthy run moves its grains by far
+  // less (a tenth of a radius in 10 dt_MD is tens of m/s), so the limit only acts on one that
+  // is going unstable.
+  double largest2 = 0.0;
+  for (const Eigen::Vector3d& v : velocity_) largest2 = std::max(largest2, v.squaredNorm());
+  const double reach = FireParameters::largest_displacement * smallest_radius_;
+  if (largest2 * dt_ * dt_ > reach * reach) dt_ = reach / std::sqrt(largest2);
+}
+
 void Engine::fire_mix() {
   // v <- (1 - alpha) v + alpha |v| F/|F| over the grains' translations and rotations, each
   // in its own space (a torque is not a force).

@@ -229,6 +229,13 @@ PreparationResult prepare(const PreparationOptions& o, const StageProgress& prog
     if (minimise != checkpoint.run_numbers.end() && minimise->second == 1.0)
       throw InputError(where + ": run/prepare_minimise: written by the former --minimise (FIRE once jammed), which "
                                "this version does not resume (its --minimise starts FIRE from the gas); prepare again");
+    // The route of the frictionless stages is an option like the others, but its default
+    // changed on 24 December 2026: say which flag resumes the checkpoint.
+    if (minimise != checkpoint.run_numbers.end() && minimise->second != options.at("prepare_minimise"))
+      throw InputError(where + ": run/prepare_minimise = " + std::to_string(static_cast<int>(minimise->second)) +
+                       ": the checkpoint's frictionless stages are " +
+                       (minimise->second == 0.0 ? "by the damped dynamics: resume it with --damped-dynamics"
+                                                : "minimised by FIRE: resume it without --damped-dynamics"));
     require_same_options(checkpoint, options, where);
     const auto number = [&](const std::string& name) { return checkpoint_number(checkpoint, name, where, "prepare"); };
     cursor.stage = static_cast<std::size_t>(number("prepare_cursor_stage"));

@@ -46,7 +46,10 @@ void Engine::kick(double half_step) {
 void Engine::step() {
   if (fire_.active) fire_check();
   kick(0.5 * dt_);
-  if (fire_.active) fire_mix();
+  if (fire_.active) {
+    fire_mix();
+    limit_fire_displacement();
+  }
   update_cell_rate();
   // Drift: the cell deforms by F = I + L dt, the grains with it, plus their own motion.
   const Eigen::Matrix3d deformation = Eigen::Matrix3d::Identity() + dt_ * velocity_gradient_;

@@ -91,5 +91,10 @@ def compress(packing, *, out, progress=None, comm=None, **options):
 
 
 def prepare(*, state, out, progress=None, comm=None, **options):
-    """`granet prepare --state STATE --out OUT --json`: one of the seed's initial states."""
+    """`granet prepare --state STATE --out OUT --json`: one of the seed's initial states.
+    The frictionless stages are minimised by FIRE unless `damped_dynamics=True`; `minimise=False`,
+    which asked for the damped dynamics while FIRE was an option, still does."""
+    if options.get("minimise") is False:
+        del options["minimise"]
+        options["damped_dynamics"] = True
     return _command("prepare", None, *_dem_options(options, progress, state=state, out=out), comm)

@@ -90,3 +90,19 @@ def test_prepare_compress_and_a_series_give_the_command_lines_reports(tmp_path, 
     cli = granet_cli("moduli", tmp_path / "cp.h5", "--json", "--all-states")
     assert isinstance(module, list) and len(module) == 3
     assert_same_report([without_source(m) for m in module], [without_source(c) for c in cli])
+
+
+def test_the_frictionless_stages_route_follows_the_command_lines_flags(tmp_path):
+    # FIRE by default; damped_dynamics=True, or minimise=False (which asked for the damped dynamics
+    # while FIRE was an option), gives `granet prepare --damped-dynamics`. (20 grains: a cell
+    # barely wider than twice a diameter; FIRE had blown up on this gas before its steps were
+    # limited to a tenth of a radius.)
+    options = dict(state="DHi", n=20, seed=4, inertia=3e-2, progress=False)
+    fire = granet.prepare(out=tmp_path / "fire.h5", **options)
+    assert "minimised" in fire["stages"][0]["description"]
+    cli = granet_cli("prepare", "--json", "--quiet", "--state", "DHi", "--n", "20", "--seed", "4", "--inertia", "3e-2",
+                     "--damped-dynamics", "--out", tmp_path / "c.h5")
+    assert "minimised" not in cli["stages"][0]["description"]
+    for asked in ({"damped_dynamics": True}, {"minimise": False}):
+        module = granet.prepare(out=tmp_path / "m.h5", **options, **asked)
+        assert_same_report({k: v for k, v in module.items() if k != "out"}, {k: v for k, v in cli.items() if k != "out"})

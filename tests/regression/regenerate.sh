@@ -14,13 +14,14 @@ cmake --build "$build" --target granet regression_tests --parallel 2
 granet="$build/apps/granet"
 if [ "${1:-}" = "--packings" ]; then
   # name, state, grains, seed, final friction, extra options: small, so the files stay small.
-  # The DLo file was made by DLo's protocol before 24 December 2026 (the axial dilation).
+  # The files were made before 24 December 2026: the frictionless stages by the damped dynamics,
+  # DLo's dilation along axis 1.
   while read -r name state n seed mu extra; do
     "$granet" prepare --state "$state" --n "$n" --seed "$seed" --mu "$mu" $extra --quiet --out "$here/packings/$name.h5"
   done <<'LIST'
-dhi_64_frictional DHi 64 1 0.3
-dhi_64_frictionless DHi 64 2 0
-dlo_100_frictional DLo 100 3 0.3 --axial-dilation
+dhi_64_frictional DHi 64 1 0.3 --damped-dynamics
+dhi_64_frictionless DHi 64 2 0 --damped-dynamics
+dlo_100_frictional DLo 100 3 0.3 --axial-dilation --damped-dynamics
 LIST
 fi
 "$build/tests/regression/regression_tests" --regenerate

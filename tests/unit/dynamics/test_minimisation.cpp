@@ -133,6 +133,19 @@ TEST(Minimisation, CompressesAGasAtItsOwnCellStepNotTheDynamicsRateCap) {
   EXPECT_GT(fire.strain()(0, 0), 10.0 * dynamics.strain()(0, 0))
       << "FIRE " << fire.strain()(0, 0) << ", the dynamics " << dynamics.strain()(0, 0);
   EXPECT_GT(fire.solid_fraction(), 0.36) << "the gas, at 0.35, was compressed";
+  // Nor does a rate cap higher than FIRE's step lift it (a fast assembly's, here 1000 times the
+  // one above: times FIRE's long steps, several of its strain steps; a 20-grain gas blew up so).
+  parameters.max_strain_rate *= 1000.0;
+  Engine fast(start, parameters, CellControl::isotropic(pressure));
+  fast.set_minimisation(true);
+  double fast_step = 0.0;
+  previous = 0.0;
+  for (int k = 0; k < steps; ++k) {
+    fast.step();
+    fast_step = std::max(fast_step, std::abs(fast.strain()(0, 0) - previous));
+    previous = fast.strain()(0, 0);
+  }
+  EXPECT_LE(fast_step, FireParameters::cell_step * overlap_strain * (1.0 + 1e-12));
 }
 
 TEST(Minimisation, ResumedFromACheckpointEndsBitwise) {

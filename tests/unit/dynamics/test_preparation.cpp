@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <map>
+#include <tuple>
 
 #include "granet/dynamics/compression.hpp"
 #include "granet/dynamics/preparation.hpp"
@@ -145,6 +146,17 @@ TEST(PreparationIsotropic, MinimisedDlRecompressesWithFrictionAtTheTargetWithout
               m.summary.backbone_coordination);
 }
 
+TEST(PreparationIsotropic, TinyGasesMinimiseWithoutBlowingUp) {
+  // FIRE blew up on these gases ("a grain moved more than its radius in one step"): the first
+  // under the overpressure, the cell's share of the power hiding the grains' uphill steps; the
+  // second as well, its cell moving at the fast assembly's rate cap. Each step now moves no grain
+  // by more than a tenth of the smallest radius, and the cell at FIRE's own step.
+  for (const auto& [n, seed, inertia] : {std::tuple<std::size_t, std::uint64_t, double>{30, 2, 1e-3}, {20, 4, 3e-2}}) {
+    const PreparationResult r = prepare(small("DHi", n, seed, inertia));
+    EXPECT_TRUE(r.converged) << n << " grains, seed " << seed;
+  }
+}
+
 TEST(Preparation, SameSeedSameState) {
   const PreparationOptions o = small("LLi", 100, 9, 3e-2);
   const Packing a = prepare(o).state.packing, b = prepare(o).state.packing;
@@ -178,13 +190,15 @@ TEST(OedometricPath, LateralStrainsStayZeroAndEveryStateIsInEquilibrium) {
     EXPECT_NEAR(summary.stress(0, 0) / s.sigma1, 1.0, 1e-3) << s.state.label;
   }
   EXPECT_GT(path[2].state.strain(0, 0), path[1].state.strain(0, 0)) << "loading compresses";
-  // K0 at the top of this decade of loading (0.473 measured): the bounds the K0 study supports
+  // K0 at the top of this decade of loading (0.517 measured from the minimised DHi, 0.473 from
+  // the damped dynamics' of before 24 December 2026): the bounds the K0 study supports
   // (docs/preparation.md, issue 16). Every DEM setting gave 0.47-0.51 at 0.1 MPa on a 1000-grain
   // DHi; the lateral stress is held by friction near the active limit (1 - sin phi)/(1 + sin phi)
   // ~ 0.41 (0.40-0.42 for every state at 31.2 MPa), and no setting reached the seed's 0.6
   // (its range at 31.2 MPa), so the seed's bound K0 > 0.55 is not granet's.
   const network::ContactNetwork top = network::build_contact_network(path[2].state.packing);
   const double k0_top = network::summarize(path[2].state.packing, top).k0;
+  std::printf("oedometric path of the 150-grain DHi: K0 %.3f at the top\n", k0_top);
   EXPECT_GT(k0_top, 0.40);
   EXPECT_LT(k0_top, 0.60);
   // The seed's DHi trend: lateral stress locked in after unloading, K0 > 1.

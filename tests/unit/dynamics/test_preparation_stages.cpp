@@ -134,7 +134,7 @@ TEST(PreparationStages, TodaysDloIsPinnedBitForBit) {
 // way (the values this test printed on its first run, on the commit that added it; Release
 // build of tools/setup.sh, GCC 12, x86-64).
 TEST(PreparationStages, TodaysMinimisedStatesArePinnedBitForBit) {
-  const std::pair<const char*, std::uint64_t> expected[] = {{"DHi", 776435734059675968ull}, {"DLo", 2865390096032616896ull}};
+  const std::pair<const char*, std::uint64_t> expected[] = {{"DHi", 17634714075159019839ull}, {"DLo", 5863786026737716173ull}};
   for (const auto& [state, value] : expected) {
     PreparationOptions o;
     o.state = state;

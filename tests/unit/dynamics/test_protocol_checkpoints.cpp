@@ -93,6 +93,16 @@ TEST(ProtocolCheckpoints, PreparationResumedInEitherStageEndsBitwiseAsUninterrup
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("run/prepare_agitation"), std::string::npos) << e.what();
   }
+  // A checkpoint of the damped dynamics resumed with today's default route (FIRE): refused,
+  // saying which flag resumes it (the default changed on 24 December 2026).
+  PreparationOptions by_fire = small_dlo();
+  by_fire.minimise = true;
+  try {
+    prepare(by_fire, {}, resume);
+    FAIL() << "a damped-dynamics checkpoint was resumed by FIRE";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("resume it with --damped-dynamics"), std::string::npos) << e.what();
+  }
 }
 
 TEST(ProtocolCheckpoints, MinimisedPreparationResumedUnderOrAfterTheOverpressureEndsBitwise) {

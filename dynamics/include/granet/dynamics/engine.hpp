@@ -144,6 +144,9 @@ private:
   /// FIRE's decision at the start of a step, and its velocity mixing (fire.cpp).
   void fire_check();
   void fire_mix();
+  /// Shortens this step so that no grain moves more than FireParameters::largest_displacement
+  /// of the smallest radius (fire.cpp).
+  void limit_fire_displacement();
   /// FIRE's dt_max / dt_MD for this engine's time-step fraction.
   double largest_step_scale() const;
   /// Throws NumericalError naming the step and grain when the state is no longer physical

@@ -31,13 +31,16 @@ struct FireParameters {
   static constexpr double largest_step_fraction = 1.0;
   static constexpr double smallest_step = 0.02;    ///< dt_min / dt_MD
   /// The cell's strain in one step, at most this fraction of a contact's overlap under the
-  /// reference stress, (sigma_ref / E~)^(2/3) (or the dynamics' rate cap times dt, if that is
-  /// larger). The dynamics' cap follows from the inertia number, a physical rate that would
+  /// reference stress, (sigma_ref / E~)^(2/3), whatever the dynamics' rate cap. That cap follows
+  /// from the inertia number, a physical rate that would
   /// make FIRE compress a gas as slowly as the dynamics does; FIRE's path is fictitious, and
   /// what keeps it stable is that no step presses a contact by more than a fraction of the
   /// overlap it will carry. 0.25 and 1 both gave a 1000-grain DHi in the seed's class, 0.25 in
   /// fewer steps (one sample each, straight to 10 kPa: 274 000 against 394 400; docs/dynamics.md).
   static constexpr double cell_step = 0.25;
+  /// A grain's displacement in one step, at most this fraction of the smallest radius (the
+  /// step is shortened for that step; LAMMPS' dmax).
+  static constexpr double largest_displacement = 0.1;
 };
 
 /// What FIRE carries from step to step (stored in checkpoints, run/fire_*).

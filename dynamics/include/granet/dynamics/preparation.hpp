@@ -45,7 +45,7 @@ struct PreparationOptions {
   /// Frictionless stages (DH's, DL's first) minimised by FIRE 2.0 (fire.hpp) over the grains
   /// and the cell from the gas on (`settling_damping` unused then); false: compressed by the
   /// damped dynamics and settled with Cundall damping, the route until 24 December 2026
-  /// (`granet prepare --damped-dynamics`), 10-60 times slower (docs/preparation.md).
+  /// (`granet prepare --damped-dynamics`), 3-70 times slower at 1000 grains (docs/preparation.md).
   bool minimise = true;
   EquilibriumCriteria criteria;
   std::int64_t max_steps_per_stage = 50'000'000;
