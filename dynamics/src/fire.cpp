@@ -3,6 +3,8 @@
 // half step back on an uphill step).
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include "granet/core/error.hpp"
 #include "granet/dynamics/engine.hpp"
@@ -75,15 +77,32 @@ double Engine::largest_step_scale() const {
 
 void Engine::limit_fire_displacement() {
   // LAMMPS' min_style fire does the same with its dmax: no grain moves more than a tenth of the
-  // smallest radius in one step, whatever FIRE's step. The power test alone let a 20-grain gas
+  // smallest radius in one step, whatever FIRE's step. The power test alone let a 30-grain gas
   // blow up under the overpressure, where the cell's share of the power, large and positive
   // while it compresses, hid the grains' uphill steps; a healthy run moves its grains by far
   // less (a tenth of a radius in 10 dt_MD is tens of m/s), so the limit only acts on one that
-  // is going unstable.
+  // is going unstable. One that the limit would hold below FIRE's smallest step is not
+  // recovering: it stops as the blow-up check stops the dynamics (whose radius test the limit
+  // makes unreachable here), rather than creep on to the stage's step limit.
   double largest2 = 0.0;
-  for (const Eigen::Vector3d& v : velocity_) largest2 = std::max(largest2, v.squaredNorm());
+  std::size_t fastest = 0;
+  for (std::size_t k = 0; k < velocity_.size(); ++k)
+    if (velocity_[k].squaredNorm() > largest2) {
+      largest2 = velocity_[k].squaredNorm();
+      fastest = k;
+    }
   const double reach = FireParameters::largest_displacement * smallest_radius_;
-  if (largest2 * dt_ * dt_ > reach * reach) dt_ = reach / std::sqrt(largest2);
+  if (largest2 * dt_ * dt_ <= reach * reach) return;
+  const double limited = reach / std::sqrt(largest2);
+  if (limited < FireParameters::smallest_step * pending_dt_) {
+    char speed[32];
+    std::snprintf(speed, sizeof speed, "%.3g", std::sqrt(largest2));
+    throw NumericalError("the DEM blew up at step " + std::to_string(step_ + 1) + " while minimising: grain " +
+                         std::to_string(template_.id[fastest]) + " moves at " + speed +
+                         " m/s, a tenth of the smallest radius in less than FIRE's smallest step; try a smaller "
+                         "--dt-fraction or --damped-dynamics");
+  }
+  dt_ = limited;
 }
 
 void Engine::fire_mix() {

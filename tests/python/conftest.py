@@ -2,6 +2,7 @@
 module must agree with), a scratch directory and small FCC packings as arrays and as files."""
 import json
 import os
+import re
 import subprocess
 
 import numpy as np
@@ -55,9 +56,17 @@ def fcc108(tmp_path):
     return positions, diameters, cell, write_text(tmp_path / "fcc108.txt", positions, diameters, cell)
 
 
+def without_live_readings(text):
+    """A report's text less the machine's state at the moment it ran: the memory available,
+    which the solver's choice quotes ("needs about 0.012 GB of 24 GB available") and which the
+    other processes of the machine move between two runs (25 GB once, in CI)."""
+    return re.sub(r"of [0-9.e+-]+ GB available", "of ... GB available", text)
+
+
 def assert_same_report(module, cli, path=""):
     """Every number of the CLI's JSON in the module's result, to 1e-12 relative (the same code
-    on the same input: round-off at most); timings, which differ from run to run, excepted."""
+    on the same input: round-off at most); timings and the memory available, which differ from
+    run to run, excepted."""
     if isinstance(cli, dict):
         assert isinstance(module, dict), path
         assert set(module) == set(cli), f"{path}: keys differ: {set(module) ^ set(cli)}"
@@ -74,5 +83,7 @@ def assert_same_report(module, cli, path=""):
             assert_same_report(m, c, f"{path}[{k}]")
     elif isinstance(cli, float):
         assert module == pytest.approx(cli, rel=1e-12, abs=0), path
+    elif isinstance(cli, str) and isinstance(module, str):
+        assert without_live_readings(module) == without_live_readings(cli), path
     else:
         assert module == cli, path

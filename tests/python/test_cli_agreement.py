@@ -95,8 +95,8 @@ def test_prepare_compress_and_a_series_give_the_command_lines_reports(tmp_path, 
 def test_the_frictionless_stages_route_follows_the_command_lines_flags(tmp_path):
     # FIRE by default; damped_dynamics=True, or minimise=False (which asked for the damped dynamics
     # while FIRE was an option), gives `granet prepare --damped-dynamics`. (20 grains: a cell
-    # barely wider than twice a diameter; FIRE had blown up on this gas before its steps were
-    # limited to a tenth of a radius.)
+    # barely wider than twice a diameter; FIRE had blown up on this gas before its cell's step
+    # was FIRE's whatever the rate cap.)
     options = dict(state="DHi", n=20, seed=4, inertia=3e-2, progress=False)
     fire = granet.prepare(out=tmp_path / "fire.h5", **options)
     assert "minimised" in fire["stages"][0]["description"]

@@ -41,5 +41,26 @@ TEST(BlowUp, AnUnstableStepStopsNamingTheStepAndTheGrain) {
 
 TEST(BlowUp, AStableStepRunsOn) { EXPECT_EQ(blow_up_message(0.5, 2000), ""); }
 
+TEST(BlowUp, AMinimisationTooFastForFiresSmallestStepStopsNamingTheGrain) {
+  // While minimising no grain moves more than a tenth of the smallest radius a step (the step is
+  // shortened), so the radius test above cannot fire; a grain that would need a step below
+  // FIRE's smallest for that stops the run instead. Grain 1 is sent at 1e6 m/s along its force
+  // (so the first step is downhill and FIRE keeps the velocity): a tenth of 0.5 mm takes 5e-11 s.
+  Packing fast = Engine(start(), EngineParameters{}, CellControl::fixed()).packing();
+  ASSERT_GT(fast.reported_force[0].norm(), 0.0);
+  fast.velocity[0] = 1e6 * fast.reported_force[0].normalized();
+  Engine engine(fast, EngineParameters{}, CellControl::fixed());
+  engine.set_minimisation(true);
+  try {
+    engine.step();
+    FAIL() << "the step was taken";
+  } catch (const NumericalError& e) {
+    const std::string message = e.what();
+    EXPECT_EQ(message.rfind("the DEM blew up at step 1 while minimising: grain " + std::to_string(fast.id[0]) + " moves at ", 0), 0u)
+        << message;
+    EXPECT_NE(message.find("less than FIRE's smallest step"), std::string::npos) << message;
+  }
+}
+
 }  // namespace
 }  // namespace granet::dynamics

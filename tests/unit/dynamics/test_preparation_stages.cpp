@@ -131,7 +131,7 @@ TEST(PreparationStages, TodaysDloIsPinnedBitForBit) {
 }
 
 // DHi and DLo by today's defaults, their frictionless stage minimised by FIRE, pinned the same
-// way (the values this test printed on its first run, on the commit that added it; Release
+// way (the values this test printed when FIRE's steps were last changed, 0b2be6c's limits; Release
 // build of tools/setup.sh, GCC 12, x86-64).
 TEST(PreparationStages, TodaysMinimisedStatesArePinnedBitForBit) {
   const std::pair<const char*, std::uint64_t> expected[] = {{"DHi", 17634714075159019839ull}, {"DLo", 5863786026737716173ull}};

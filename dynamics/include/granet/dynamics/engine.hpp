@@ -145,7 +145,8 @@ private:
   void fire_check();
   void fire_mix();
   /// Shortens this step so that no grain moves more than FireParameters::largest_displacement
-  /// of the smallest radius (fire.cpp).
+  /// of the smallest radius; throws NumericalError if that takes it below FIRE's smallest step
+  /// (fire.cpp).
   void limit_fire_displacement();
   /// FIRE's dt_max / dt_MD for this engine's time-step fraction.
   double largest_step_scale() const;
