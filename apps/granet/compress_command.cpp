@@ -226,7 +226,7 @@ void declare_compress_options(CLI::App& command, CompressCommandOptions& o) {
       ->capture_default_str();
   command.add_option("--cell-damping", o.path.parameters.cell_damping, "Cell damping, fraction of critical")
       ->capture_default_str();
-  command.add_option("--threads", o.path.parameters.threads, "Threads of the force loop; 0 = 1 below 4000 grains, 2 from there on (bitwise reproducible for a given count)")
+  command.add_option("--threads", o.path.parameters.threads, "Threads of the force loop; 0 = 1 (a second thread pays only on dense fixed-cell or minimised runs, docs/benchmarks.md; bitwise reproducible for a given count)")
       ->capture_default_str();
   command.add_option("--max-steps", o.path.max_steps_per_level, "Give up a level after this many steps")
       ->capture_default_str();

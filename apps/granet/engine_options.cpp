@@ -21,7 +21,7 @@ void EngineOptions::declare(CLI::App& command) {
   command.add_option("--skin", p.skin_fraction, "Verlet skin, fraction of the smallest diameter")->capture_default_str();
   command.add_option("--cell-mass", p.cell_mass_factor, "Cell inertia, in units of the total grain mass")->capture_default_str();
   command.add_option("--cell-damping", p.cell_damping, "Cell damping, fraction of critical")->capture_default_str();
-  command.add_option("--threads", p.threads, "Threads of the force loop; 0 = 1 below 4000 grains, 2 from there on (bitwise reproducible for a given count)")
+  command.add_option("--threads", p.threads, "Threads of the force loop; 0 = 1 (a second thread pays only on dense fixed-cell or minimised runs, docs/benchmarks.md; bitwise reproducible for a given count)")
       ->capture_default_str();
   command.add_option("--max-strain-rate", p.max_strain_rate, "Cap on the strain rate of stress-controlled directions [1/s]");
   auto& c = relaxation.criteria;

@@ -141,7 +141,7 @@ void declare_prepare_options(CLI::App& command, PrepareCommandOptions& o) {
       ->capture_default_str();
   command.add_option("--cell-damping", p.parameters.cell_damping, "Cell damping, fraction of critical")
       ->capture_default_str();
-  command.add_option("--threads", p.parameters.threads, "Threads of the force loop; 0 = 1 below 4000 grains, 2 from there on (bitwise reproducible for a given count)")
+  command.add_option("--threads", p.parameters.threads, "Threads of the force loop; 0 = 1 (a second thread pays only on dense fixed-cell or minimised runs, docs/benchmarks.md; bitwise reproducible for a given count)")
       ->capture_default_str();
   command.add_option("--force-tol", p.criteria.force, "Equilibrium: max |net force| / <F_N>")->capture_default_str();
   command.add_option("--max-steps", p.max_steps_per_stage, "Give up a stage after this many steps")->capture_default_str();

@@ -75,6 +75,10 @@ Engine::Engine(const PackingState& checkpoint, const std::string& where, ResumeT
       law_(checkpoint.packing.material),
       material_(checkpoint.packing.material) {
   parameters_.validate();
+  // A checkpoint recording 0 (automatic) was written when that meant 2 threads from
+  // kFormerAutoThreadsFrom grains on: it resumes on the count it ran with, bitwise.
+  if (parameters_.threads == 0)
+    parameters_.threads = checkpoint.packing.n_grains() >= EngineParameters::kFormerAutoThreadsFrom ? 2u : 1u;
   const EngineRunScalars run = read_record<EngineRunScalars>(checkpoint, where);
   if (checkpoint.run_numbers.count("fire_active")) fire_ = read_record<FireState>(checkpoint, where);
   initialise(checkpoint.packing);
@@ -146,7 +150,9 @@ PackingState Engine::state() const {
       const int a = kShearAxes[k][0], b = kShearAxes[k][1];
       s.imposed_stress(a, b) = s.imposed_stress(b, a) = imposed(a, b);
     }
-  write_record(parameters_, s);
+  EngineParameters recorded = parameters_;
+  recorded.threads = threads_;  // the count the run used, not "automatic"
+  write_record(recorded, s);
   write_record(control_, s);
   write_record(EngineRunScalars{law_.friction, dt_, rebuilds_}, s);
   if (fire_.active) write_record(fire_, s);

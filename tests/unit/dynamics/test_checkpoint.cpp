@@ -82,10 +82,12 @@ TEST(Determinism, OneAndTwoThreadsDifferOnlyInRoundOffAtFirst) {
   EXPECT_NEAR(a.stress().trace(), b.stress().trace(), 1e-10 * std::abs(a.stress().trace()));
 }
 
-TEST(Determinism, TheAutomaticThreadCountFollowsTheGrainCount) {
+TEST(Determinism, TheAutomaticThreadCountIsOne) {
+  // Since 24 December 2026 (2 from 4000 grains before: docs/benchmarks.md, why not).
   EngineParameters automatic;
   EXPECT_EQ(automatic.resolved_threads(3999), 1u);
-  EXPECT_EQ(automatic.resolved_threads(4000), 2u);
+  EXPECT_EQ(automatic.resolved_threads(4000), 1u);
+  EXPECT_EQ(automatic.resolved_threads(1000000), 1u);
   automatic.threads = 3;
   EXPECT_EQ(automatic.resolved_threads(10), 3u);
   EngineParameters too_many;
@@ -95,6 +97,29 @@ TEST(Determinism, TheAutomaticThreadCountFollowsTheGrainCount) {
 
 TEST(Checkpoint, ResumedRunWithTwoThreadsEndsBitwise) {
   expect_resumed_run_ends_bitwise(2, "checkpoint-threads.h5", 2u);
+}
+
+TEST(Checkpoint, StatesRecordTheThreadCountAndAFormerAutomaticOneResumesAsItRan) {
+  // A state records the count the run used (1 for "automatic"); a checkpoint that recorded 0,
+  // written when 0 meant 2 threads from 4000 grains on, resumes on that count, bitwise.
+  const Packing p = testing::perturbed_fcc(10, 1e-3, 6e-4, 0.003, 2e-4, 11);  // 4000 grains
+  ASSERT_EQ(p.n_grains(), 4000u);
+  EngineParameters parameters;
+  parameters.skin_fraction = 0.002;
+  Engine automatic(p, parameters, CellControl::isotropic(1e6));
+  std::optional<PackingState> checkpoint;
+  automatic.set_rebuild_hook([&](const Engine& e) {
+    if (!checkpoint) checkpoint = e.state();
+  });
+  while (!checkpoint) automatic.step();
+  EXPECT_EQ(checkpoint->run_numbers.count("threads") + checkpoint->run_integers.count("threads"), 1u);
+  EXPECT_EQ(Engine::resume(*checkpoint).n_threads(), 1u) << "automatic is one thread";
+  PackingState former = *checkpoint;  // 0 where the record keeps the count
+  if (former.run_integers.count("threads"))
+    former.run_integers["threads"] = 0;
+  else
+    former.run_numbers["threads"] = 0.0;
+  EXPECT_EQ(Engine::resume(former).n_threads(), 2u) << "0 meant 2 threads from 4000 grains";
 }
 
 TEST(Checkpoint, ACopiedEngineRunsOnItsOwnThreads) {

@@ -38,14 +38,17 @@ struct EngineParameters {
   /// Threads of the force loop: its pairs are cut into this many fixed slices, each summed
   /// into its own accumulators, which are added in slice order, so a run is bitwise
   /// reproducible for a given count (and differs in round-off between counts). 0 = automatic:
-  /// 1 below kAutoThreadsFrom grains, 2 from there on.
+  /// one thread. Until 24 December 2026 automatic meant 2 from 4000 grains on; measured then
+  /// on two free cores at 4000 grains, a second thread gained only where contacts are many and
+  /// the cell fixed or minimised (1.4x on a static dense packing, 1.13x on DHi by FIRE) and lost
+  /// elsewhere (0.95x on a frictional oedometric relaxation, 0.6x in a compressed gas): the
+  /// grains' data crosses between the cores every step (docs/benchmarks.md).
   unsigned threads = 0;
-  /// The grain count from which `threads = 0` means 2 threads.
-  static constexpr std::size_t kAutoThreadsFrom = 4000;
+  /// The grain count from which `threads = 0` meant 2 threads, until 24 December 2026: the
+  /// count a checkpoint that recorded 0 was run with (states now record the count itself).
+  static constexpr std::size_t kFormerAutoThreadsFrom = 4000;
   /// The thread count for n grains.
-  unsigned resolved_threads(std::size_t n_grains) const {
-    return threads > 0 ? threads : (n_grains >= kAutoThreadsFrom ? 2u : 1u);
-  }
+  unsigned resolved_threads(std::size_t /*n_grains*/) const { return threads > 0 ? threads : 1u; }
   void validate() const;
 };
 
