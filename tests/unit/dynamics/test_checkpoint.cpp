@@ -101,7 +101,8 @@ TEST(Checkpoint, ResumedRunWithTwoThreadsEndsBitwise) {
 
 TEST(Checkpoint, StatesRecordTheThreadCountAndAFormerAutomaticOneResumesAsItRan) {
   // A state records the count the run used (1 for "automatic"); a checkpoint that recorded 0,
-  // written when 0 meant 2 threads from 4000 grains on, resumes on that count, bitwise.
+  // written when 0 meant 2 threads from 4000 grains on, resumes on that count (and so bitwise,
+  // as ResumedRunWithTwoThreadsEndsBitwise shows for two threads).
   const Packing p = testing::perturbed_fcc(10, 1e-3, 6e-4, 0.003, 2e-4, 11);  // 4000 grains
   ASSERT_EQ(p.n_grains(), 4000u);
   EngineParameters parameters;
@@ -112,7 +113,10 @@ TEST(Checkpoint, StatesRecordTheThreadCountAndAFormerAutomaticOneResumesAsItRan)
     if (!checkpoint) checkpoint = e.state();
   });
   while (!checkpoint) automatic.step();
-  EXPECT_EQ(checkpoint->run_numbers.count("threads") + checkpoint->run_integers.count("threads"), 1u);
+  const double recorded = checkpoint->run_integers.count("threads")
+                              ? static_cast<double>(checkpoint->run_integers.at("threads"))
+                              : checkpoint->run_numbers.at("threads");
+  EXPECT_EQ(recorded, 1.0) << "the count as run, not 0 for automatic";
   EXPECT_EQ(Engine::resume(*checkpoint).n_threads(), 1u) << "automatic is one thread";
   PackingState former = *checkpoint;  // 0 where the record keeps the count
   if (former.run_integers.count("threads"))

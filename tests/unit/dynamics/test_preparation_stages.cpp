@@ -20,7 +20,7 @@
 // so are newer than these values and left out of the fingerprint: run/fixed_shear,
 // run/control_shear_*, and the shear components that the text run/control now names after
 // the three normal ones. Likewise run/threads (the force loop's thread count, newer than these
-// values; 0, automatic, which is one thread at these sizes: the trajectory is the serial one),
+// values; 1, the serial trajectory: recorded as run, 0 for automatic until 24 December 2026),
 // and run/tangential_unloading_rescale (1, the law these values were made with).
 // All six values were updated once more when the kinetic measure came to exclude the packing's
 // mean velocity (docs/equilibrium.md): h5diff of the six states before and after differ in

@@ -78,7 +78,7 @@ struct Record<EngineParameters> {
       field("cell_damping", &EngineParameters::cell_damping),
       field("max_strain_rate", &EngineParameters::max_strain_rate),
       field("reference_stress", &EngineParameters::reference_stress),
-      // Optional: files written before the threaded force loop lack it (automatic then).
+      // Optional: files written before the threaded force loop lack it (they ran serially).
       field("threads", &EngineParameters::threads, Presence::optional));
 };
 
