@@ -29,7 +29,7 @@ struct PrepareCommandOptions {
   /// the parsed CLI::App may be gone when the command runs, as in the Python module).
   bool dilation_given = false, agitation_given = false, axial_dilation_given = false;
   /// The frictionless stages' route: FIRE (the default, also --minimise) or the damped dynamics.
-  bool damped_dynamics = false, minimise = false;
+  bool damped_dynamics = false;
 };
 
 /// An option given with a state whose protocol has no use for it is bad input.
@@ -128,7 +128,7 @@ void declare_prepare_options(CLI::App& command, PrepareCommandOptions& o) {
   CLI::Option* dynamics_flag = command.add_flag(
       "--damped-dynamics", o.damped_dynamics,
       "Frictionless stages (DH's, DL's first) compressed and settled by damped dynamics, the route until 24 December 2026, instead of minimised by FIRE 2.0 from the gas on");
-  command.add_flag("--minimise", o.minimise, "Frictionless stages minimised by FIRE 2.0 (the default)")->excludes(dynamics_flag);
+  command.add_flag("--minimise", "Frictionless stages minimised by FIRE 2.0 (the default)")->excludes(dynamics_flag);
   command.add_option("--settling-damping", p.settling_damping, "Cundall damping of frictionless stages once jammed (with --damped-dynamics)")
       ->capture_default_str();
   command.add_option("--frictional-damping", p.frictional_damping, "Cundall damping of stages with friction")

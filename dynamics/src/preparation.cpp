@@ -143,8 +143,8 @@ namespace {
 
 /// Where the protocol's loop is, stored in each checkpoint: the stage, and within it the phase —
 /// its preliminaries (DL's dilation and agitation, the stage's friction and damping) still to
-/// do, the frictionless jamming (the undamped compression until the stress is within 10 % of
-/// the target, or with --minimise FIRE under the overpressure), or the relaxation to
+/// do, the frictionless jamming (FIRE under the overpressure, or with --damped-dynamics the
+/// undamped compression until the stress is within 10 % of the target), or the relaxation to
 /// equilibrium.
 struct StageCursor {
   enum Phase { begin = 0, jam = 1, settle = 2 };

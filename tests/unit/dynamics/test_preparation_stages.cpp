@@ -94,18 +94,24 @@ std::uint64_t fingerprint(const PackingState& s) {
   return f.value();
 }
 
+/// The pinned runs' options: 60 grains, seed 5, a fast assembly, stages cut at 200 000 steps.
+PreparationOptions pinned(const char* state) {
+  PreparationOptions o;
+  o.state = state;
+  o.n = 60;
+  o.seed = 5;
+  o.inertia = 3e-2;
+  o.max_steps_per_stage = 200'000;
+  return o;
+}
+
 TEST(PreparationStages, EveryProtocolGivesTheStateOfTheFormerCodeBitForBit) {
   const std::pair<const char*, std::uint64_t> expected[] = {
       {"DHi", 5541549980346477617ull},  {"DHo", 15803059900387544897ull}, {"DLi", 18393655839966094370ull},
       {"DLo", 13179738780751966853ull}, {"LLi", 580835203900527845ull},    {"LLo", 671319185372065189ull},
   };
   for (const auto& [state, value] : expected) {
-    PreparationOptions o;
-    o.state = state;
-    o.n = 60;
-    o.seed = 5;
-    o.inertia = 3e-2;
-    o.max_steps_per_stage = 200'000;
+    PreparationOptions o = pinned(state);
     o.fixed_shear = true;
     o.parameters.cell_damping = 1.0;  // the default then
     o.axial_dilation = true;          // DLo's dilation then
@@ -119,12 +125,7 @@ TEST(PreparationStages, EveryProtocolGivesTheStateOfTheFormerCodeBitForBit) {
 // route of its first stage: the damped dynamics, the default until FIRE's), pinned bit for bit
 // like the former protocols above: a change of it must be deliberate.
 TEST(PreparationStages, TodaysDloIsPinnedBitForBit) {
-  PreparationOptions o;
-  o.state = "DLo";
-  o.n = 60;
-  o.seed = 5;
-  o.inertia = 3e-2;
-  o.max_steps_per_stage = 200'000;
+  PreparationOptions o = pinned("DLo");
   o.minimise = false;
   const PreparationResult r = prepare(o);
   EXPECT_EQ(fingerprint(r.state), 17768140614536736110ull) << r.state.step << " steps";
@@ -136,13 +137,7 @@ TEST(PreparationStages, TodaysDloIsPinnedBitForBit) {
 TEST(PreparationStages, TodaysMinimisedStatesArePinnedBitForBit) {
   const std::pair<const char*, std::uint64_t> expected[] = {{"DHi", 17634714075159019839ull}, {"DLo", 5863786026737716173ull}};
   for (const auto& [state, value] : expected) {
-    PreparationOptions o;
-    o.state = state;
-    o.n = 60;
-    o.seed = 5;
-    o.inertia = 3e-2;
-    o.max_steps_per_stage = 200'000;
-    const PreparationResult r = prepare(o);
+    const PreparationResult r = prepare(pinned(state));
     EXPECT_EQ(fingerprint(r.state), value) << state << " (" << r.state.step << " steps)";
   }
 }

@@ -51,6 +51,17 @@ PreparationOptions small_dlo() {
   return o;
 }
 
+/// Why a resume from `resume`'s checkpoint with options `o` was refused (InputError's message),
+/// or "" if it ran.
+std::string refusal(const PreparationOptions& o, const ProtocolCheckpoints& resume) {
+  try {
+    prepare(o, {}, resume);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
 TEST(ProtocolCheckpoints, PreparationResumedInEitherStageEndsBitwiseAsUninterrupted) {
   const std::string path = testing::scratch_path("prepare.checkpoint.h5");
   std::filesystem::remove(path);
@@ -87,22 +98,16 @@ TEST(ProtocolCheckpoints, PreparationResumedInEitherStageEndsBitwiseAsUninterrup
   ProtocolCheckpoints resume;
   resume.schedule = {copies.begin()->second, 2000, 0.0};
   resume.resume = true;
-  try {
-    prepare(other, {}, resume);
-    FAIL() << "a resume with another agitation was accepted";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("run/prepare_agitation"), std::string::npos) << e.what();
-  }
+  const std::string other_agitation = refusal(other, resume);
+  EXPECT_NE(other_agitation.find("run/prepare_agitation"), std::string::npos)
+      << (other_agitation.empty() ? "a resume with another agitation was accepted" : other_agitation);
   // A checkpoint of the damped dynamics resumed with today's default route (FIRE): refused,
   // saying which flag resumes it (the default changed on 24 December 2026).
   PreparationOptions by_fire = small_dlo();
   by_fire.minimise = true;
-  try {
-    prepare(by_fire, {}, resume);
-    FAIL() << "a damped-dynamics checkpoint was resumed by FIRE";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("resume it with --damped-dynamics"), std::string::npos) << e.what();
-  }
+  const std::string other_route = refusal(by_fire, resume);
+  EXPECT_NE(other_route.find("resume it with --damped-dynamics"), std::string::npos)
+      << (other_route.empty() ? "a damped-dynamics checkpoint was resumed by FIRE" : other_route);
 }
 
 TEST(ProtocolCheckpoints, MinimisedPreparationResumedUnderOrAfterTheOverpressureEndsBitwise) {
@@ -151,12 +156,9 @@ TEST(ProtocolCheckpoints, MinimisedPreparationResumedUnderOrAfterTheOverpressure
   ProtocolCheckpoints resume;
   resume.schedule = {former_path, 200, 0.0};
   resume.resume = true;
-  try {
-    prepare(o, {}, resume);
-    FAIL() << "a checkpoint of the former --minimise was resumed";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("former --minimise"), std::string::npos) << e.what();
-  }
+  const std::string former_route = refusal(o, resume);
+  EXPECT_NE(former_route.find("former --minimise"), std::string::npos)
+      << (former_route.empty() ? "a checkpoint of the former --minimise was resumed" : former_route);
 }
 
 TEST(ProtocolCheckpoints, PathResumedInAnyPhaseEndsBitwiseAsUninterrupted) {
