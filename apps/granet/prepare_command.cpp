@@ -54,12 +54,14 @@ nlohmann::json run_prepare(PrepareCommandOptions& o, bool root, const ReadResult
   ProgressLine progress(!o.quiet);
   const auto result = dynamics::prepare(o.preparation, [&](const std::string& stage, const dynamics::Engine& e,
                                                            const dynamics::EquilibriumReport& r) {
-    char text[256];
+    char text[320];
     const Eigen::Matrix3d& s = e.stress();
-    std::snprintf(text, sizeof text, "%s %s: step %lld  phi %.5f  sigma %.4g %.4g %.4g Pa  z %.3f  force imbalance %.2e  %.0f s",
+    std::snprintf(text, sizeof text,
+                  "%s %s: step %lld  phi %.5f  sigma %.4g %.4g %.4g Pa  z %.3f  force imbalance %.2e  torque %.1e  "
+                  "stress error %.1e  kinetic %.1e  %.0f s",
                   o.preparation.state.c_str(), stage.c_str(), static_cast<long long>(e.step_count()), e.solid_fraction(),
                   s(0, 0), s(1, 1), s(2, 2), 2.0 * r.contacts / static_cast<double>(e.n_grains()), r.force_imbalance,
-                  progress.elapsed());
+                  r.torque_imbalance, r.stress_error, r.kinetic_ratio, progress.elapsed());
     progress.update(text);
   }, o.checkpoints.protocol());
   progress.finish();
