@@ -53,10 +53,12 @@ void print_table(const std::string& path, const ReadResult& read, const network:
   for (int a = 0; a < 3; ++a) line(a == 0 ? "stress sigma [Pa]" : "", matrix_row(s.stress, a, "%.6g"));
   line("pressure P [Pa]", number(s.pressure));
   line("K0 = (s22 + s33) / (2 s11)", number(s.k0));
+  line("K0 of the normal forces alone", number(s.k0_normal_forces));
   line("stiffness level kappa", number(s.stiffness_level));
   for (int a = 0; a < 3; ++a) line(a == 0 ? "fabric <n n>" : "", matrix_row(s.fabric, a, "%.5f"));
   line("fabric anisotropy c2", number(s.c2));
   line("force anisotropy f2", number(s.f2));
+  line("K0 of eq. (13) from c2, f2", number(s.k0_first_order));
   line("mean normal force <F_N> [N]", number(s.mean_normal_force));
   line("mean overlap <h>/<D>", number(s.mean_overlap));
   line("force imbalance max|F|/<F_N>", number(s.force_imbalance));
@@ -74,7 +76,7 @@ nlohmann::json run_info_all_states(const InfoOptions& options, bool root, bool p
   const std::size_t n = options.packing.count_states();
   nlohmann::json rows = nlohmann::json::array();
   if (root && print && !options.json)
-    std::printf("index,label,sigma11,sigma22,sigma33,P,phi,z,z_star,x0,K0,c2,f2,force_imbalance,checks\n");
+    std::printf("index,label,sigma11,sigma22,sigma33,P,phi,z,z_star,x0,K0,c2,f2,force_imbalance,checks,K0_normal_forces,K0_first_order\n");
   for (std::size_t k = 0; k < n; ++k) {
     PackingOptions one = options.packing;
     one.state = static_cast<long>(k);
@@ -90,10 +92,10 @@ nlohmann::json run_info_all_states(const InfoOptions& options, bool root, bool p
     row["checks"] = checks_json(checked.checks);
     rows.push_back(row);
     if (print && !options.json) {
-      std::printf("%zu,\"%s\",%.10g,%.10g,%.10g,%.10g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.4g,%s\n", k, label.c_str(),
-                  s.stress(0, 0), s.stress(1, 1), s.stress(2, 2), s.pressure, s.solid_fraction, s.coordination,
-                  s.backbone_coordination, s.rattler_fraction, s.k0, s.c2, s.f2, s.force_imbalance,
-                  checks_field(checked.checks).c_str());
+      std::printf("%zu,\"%s\",%.10g,%.10g,%.10g,%.10g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.4g,%s,%.8g,%.8g\n", k,
+                  label.c_str(), s.stress(0, 0), s.stress(1, 1), s.stress(2, 2), s.pressure, s.solid_fraction,
+                  s.coordination, s.backbone_coordination, s.rattler_fraction, s.k0, s.c2, s.f2, s.force_imbalance,
+                  checks_field(checked.checks).c_str(), s.k0_normal_forces, s.k0_first_order);
     }
   }
   if (root && print && options.json) std::cout << rows.dump(2) << std::endl;

@@ -35,6 +35,8 @@ nlohmann::json to_json(const network::StateSummary& s) {
       {"sigma", to_json(s.stress)},
       {"P", to_json(s.pressure)},
       {"K0", to_json(s.k0)},
+      {"K0_normal_forces", to_json(s.k0_normal_forces)},
+      {"K0_first_order", to_json(s.k0_first_order)},
       {"kappa", to_json(s.stiffness_level)},
       {"fabric", to_json(s.fabric)},
       {"c2", to_json(s.c2)},

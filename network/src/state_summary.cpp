@@ -37,6 +37,11 @@ EquilibriumMeasures measure_network_equilibrium(const Packing& packing, const Co
 
 }  // namespace
 
+double first_order_k0(double c2, double f2) {
+  const double x = c2 + f2;
+  return (2.0 - 3.0 * x) / (2.0 + 6.0 * x);
+}
+
 double force_anisotropy(const std::vector<double>& normalised_force, const std::vector<double>& n1) {
   // F(|n1|) is fitted by least squares as b0 + b2 P2(|n1|), the leading terms of its
   // Legendre expansion; then f2 = (1/4pi) \int F n1^2 d^2n - 1/3 = b0/3 + 2 b2/15 - 1/3.
@@ -83,20 +88,29 @@ StateSummary summarize(const Packing& packing, const ContactNetwork& network) {
   s.mean_diameter = diameter_sum / static_cast<double>(n);
   s.kinetic_energy_per_grain = kinetic / static_cast<double>(n);
 
-  // Stress, eq. (5), over every contact: sigma_ab = (1/Omega) sum F_a r_b.
+  // Stress, eq. (5), over every contact: sigma_ab = (1/Omega) sum F_a r_b; and its normal
+  // forces' share, whose K0 eq. (13) describes: mobilised friction carries the rest of the
+  // deviator.
   for (std::size_t c = 0; c < network.contacts.size(); ++c) {
-    s.stress += network.force(c) * network.contacts[c].branch.transpose();
+    const Contact& contact = network.contacts[c];
+    s.stress += network.force(c) * contact.branch.transpose();
+    s.normal_stress += network.normal_force[c] * contact.normal * contact.branch.transpose();
   }
   s.stress /= s.volume;
+  s.normal_stress /= s.volume;
   s.pressure = s.stress.trace() / 3.0;
-  s.k0 = s.stress(0, 0) != 0.0 ? 0.5 * (s.stress(1, 1) + s.stress(2, 2)) / s.stress(0, 0) : kNaN;
+  const auto k0_of = [](const Eigen::Matrix3d& m) {
+    return m(0, 0) != 0.0 ? 0.5 * (m(1, 1) + m(2, 2)) / m(0, 0) : kNaN;
+  };
+  s.k0 = k0_of(s.stress);
+  s.k0_normal_forces = k0_of(s.normal_stress);
   s.stiffness_level = s.stress(0, 0) > 0.0 ? std::pow(packing.material.effective_modulus() / s.stress(0, 0), 2.0 / 3.0) : kNaN;
 
   // Fabric and force statistics over the force-carrying backbone.
   const std::size_t nb = network.backbone.size();
   if (nb == 0) {
     s.fabric.setConstant(kNaN);
-    s.c2 = s.f2 = s.mean_normal_force = s.mean_overlap = s.force_imbalance = s.torque_imbalance = s.kinetic_ratio = kNaN;
+    s.c2 = s.f2 = s.k0_first_order = s.mean_normal_force = s.mean_overlap = s.force_imbalance = s.torque_imbalance = s.kinetic_ratio = kNaN;
     return s;
   }
   double force_sum = 0.0, overlap_sum = 0.0;
@@ -117,6 +131,7 @@ StateSummary summarize(const Packing& packing, const ContactNetwork& network) {
     n1[b] = std::abs(network.contacts[c].normal[0]);
   }
   s.f2 = force_anisotropy(normalised, n1);
+  s.k0_first_order = first_order_k0(s.c2, s.f2);
 
   const EquilibriumMeasures equilibrium = measure_network_equilibrium(packing, network);
   s.force_imbalance = equilibrium.force_imbalance;

@@ -30,7 +30,6 @@ DirectEstimates direct_estimates(const Packing& packing, const network::ContactN
   using Matrix9 = Eigen::Matrix<double, 9, 9>;
   Matrix9 energy = Matrix9::Zero();
   double complementary = 0;  // sum_c |F_c|^2 / K_c, normal and tangential parts
-  Eigen::Matrix3d normal_stress = Eigen::Matrix3d::Zero();  // times Omega
   for (std::size_t b = 0; b < net.backbone.size(); ++b) {
     const std::size_t c = net.backbone[b];
     const network::Contact& contact = net.contacts[c];
@@ -43,7 +42,6 @@ DirectEstimates direct_estimates(const Packing& packing, const network::ContactN
     energy += columns.transpose() * local.asDiagonal() * columns;
     const double fn = net.normal_force[c];
     complementary += fn * fn / stiffness[b].normal + net.tangential_force[c].squaredNorm() / stiffness[b].tangential;
-    normal_stress += fn * contact.normal * contact.branch.transpose();
   }
   const double volume = packing.cell.volume();
   const Matrix6 k = energy.topLeftCorner<6, 6>();
@@ -53,8 +51,6 @@ DirectEstimates direct_estimates(const Packing& packing, const network::ContactN
   const double sigma11 = stress(0, 0);
   e.reuss_compliance =
       sigma11 > 0.0 ? complementary / (volume * sigma11 * sigma11) : std::numeric_limits<double>::quiet_NaN();
-  e.k0_normal_forces = normal_stress(0, 0) > 0.0 ? 0.5 * (normal_stress(1, 1) + normal_stress(2, 2)) / normal_stress(0, 0)
-                                                  : std::numeric_limits<double>::quiet_NaN();
   return e;
 }
 

@@ -95,8 +95,7 @@ ClosedFormEstimates closed_form_estimates(const Packing& packing, const network:
   e.proportional_compliance = 2.0 * std::pow(3.0 * M_PI / z_phi, 2.0 / 3.0) * std::pow(d3, 2.0 / 3.0) * dm13 /
                               std::pow(d1, 5.0 / 3.0) * e.z53_tilde /
                               (std::pow(e_tilde, 2.0 / 3.0) * std::cbrt(s.pressure)) * p_over_s11 * p_over_s11;
-  const double x = s.c2 + s.f2;
-  e.k0_first_order = (2.0 - 3.0 * x) / (2.0 + 6.0 * x);
+  e.k0_first_order = s.k0_first_order;
   return e;
 }
 

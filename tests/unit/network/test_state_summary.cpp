@@ -125,6 +125,40 @@ TEST(StateSummary, StoredTangentialForceEntersStressAndImbalance) {
   EXPECT_NEAR(s.torque_imbalance, 0.05, 1e-12);
 }
 
+TEST(StateSummary, TangentialForcesShiftK0ButNotItsNormalForcePart) {
+  // An FCC crystal (isotropic, c2 = f2 = 0) with one oblique contact in the 1-2 plane given a
+  // tangential force in that plane: its share of sigma11 is F_T1 r1 / Omega = 0.1 f b n1 n2 /
+  // Omega, and sigma22 loses as much. The normal forces' stress stays the crystal's.
+  Packing p = testing::face_centred_cubic(3, kDiameter, kRelativeOverlap);
+  const ContactNetwork plain = build_contact_network(p);
+  std::size_t oblique = 0;
+  while (std::abs(plain.contacts[oblique].normal[2]) > 0.1) ++oblique;
+  const Contact& c = plain.contacts[oblique];
+  const double f = contact_force(p.material);
+  const Eigen::Vector3d tangential = 0.1 * f * Eigen::Vector3d(c.normal[1], -c.normal[0], 0.0);
+  ASSERT_NEAR(tangential.dot(c.normal), 0.0, 1e-12 * f);
+  p.has_contacts = true;
+  p.contacts.push_back(StoredContact{c.i, c.j, c.image, Eigen::Vector3d::Zero(), f, tangential});
+  const StateSummary s = summary_of(p);
+  const double b = kDiameter * (1 - kRelativeOverlap);
+  const double sigma = 2.0 * std::sqrt(2.0) * f / (b * b);
+  EXPECT_TRUE(s.normal_stress.isApprox(sigma * Eigen::Matrix3d::Identity(), 1e-12)) << s.normal_stress;
+  EXPECT_NEAR(s.k0_normal_forces, 1.0, 1e-12);
+  const double shift = 0.1 * f * c.branch.norm() * c.normal[0] * c.normal[1] / p.cell.volume();
+  ASSERT_NEAR(std::abs(shift), 0.05 * f * b / p.cell.volume(), 1e-12 * sigma);
+  EXPECT_NEAR(s.stress(0, 0), sigma + shift, 1e-12 * sigma);
+  EXPECT_NEAR(s.stress(1, 1), sigma - shift, 1e-12 * sigma);
+  EXPECT_NEAR(s.k0, (2.0 * sigma - shift) / (2.0 * (sigma + shift)), 1e-12);
+  EXPECT_NEAR(s.k0_first_order, 1.0, 1e-12);  // c2 = f2 = 0
+}
+
+TEST(FirstOrderK0, ReproducesTheSeedsQuotedStates) {
+  // docs/seed-corrections.md item 3: LLo (c2 = f2 = 0.04) 0.71 (quoted 0.72), DLo (0.08) 0.51.
+  EXPECT_NEAR(first_order_k0(0.04, 0.04), 1.76 / 2.48, 1e-15);
+  EXPECT_NEAR(first_order_k0(0.08, 0.08), 1.52 / 2.96, 1e-15);
+  EXPECT_DOUBLE_EQ(first_order_k0(0.0, 0.0), 1.0);
+}
+
 TEST(ForceAnisotropy, RecoversTheSecondLegendreCoefficient) {
   // F(|n1|) = 1 + beta P2(|n1|) exactly: then f2 = (1/4pi) \int F n1^2 - 1/3 = 2 beta / 15.
   std::mt19937_64 rng(7);

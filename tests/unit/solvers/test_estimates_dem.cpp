@@ -132,12 +132,12 @@ TEST(EstimatesDem, StressRatioOfEquation13IsThatOfTheNormalForces) {
     // (c2 + f2)^2 = 0.018 and 0.013, a coefficient of 2; the bound allows 3. An error of first
     // order (a wrong coefficient in eq. 13) would be c2 + f2 itself, 0.11-0.14.
     const double second_order = std::pow(e.state.c2 + e.state.f2, 2);
-    EXPECT_NEAR(e.closed.k0_first_order, e.direct.k0_normal_forces, std::max(0.02, 3.0 * second_order))
+    EXPECT_NEAR(e.closed.k0_first_order, e.state.k0_normal_forces, std::max(0.02, 3.0 * second_order))
         << name << ": c2 " << e.state.c2 << ", f2 " << e.state.f2;
   }
   // Mobilised friction carries part of the deviator, so the whole stress is more anisotropic
   // than its normal-force part, which eq. (13) describes.
-  for (int k = 1; k < 3; ++k) EXPECT_LT(all_states()[k].second.state.k0, all_states()[k].second.direct.k0_normal_forces - 0.03);
+  for (int k = 1; k < 3; ++k) EXPECT_LT(all_states()[k].second.state.k0, all_states()[k].second.state.k0_normal_forces - 0.03);
 }
 
 }  // namespace

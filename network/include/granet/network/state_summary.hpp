@@ -26,6 +26,10 @@ struct StateSummary {
   Eigen::Matrix3d stress = Eigen::Matrix3d::Zero();  ///< sigma, eq. (5), compression > 0 [Pa]
   double pressure = 0.0;                  ///< P = tr(sigma) / 3
   double k0 = 0.0;                        ///< (sigma22 + sigma33) / (2 sigma11)
+  /// The normal forces' share of sigma, sum_c F_N n (x) r / Omega [Pa]: what eq. (13) expands.
+  Eigen::Matrix3d normal_stress = Eigen::Matrix3d::Zero();
+  double k0_normal_forces = 0.0;          ///< K0 of normal_stress
+  double k0_first_order = 0.0;            ///< K0 of eq. (13) from c2 and f2 (first_order_k0)
   double stiffness_level = 0.0;           ///< kappa = (E~ / sigma11)^(2/3)
   Eigen::Matrix3d fabric = Eigen::Matrix3d::Zero();  ///< <n (x) n> over backbone contacts
   double c2 = 0.0;                        ///< <n1^2> - 1/3, eq. (11)
@@ -41,6 +45,10 @@ struct StateSummary {
 };
 
 StateSummary summarize(const Packing& packing, const ContactNetwork& network);
+
+/// Eq. (13) as corrected (docs/seed-corrections.md item 3): the normal forces' K0 to first
+/// order in the anisotropies, (2 - 3(c2 + f2)) / (2 + 6(c2 + f2)).
+double first_order_k0(double c2, double f2);
 
 /// f2 of eq. (12) from per-contact normal forces (normalised by their mean) and the
 /// components n1 of their normals; see docs/info.md for the estimator.

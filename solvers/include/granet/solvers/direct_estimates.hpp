@@ -2,8 +2,7 @@
 // The estimates of the seed's Sec. VI.A evaluated from their definitions, contact by contact,
 // with the stiffnesses of the moduli computation: the Voigt tensor (affine field), the Voigt
 // tensor with a common spin of all grains, and the Reuss proportional-load compliance S_P^R
-// (trial force increments proportional to the current forces), and the stress ratio of the
-// normal forces. They are the references of the
+// (trial force increments proportional to the current forces). They are the references of the
 // closed forms in estimates.hpp, which add the seed's decoupling approximations; derivations in
 // docs/moduli.md. Trilinos-free.
 #include "granet/core/packing.hpp"
@@ -19,9 +18,6 @@ struct DirectEstimates {
   /// S_P^R = sum_c (F_N^2 / K_N + |F_T|^2 / K_T) / (Omega sigma11^2) [1/Pa]: the energy of the
   /// trial increments dF_c = delta F_c, normalised as the measured S_P (docs/seed-corrections.md item 5).
   double reuss_compliance = 0;
-  /// (s22 + s33) / (2 s11) of s = sum_c F_N n (x) r / Omega, the stress of the normal forces
-  /// alone: what eq. (13) expands (it leaves out the tangential forces' share of the stress).
-  double k0_normal_forces = 0;
 };
 
 /// `stress` is the network's sigma (eq. 5); S_P^R is NaN unless sigma11 > 0.
