@@ -34,6 +34,8 @@ VARIANTS = {
     "tangential damping 0.5": ["--tangential-damping", "0.5"],
     "dt 0.05": ["--dt-fraction", "0.05"],
     "no unloading rescale": ["--no-unloading-rescale"],
+    "mu 0.1": ["--mu", "0.1"],
+    "mu 0.5": ["--mu", "0.5"],
 }
 REPORTED = [1e4, 1e5, 1e6, 31.2e6]
 
@@ -80,18 +82,21 @@ def main():
         results = {n: j.result() for n, j in jobs.items()}
     table = []
     print("| variant | K0 at " + " | ".join(f"{s / 1e6:g} MPa" for s in REPORTED) +
-          " | c̃2, f̃2 at 31.2 MPa | z* at 31.2 MPa | at Coulomb's limit, 31.2 MPa | wall s |")
-    print("|---|" + "---|" * (len(REPORTED) + 4))
+          " | c̃2, f̃2 at 31.2 MPa | K0 of the normal forces, of eq. (13), at 31.2 MPa"
+          " | z* at 31.2 MPa | at Coulomb's limit, 31.2 MPa | wall s |")
+    print("|---|" + "---|" * (len(REPORTED) + 5))
     for n in names:
         r = results[n]
         if r["exit_status"] != 0 or not r["rows"]:
-            print(f"| {n} | exit {r['exit_status']} |" + " |" * (len(REPORTED) + 3))
+            print(f"| {n} | exit {r['exit_status']} |" + " |" * (len(REPORTED) + 4))
             continue
         top = nearest(r["rows"], REPORTED[-1])
         slip = [lv.get("near_coulomb_fraction") for lv in r["levels"] if lv.get("branch") == "loading"]
         k0 = [float(nearest(r["rows"], s)["K0"]) for s in REPORTED]
+        # Rows of runs recorded before `info` reported them have no such columns.
+        parts = [f"{float(top[key]):.3f}" if top.get(key) else "–" for key in ("K0_normal_forces", "K0_first_order")]
         print(f"| {n} | " + " | ".join(f"{k:.3f}" for k in k0) +
-              f" | {float(top['c2']):.3f}, {float(top['f2']):.3f} | {float(top['z_star']):.2f} | "
+              f" | {float(top['c2']):.3f}, {float(top['f2']):.3f} | {', '.join(parts)} | {float(top['z_star']):.2f} | "
               f"{slip[-1]:.3f} | {r['seconds']:.0f} |")
         for row in r["rows"]:
             table.append({"variant": n, "sigma11": row["sigma11"], "K0": row["K0"], "c2": row["c2"], "f2": row["f2"],

@@ -73,6 +73,11 @@ def walls(results):
     return "/".join(f"{x['wall_seconds']:.0f}" for x in results)
 
 
+def steps(results):
+    """Thousands of DEM steps per sample, every stage: unlike wall seconds, not moved by load."""
+    return "/".join(f"{sum(st['steps'] for st in x.get('stages', [])) / 1000:.0f}" for x in results)
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("granet")
@@ -92,13 +97,13 @@ def main():
         results = {key: job.result() for key, job in jobs.items()}
         paths = {} if args.no_path else {s: pool.submit(compress, args.granet, args.directory, s, []) for s in states}
         paths = {s: job.result() for s, job in paths.items()}
-    print("| state | samples | Φ | z | z* | x0 | K0 | c̃2 | f̃2 | |σ_shear|/σ1 max | wall s per sample |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|")
+    print("| state | samples | Φ | z | z* | x0 | K0 | c̃2 | f̃2 | |σ_shear|/σ1 max | steps (thousands) | wall s per sample |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
     for s in states:
         r = [results[(s, k)] for k in range(1, args.samples + 1)]
         ok = [x for x in r if x.get("exit_status") == 0]
         if not ok:
-            print(f"| {s} | 0 of {len(r)} converged | | | | | | | | | |")
+            print(f"| {s} | 0 of {len(r)} converged | | | | | | | | | | |")
             continue
         shear = max(max(abs(x["sigma"][0][1]), abs(x["sigma"][1][2]), abs(x["sigma"][0][2])) / x["sigma"][0][0] for x in ok)
         print(f"| {s} | {len(ok)}" + ("" if len(ok) == len(r) else f" of {len(r)}") +
@@ -106,20 +111,24 @@ def main():
               f" | {spread([x['z_star'] for x in ok], 2)} | {spread([100 * x['x0'] for x in ok], 1)} %"
               f" | {spread([x['K0'] for x in ok], 3)} | {spread([x['c2'] for x in ok], 3)}"
               f" | {spread([x['f2'] for x in ok], 3)} | {shear:.1e}"
-              f" | {walls(r)} |")
+              f" | {steps(r)} | {walls(r)} |")
     if paths:
         print()
-        print("| state | Φ start → top → end | z | z* | K0 | c̃2 at top, end | path |")
-        print("|---|---|---|---|---|---|---|")
+        print("| state | Φ start → top → end | z | z* | K0 | c̃2 at top, end | f̃2 at top"
+              " | K0 of the normal forces, of eq. (13), at top | path |")
+        print("|---|---|---|---|---|---|---|---|---|")
         for s, (status, rows) in paths.items():
             if not rows:
-                print(f"| {s} | ({status}) | | | | | |")
+                print(f"| {s} | ({status}) | | | | | | | |")
                 continue
             top = max(rows, key=lambda row: float(row["sigma11"]))
             first, last = rows[0], rows[-1]
             f = lambda key, d: f"{float(first[key]):.{d}f} → {float(top[key]):.{d}f} → {float(last[key]):.{d}f}"
+            # Paths tabulated before `info` reported the normal forces' K0 lack those columns.
+            parts = [f"{float(top[key]):.3f}" if top.get(key) else "–" for key in ("K0_normal_forces", "K0_first_order")]
             print(f"| {s} | {f('phi', 4)} | {f('z', 2)} | {f('z_star', 2)} | {f('K0', 3)} | "
-                  f"{float(top['c2']):.3f}, {float(last['c2']):.3f} | {status} |")
+                  f"{float(top['c2']):.3f}, {float(last['c2']):.3f} | {float(top['f2']):.3f} | {', '.join(parts)}"
+                  f" | {status} |")
 
 
 if __name__ == "__main__":

@@ -43,6 +43,7 @@ struct StudyCommandOptions {
   bool fixed_shear = false;
   bool axial_dilation = false;
   bool damped_dynamics = false;
+  std::optional<double> time_step_fraction;
   std::size_t jobs = 0;
   bool no_plots = false;
   std::string python = GRANET_PYTHON;
@@ -69,13 +70,15 @@ StudyDescription describe_study(const StudyCommandOptions& o) {
   // A study.json without fixed_shear was written before shear-stress control: its states were
   // made with the shear strains held, and its rerun continues it so; one without
   // axial_dilation, before DLo was dilated along every axis; one without damped_dynamics, before
-  // the frictionless stages were minimised by FIRE.
+  // the frictionless stages were minimised by FIRE; one without time_step_fraction, before the
+  // time step was 0.2.
   auto read_stored = [&](StudyDescription& into) {
     const nlohmann::json j = read_json_file(stored_path);
     read_study_description(j, stored_path, into);
     if (j.is_object() && !j.contains("fixed_shear")) into.fixed_shear = true;
     if (j.is_object() && !j.contains("axial_dilation")) into.axial_dilation = true;
     if (j.is_object() && !j.contains("damped_dynamics")) into.damped_dynamics = true;
+    if (j.is_object() && !j.contains("time_step_fraction")) into.time_step_fraction = 0.1;
   };
   StudyDescription d;
   if (stored) read_stored(d);
@@ -94,6 +97,7 @@ StudyDescription describe_study(const StudyCommandOptions& o) {
   if (o.fixed_shear) d.fixed_shear = true;
   if (o.axial_dilation) d.axial_dilation = true;
   if (o.damped_dynamics) d.damped_dynamics = true;
+  if (o.time_step_fraction) d.time_step_fraction = *o.time_step_fraction;
   d.validate();
   if (stored) {
     StudyDescription before;
@@ -259,6 +263,8 @@ void register_study_command(CLI::App& app, const MpiSession& mpi) {
               "DLo dilated along axis 1 only, the former DLo (prepare --axial-dilation)");
   c->add_flag("--damped-dynamics", o->damped_dynamics,
               "Frictionless stages by damped dynamics instead of FIRE, the former route (prepare --damped-dynamics)");
+  c->add_option("--dt-fraction", o->time_step_fraction,
+                "Time step of preparation and path, as a fraction of min sqrt(m*/K_N) (default 0.2)");
   c->add_option("--preparation-inertia", o->preparation_inertia, "Inertia number of the preparation (default 1e-3)")->check(positive_number());
   c->add_option("--path-inertia", o->path_inertia, "Inertia number of the path (default 1e-3)")->check(positive_number());
   c->add_option("--stabilization", o->stabilization_steps, "Steps at fixed stress before a level is stored (default 2000)");

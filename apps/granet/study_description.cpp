@@ -32,6 +32,7 @@ void StudyDescription::validate() const {
   for (const std::string& law : laws) network::parse_contact_law(law);
   GRANET_REQUIRE(preparation_inertia > 0.0 && path_inertia > 0.0, "study: inertia numbers must be positive");
   GRANET_REQUIRE(stabilization_steps >= 0, "study: stabilization_steps: not negative");
+  GRANET_REQUIRE(time_step_fraction > 0.0 && time_step_fraction <= 0.5, "study: time_step_fraction: in (0, 0.5]");
   GRANET_REQUIRE(solver == "direct" || solver == "iterative", "study: solver: direct or iterative");
 }
 
@@ -61,6 +62,7 @@ void read_study_description(const nlohmann::json& j, const std::string& source, 
       else if (key == "fixed_shear") d.fixed_shear = value.get<bool>();
       else if (key == "axial_dilation") d.axial_dilation = value.get<bool>();
       else if (key == "damped_dynamics") d.damped_dynamics = value.get<bool>();
+      else if (key == "time_step_fraction") d.time_step_fraction = value.get<double>();
       else throw InputError(source + ": unknown field '" + key + "' (docs/study.md lists the fields)");
     }
   } catch (const nlohmann::json::exception& e) {
@@ -82,7 +84,8 @@ nlohmann::json to_json(const StudyDescription& d) {
           {"solver", d.solver},
           {"fixed_shear", d.fixed_shear},
           {"axial_dilation", d.axial_dilation},
-          {"damped_dynamics", d.damped_dynamics}};
+          {"damped_dynamics", d.damped_dynamics},
+          {"time_step_fraction", d.time_step_fraction}};
 }
 
 }  // namespace granet::apps

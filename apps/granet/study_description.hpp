@@ -31,6 +31,9 @@ struct StudyDescription {
   /// Frictionless stages by the damped dynamics instead of FIRE (prepare --damped-dynamics), the
   /// route until 24 December 2026 (the studies made before: their study.json lacks the field).
   bool damped_dynamics = false;
+  /// The DEM's time step in preparation and path (prepare/compress --dt-fraction); 0.1 until
+  /// 24 December 2026 (the studies made before: their study.json lacks the field).
+  double time_step_fraction = 0.2;
 
   StudyDescription();
   /// Throws InputError naming the field for a bad value.

@@ -92,6 +92,7 @@ void run_series_dem(const StudyDescription& d, const StudySeries& s, std::mutex&
     o.fixed_shear = d.fixed_shear;
     o.axial_dilation = d.axial_dilation;
     o.minimise = !d.damped_dynamics;
+    o.parameters.time_step_fraction = d.time_step_fraction;
     const dynamics::PreparationResult made =
         dynamics::prepare(o, [&](const std::string& stage, const dynamics::Engine& e, const dynamics::EquilibriumReport& r) {
           if (!progress.running) return;
@@ -120,6 +121,7 @@ void run_series_dem(const StudyDescription& d, const StudySeries& s, std::mutex&
     o.inertia = d.path_inertia;
     o.fixed_shear = d.fixed_shear;
     o.stabilization_steps = d.stabilization_steps;
+    o.parameters.time_step_fraction = d.time_step_fraction;
     const std::vector<dynamics::PathState> level = dynamics::oedometric_path(
         start.packing, o, [&](double sigma1, const dynamics::Engine& e, const dynamics::EquilibriumReport& r) {
           if (!progress.running) return;

@@ -77,6 +77,12 @@ void write_options(const OptionNumbers& options, PackingState& state) {
   for (const auto& [name, value] : options) state.run_numbers[name] = value;
 }
 
+namespace {
+bool ends_with(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+}  // namespace
+
 void require_same_options(const PackingState& checkpoint, const OptionNumbers& options, const std::string& where) {
   for (const auto& [name, value] : options) {
     const auto found = checkpoint.run_numbers.find(name);
@@ -89,6 +95,11 @@ void require_same_options(const PackingState& checkpoint, const OptionNumbers& o
       message.precision(17);
       message << where << ": run/" << name << " = " << found->second << " in the checkpoint, " << value
               << " in this run: resume with the options of the run that wrote it";
+      // The time step's default changed on 24 December 2026 (0.1 to 0.2): name the flag.
+      if (ends_with(name, "time_step_fraction")) {
+        message.precision(6);
+        message << " (--dt-fraction " << found->second << ")";
+      }
       throw InputError(message.str());
     }
   }

@@ -40,10 +40,10 @@ void Engine::fire_check() {
   // P = 0 (everything at rest, as at the start) counts as uphill, as in Guenole et al.
   if (power() > 0.0) {
     if (++fire_.downhill_steps > FireParameters::delay) {
-      fire_.step_scale = std::min(fire_.step_scale * FireParameters::grow, largest_step_scale());
+      fire_.step_scale = std::min(fire_.step_scale * FireParameters::grow, FireParameters::largest_step);
       fire_.alpha *= FireParameters::alpha_shrink;
     }
-    dt_ = fire_.step_scale * pending_dt_;
+    dt_ = fire_.step_scale * pending_fire_dt_;
     return;
   }
   ++fire_.uphill_steps;
@@ -52,7 +52,7 @@ void Engine::fire_check() {
   if (fire_.steps > FireParameters::delay)
     fire_.step_scale = std::max(fire_.step_scale * FireParameters::shrink, FireParameters::smallest_step);
   fire_.alpha = FireParameters::alpha_start;
-  dt_ = fire_.step_scale * pending_dt_;
+  dt_ = fire_.step_scale * pending_fire_dt_;
   // Half a step (the new, shorter one, as LAMMPS' min_style fire does) back, then stop: the
   // grains (not the cell, whose step is at most FireParameters::cell_step of a contact's
   // overlap) return to about where the power changed sign.
@@ -67,12 +67,6 @@ void Engine::fire_check() {
       const int a = kShearAxes[k][0], b = kShearAxes[k][1];
       velocity_gradient_(a, b) = velocity_gradient_(b, a) = 0.0;
     }
-}
-
-double Engine::largest_step_scale() const {
-  // FIRE's dt_max: 10 dt_MD at the default fraction 0.1, and never above 1.0 sqrt(m*/K_N) of
-  // the stiffest contact whatever --dt-fraction is (fire.hpp).
-  return std::min(FireParameters::largest_step, FireParameters::largest_step_fraction / parameters_.time_step_fraction);
 }
 
 void Engine::limit_fire_displacement() {
@@ -94,13 +88,13 @@ void Engine::limit_fire_displacement() {
   const double reach = FireParameters::largest_displacement * smallest_radius_;
   if (largest2 * dt_ * dt_ <= reach * reach) return;
   const double limited = reach / std::sqrt(largest2);
-  if (limited < FireParameters::smallest_step * pending_dt_) {
+  if (limited < FireParameters::smallest_step * pending_fire_dt_) {
     char speed[32];
     std::snprintf(speed, sizeof speed, "%.3g", std::sqrt(largest2));
     throw NumericalError("the DEM blew up at step " + std::to_string(step_ + 1) + " while minimising: grain " +
                          std::to_string(template_.id[fastest]) + " moves at " + speed +
-                         " m/s, a tenth of the smallest radius in less than FIRE's smallest step; try a smaller "
-                         "--dt-fraction or --damped-dynamics");
+                         " m/s, a tenth of the smallest radius in less than FIRE's smallest step; try "
+                         "--damped-dynamics");
   }
   dt_ = limited;
 }

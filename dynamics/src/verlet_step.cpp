@@ -34,6 +34,7 @@ void Engine::update_time_step() {
     smallest2 = std::min(smallest2, pair_reduced_mass_[p] / law_.normal_stiffness(pair_diameter_[p], overlap));
   }
   pending_dt_ = parameters_.time_step_fraction * std::sqrt(smallest2);
+  pending_fire_dt_ = FireParameters::md_step_fraction * std::sqrt(smallest2);
 }
 
 void Engine::kick(double half_step) {
@@ -76,7 +77,7 @@ void Engine::finish_step() {
   time_ += dt_;
   ++step_;
   // FIRE's step is a multiple of the MD one (fire_check may change it at the next step).
-  dt_ = fire_.active ? fire_.step_scale * pending_dt_ : pending_dt_;
+  dt_ = fire_.active ? fire_.step_scale * pending_fire_dt_ : pending_dt_;
 }
 
 void Engine::run(std::int64_t steps) {

@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <set>
+#include <utility>
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.hpp"
@@ -23,6 +25,17 @@ std::string start_file(const std::string& name) {
   const std::string path = testing::scratch_path(name);
   write_plain_text(path, testing::perturbed_fcc(3, 1e-3, 1.5e-4, 0.001, 5e-5, 3));
   return path;
+}
+
+/// The pairs of the contacts whose normal force exceeds 1e-4 of the mean (the force
+/// criterion's scale).
+std::set<std::pair<std::size_t, std::size_t>> loaded_contacts(const Packing& p) {
+  double mean = 0.0;
+  for (const StoredContact& c : p.contacts) mean += c.normal_force / static_cast<double>(p.contacts.size());
+  std::set<std::pair<std::size_t, std::size_t>> loaded;
+  for (const StoredContact& c : p.contacts)
+    if (c.normal_force > 1e-4 * mean) loaded.insert(std::minmax(c.i, c.j));
+  return loaded;
 }
 
 /// Largest displacement between two states of the force-carrying grains of `a` (rattlers
@@ -81,7 +94,10 @@ TEST(RelaxCli, AnEquilibratedPackingStaysWhereItIs) {
     const Packing before = read_packing(input).packing;
     const Packing after = read_granet_hdf5_state(again, -1).packing;
     EXPECT_LT(largest_displacement(before, after, relaxed), 1.2e-8) << input;
-    EXPECT_EQ(after.contacts.size(), relaxed.contacts.size()) << input;
+    // The contacts that carry force: one whose force is below the force criterion's 1e-4 of the
+    // mean is, within the criteria, as good as open, and may close or open within that motion
+    // (at the time step of 0.2 one of 397 closed, carrying 1.4e-5 of the mean).
+    EXPECT_EQ(loaded_contacts(after), loaded_contacts(relaxed)) << input;
   }
 }
 

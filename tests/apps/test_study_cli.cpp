@@ -196,6 +196,7 @@ TEST_F(StudyCli, ANewStudyRecordsTodaysProtocols) {
   EXPECT_EQ(stored.at("fixed_shear"), false);
   EXPECT_EQ(stored.at("axial_dilation"), false);
   EXPECT_EQ(stored.at("damped_dynamics"), false);
+  EXPECT_EQ(stored.at("time_step_fraction"), 0.2);
 }
 
 TEST_F(StudyCli, AnotherDescriptionInTheSameDirectoryIsRefused) {
@@ -203,6 +204,21 @@ TEST_F(StudyCli, AnotherDescriptionInTheSameDirectoryIsRefused) {
   const CommandResult r = run(granet_command("study --no-plots --quiet --n 50 --out " + directory_), true);
   EXPECT_EQ(r.exit_code, 2) << r.out;
   EXPECT_NE(r.out.find("describes another study"), std::string::npos) << r.out;
+}
+
+// --dt-fraction reaches both the preparation and the path: every stored state records it.
+TEST(StudyCliTimeStep, TheTimeStepOptionReachesPreparationAndPath) {
+  const std::string directory = testing::scratch_path("study-dt");
+  std::filesystem::remove_all(directory);
+  const CommandResult r = run(granet_command(
+      "study --no-plots --quiet --states DHi --n 60 --sigma1 1e4,1e5 --no-unload --laws hertz --preparation-inertia 3e-2 "
+      "--path-inertia 3e-2 --stabilization 500 --dt-fraction 0.15 --out " + directory));
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const std::string file = directory + "/DHi_s1.h5";
+  ASSERT_EQ(count_granet_hdf5_states(file), 2u);
+  for (long k = 0; k < 2; ++k)
+    EXPECT_EQ(read_granet_hdf5_state(file, k).run_numbers.at("time_step_fraction"), 0.15) << "state " << k;
+  EXPECT_EQ(nlohmann::json::parse(read_text(directory + "/study.json")).at("time_step_fraction"), 0.15);
 }
 
 // A study.json from before shear-stress control, DLo's dilation along every axis and FIRE's
@@ -220,6 +236,7 @@ TEST(StudyCliStored, AStoredDescriptionWithoutTheNewerFieldsKeepsTheFormerProtoc
   EXPECT_NE(r.out.find("\"fixed_shear\":true"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("\"axial_dilation\":true"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("\"damped_dynamics\":true"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"time_step_fraction\":0.1"), std::string::npos) << r.out;
 }
 
 }  // namespace

@@ -14,7 +14,7 @@ TEST(EquilibriumMeasures, EngineAndInfoAgreeOnTheSameState) {
   Packing start = testing::perturbed_fcc(3, 1e-3, 1.5e-4, 1e-3, 1e-3, 7);
   start.material.friction = 0.3;
   dynamics::Engine engine(start, dynamics::EngineParameters{}, dynamics::CellControl::isotropic(1e5));
-  engine.run(3000);  // mid-way: grains moving, forces out of balance, tangential springs loaded
+  engine.run(1500);  // mid-way: grains moving, forces out of balance, tangential springs loaded
   const dynamics::EquilibriumReport report = engine.equilibrium(dynamics::EquilibriumCriteria{});
   const Packing state = engine.packing();
   const network::StateSummary summary = network::summarize(state, network::build_contact_network(state));

@@ -72,10 +72,13 @@ TEST(Minimisation, LandsWhereDampedDynamicsLands) {
   ASSERT_TRUE(by_fire.converged && by_dynamics.converged);
   EXPECT_LT((fire.cell_matrix() - dynamics.cell_matrix()).norm() / dynamics.cell_matrix().norm(), 1e-7);
   // The same minimum: the same contacts, carrying the same normal forces, except contacts at
-  // the verge of opening (below 1e-3 of the mean force), which either road may leave shut or
-  // open. Measured: every force agrees to 1e-4 of the mean but those of grain 25, held by
-  // weak contacts (1 % of the mean force), two of which are open in one state and shut (at
-  // 1e-5 of the mean) in the other: its other contacts differ by 1.5e-4, hence 2e-4. (Positions
+  // the verge of opening (below 2e-3 of the mean force), which either road may leave shut or
+  // open. Measured at the time step of 0.2 (the default since 24 December 2026): every force
+  // agrees to 7e-4 of the mean, and one contact (grains 49-96) carries 1.3e-3 of the mean in
+  // FIRE's state and is open in the dynamics', hence 1e-3 and 2e-3. (At 0.1 the forces agreed
+  // to 1.5e-4, grain 25's weak contacts aside: the dynamics' longer step ends it on a
+  // neighbouring minimum of this near-degenerate crystal, one whose forces differ by far less
+  // than a different contact network's would, ~1e-1 of the mean.) (Positions
   // are a worse measure: a rigid translation is free, and the softest modes turn the criteria's
   // force imbalance into displacements of up to 1e-3 of a diameter.)
   const auto forces = [](const Packing& p) {
@@ -90,8 +93,8 @@ TEST(Minimisation, LandsWhereDampedDynamicsLands) {
     for (const auto& [pair, f] : from) {
       const auto found = other.find(pair);
       const double other_force = found == other.end() ? 0.0 : found->second;
-      if (f < 1e-3 * mean_force && other_force < 1e-3 * mean_force) continue;
-      EXPECT_NEAR(f / mean_force, other_force / mean_force, 2e-4) << name << " " << pair.first << "-" << pair.second;
+      if (f < 2e-3 * mean_force && other_force < 2e-3 * mean_force) continue;
+      EXPECT_NEAR(f / mean_force, other_force / mean_force, 1e-3) << name << " " << pair.first << "-" << pair.second;
     }
   };
   expect_in(by_fire_pair, by_dynamics_pair, "FIRE's contact");
@@ -129,8 +132,9 @@ TEST(Minimisation, CompressesAGasAtItsOwnCellStepNotTheDynamicsRateCap) {
   dynamics.run(steps);
   EXPECT_LE(largest_step, FireParameters::cell_step * overlap_strain * (1.0 + 1e-12));
   EXPECT_GT(largest_step, 0.99 * FireParameters::cell_step * overlap_strain) << "the cell ran at its cap";
-  // Measured: 19 times (the dynamics' cell at its cap moves 3e-7 a step, FIRE's 6.4e-6).
-  EXPECT_GT(fire.strain()(0, 0), 10.0 * dynamics.strain()(0, 0))
+  // Measured: 9.5 times (the dynamics' cell at its cap moves 6.6e-7 a step at the time step of
+  // 0.2, 3e-7 at the former 0.1; FIRE's 6.4e-6, whatever the time step).
+  EXPECT_GT(fire.strain()(0, 0), 5.0 * dynamics.strain()(0, 0))
       << "FIRE " << fire.strain()(0, 0) << ", the dynamics " << dynamics.strain()(0, 0);
   EXPECT_GT(fire.solid_fraction(), 0.36) << "the gas, at 0.35, was compressed";
   // Nor does a rate cap higher than FIRE's step lift it (a fast assembly's, here 1000 times the

@@ -116,6 +116,7 @@ TEST(PreparationStages, EveryProtocolGivesTheStateOfTheFormerCodeBitForBit) {
     o.parameters.cell_damping = 1.0;  // the default then
     o.axial_dilation = true;          // DLo's dilation then
     o.minimise = false;               // the damped dynamics, the only route then
+    o.parameters.time_step_fraction = 0.1;  // the default then
     const PreparationResult r = prepare(o);
     EXPECT_EQ(fingerprint(r.state), value) << state << " (" << r.state.step << " steps)";
   }
@@ -127,18 +128,32 @@ TEST(PreparationStages, EveryProtocolGivesTheStateOfTheFormerCodeBitForBit) {
 TEST(PreparationStages, TodaysDloIsPinnedBitForBit) {
   PreparationOptions o = pinned("DLo");
   o.minimise = false;
+  o.parameters.time_step_fraction = 0.1;  // the default then
   const PreparationResult r = prepare(o);
   EXPECT_EQ(fingerprint(r.state), 17768140614536736110ull) << r.state.step << " steps";
 }
 
 // DHi and DLo by today's defaults, their frictionless stage minimised by FIRE, pinned the same
-// way (the values this test printed when FIRE's steps were last changed, 0b2be6c's limits; Release
-// build of tools/setup.sh, GCC 12, x86-64).
+// way (the values this test printed when the dynamics' time step became 0.2 of sqrt(m*/K_N),
+// FIRE's own dt_MD staying 0.1 of it; Release build of tools/setup.sh, GCC 12, x86-64), and at
+// the former time step of 0.1 the values of 0b2be6c (FIRE's limits), which must not have
+// moved: only the default changed.
 TEST(PreparationStages, TodaysMinimisedStatesArePinnedBitForBit) {
-  const std::pair<const char*, std::uint64_t> expected[] = {{"DHi", 17634714075159019839ull}, {"DLo", 5863786026737716173ull}};
-  for (const auto& [state, value] : expected) {
-    const PreparationResult r = prepare(pinned(state));
-    EXPECT_EQ(fingerprint(r.state), value) << state << " (" << r.state.step << " steps)";
+  struct Pin {
+    const char* state;
+    double time_step_fraction;
+    std::uint64_t value;
+  };
+  const Pin expected[] = {{"DHi", 0.2, 16807241736507264532ull},
+                          {"DLo", 0.2, 12651783525389284675ull},
+                          {"DHi", 0.1, 17634714075159019839ull},
+                          {"DLo", 0.1, 5863786026737716173ull}};
+  for (const Pin& pin : expected) {
+    PreparationOptions o = pinned(pin.state);
+    o.parameters.time_step_fraction = pin.time_step_fraction;
+    const PreparationResult r = prepare(o);
+    EXPECT_EQ(fingerprint(r.state), pin.value)
+        << pin.state << " at dt " << pin.time_step_fraction << " (" << r.state.step << " steps)";
   }
 }
 

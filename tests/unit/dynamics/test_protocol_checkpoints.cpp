@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <map>
+#include <sstream>
 #include <string>
 
 #include "granet/core/error.hpp"
@@ -108,6 +109,15 @@ TEST(ProtocolCheckpoints, PreparationResumedInEitherStageEndsBitwiseAsUninterrup
   const std::string other_route = refusal(by_fire, resume);
   EXPECT_NE(other_route.find("resume it with --damped-dynamics"), std::string::npos)
       << (other_route.empty() ? "a damped-dynamics checkpoint was resumed by FIRE" : other_route);
+  // Another time step (its default changed on 24 December 2026, 0.1 to 0.2): refused, naming
+  // the flag and the checkpoint's value.
+  PreparationOptions other_step = small_dlo();
+  other_step.parameters.time_step_fraction = 0.5 * small_dlo().parameters.time_step_fraction;
+  const std::string other_dt = refusal(other_step, resume);
+  std::ostringstream flag;
+  flag << "(--dt-fraction " << small_dlo().parameters.time_step_fraction << ")";
+  EXPECT_NE(other_dt.find("run/prepare_time_step_fraction"), std::string::npos) << other_dt;
+  EXPECT_NE(other_dt.find(flag.str()), std::string::npos) << other_dt;
 }
 
 TEST(ProtocolCheckpoints, MinimisedPreparationResumedUnderOrAfterTheOverpressureEndsBitwise) {

@@ -148,8 +148,6 @@ private:
   /// of the smallest radius; throws NumericalError if that takes it below FIRE's smallest step
   /// (fire.cpp).
   void limit_fire_displacement();
-  /// FIRE's dt_max / dt_MD for this engine's time-step fraction.
-  double largest_step_scale() const;
   /// Throws NumericalError naming the step and grain when the state is no longer physical
   /// (blow_up_check.cpp).
   void check_blow_up() const;
@@ -196,6 +194,7 @@ private:
   // Time.
   double dt_ = 0.0;
   double pending_dt_ = 0.0;  ///< step to use from the next step on (set at rebuilds)
+  double pending_fire_dt_ = 0.0;  ///< FIRE's dt_MD from the next step on (fire.hpp; set at rebuilds)
   double time_ = 0.0;
   std::int64_t step_ = 0;
   std::size_t sliding_ = 0;

@@ -18,8 +18,10 @@ struct EngineParameters {
   /// this fraction of its magnitude when it accelerates the grain. 0 = off. (Stored as
   /// run/local_damping; files written before the rename have run/global_damping.)
   double local_damping = 0.0;
-  /// Time step = fraction * min over contacts of sqrt(m* / K_N) (the period is 2 pi times that).
-  double time_step_fraction = 0.1;
+  /// Time step = fraction * min over contacts of sqrt(m* / K_N) (the period is 2 pi times that,
+  /// 31 steps at 0.2). 0.2 since 24 December 2026 (0.1 before): the same states, in their
+  /// classes, in 2-4 times fewer steps (docs/dynamics.md, "Integration").
+  double time_step_fraction = 0.2;
   /// Verlet skin, as a fraction of the smallest diameter.
   double skin_fraction = 0.1;
   /// Cell inertia W = factor * total grain mass: the cell length l_a moves like a piston of

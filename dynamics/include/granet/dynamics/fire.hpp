@@ -9,16 +9,24 @@
 
 namespace granet::dynamics {
 
-/// Guenole et al.'s Table 1 values (dt_max in units of the DEM's step, below), and the cell's
-/// step.
+/// Guenole et al.'s Table 1 values (dt_max and dt_min in units of FIRE's own dt_MD, below), and
+/// the cell's step.
 struct FireParameters {
+  /// FIRE's dt_MD, the unit of its steps: this fraction of min sqrt(m*/K_N), whatever
+  /// --dt-fraction (which sets the dynamics' step). FIRE's path is fictitious and its step
+  /// adapts; tying it to the dynamics' step made the default's change from 0.1 to 0.2 (24
+  /// December 2026) a change of FIRE's first, smallest and (but for the bound then in force)
+  /// longest steps, for 31 % more steps on the six 4000-grain frictionless stages of seeds 1-3
+  /// (1285 against 980 thousand, docs/dynamics.md). 0.1, the former default: FIRE's states are
+  /// those of before, bit for bit.
+  static constexpr double md_step_fraction = 0.1;
   static constexpr int delay = 20;                 ///< N_delay: downhill steps before dt grows
   static constexpr double grow = 1.1;              ///< f_inc
   static constexpr double shrink = 0.5;            ///< f_dec
   static constexpr double alpha_start = 0.25;      ///< alpha_start
   static constexpr double alpha_shrink = 0.99;     ///< f_alpha
-  /// dt_max / dt_MD: Guenole's 10. The engine's dt_MD is 0.1 sqrt(m*/K_N) of the stiffest
-  /// contact at the default --dt-fraction; velocity Verlet on a grain with z = 6 such contacts
+  /// dt_max / dt_MD: Guenole's 10, 1.0 sqrt(m*/K_N) of the stiffest contact; velocity Verlet on a
+  /// grain with z = 6 such contacts
   /// is stable below 2 sqrt(m/(z K_N)) ~ 0.8-1.2 sqrt(m*/K_N) (m between m* and 2 m*), so the
   /// longest step can be unstable for the stiffest modes: FIRE's power test sees the energy
   /// rise and halves the step: stability rests on that test, not on a margin. Most contacts are
@@ -26,9 +34,6 @@ struct FireParameters {
   /// steps than the 5 of before (1000 grains, seeds 1-3: 76-90 thousand against 97-176; 4000
   /// grains: 129-146 against 210; docs/dynamics.md).
   static constexpr double largest_step = 10.0;
-  /// The same bound in units of sqrt(m*/K_N), whatever --dt-fraction is (K_N grows as a Hertz
-  /// contact is pressed between the rebuilds that update dt_MD).
-  static constexpr double largest_step_fraction = 1.0;
   static constexpr double smallest_step = 0.02;    ///< dt_min / dt_MD
   /// The cell's strain in one step, at most this fraction of a contact's overlap under the
   /// reference stress, (sigma_ref / E~)^(2/3), whatever the dynamics' rate cap. That cap follows
