@@ -29,8 +29,8 @@ TEST(InfoCli, JsonOfSimpleCubicHasTheExactValues) {
   const std::string path = testing::scratch_path("sc.txt");
   write_plain_text(path, p);
   const nlohmann::json j = info_json(path);
-  for (const char* key : {"N", "Nc", "z", "z_star", "x0", "phi", "sigma", "P", "K0", "kappa", "fabric", "c2", "f2",
-                          "force_imbalance", "torque_imbalance"}) {
+  for (const char* key : {"N", "Nc", "z", "z_star", "x0", "phi", "sigma", "P", "K0", "K0_normal_forces",
+                          "K0_first_order", "kappa", "fabric", "c2", "f2", "force_imbalance", "torque_imbalance"}) {
     EXPECT_TRUE(j.contains(key)) << key;
   }
   EXPECT_EQ(j["N"], 64);
@@ -46,6 +46,8 @@ TEST(InfoCli, JsonOfSimpleCubicHasTheExactValues) {
   EXPECT_NEAR(j["sigma"][1][1].get<double>(), force / (a * a), 1e-9 * force / (a * a));
   EXPECT_NEAR(j["sigma"][0][1].get<double>(), 0.0, 1e-6);
   EXPECT_NEAR(j["K0"].get<double>(), 1.0, 1e-12);
+  EXPECT_NEAR(j["K0_normal_forces"].get<double>(), 1.0, 1e-12);  // no tangential force: K0's own
+  EXPECT_NEAR(j["K0_first_order"].get<double>(), 1.0, 1e-11);     // c2 = f2 = 0
   EXPECT_NEAR(j["c2"].get<double>(), 0.0, 1e-12);
   EXPECT_NEAR(j["f2"].get<double>(), 0.0, 1e-12);
   EXPECT_NEAR(j["fabric"][2][2].get<double>(), 1.0 / 3.0, 1e-12);

@@ -44,8 +44,21 @@ TEST(PrepareCli, MakesAStateAndTheCompressionPathTabulates) {
   std::string header, line;
   std::getline(lines, header);
   EXPECT_EQ(header.rfind("index,label,sigma11", 0), 0u) << header;
+  const auto fields = [](const std::string& row) {
+    std::size_t commas = 0;
+    bool quoted = false;
+    for (char c : row) {
+      if (c == '"') quoted = !quoted;
+      if (c == ',' && !quoted) ++commas;
+    }
+    return commas + 1;
+  };
+  EXPECT_NE(header.find(",K0_normal_forces,K0_first_order"), std::string::npos) << header;
   int rows = 0;
-  while (std::getline(lines, line)) ++rows;
+  while (std::getline(lines, line)) {
+    EXPECT_EQ(fields(line), fields(header)) << line;
+    ++rows;
+  }
   EXPECT_EQ(rows, 4);
   const CommandResult moduli = run(granet_command("moduli --all-states --json " + path));
   ASSERT_EQ(moduli.exit_code, 0);
