@@ -19,7 +19,8 @@ import sys
 import time
 
 # name: extra options of `granet compress` (the defaults: I = 1e-3, Cundall 0.3, stabilization
-# 2000 steps, normal damping 0.98, no tangential damping, dt 0.1, shear stresses imposed).
+# 2000 steps, normal damping 0.98, no tangential damping, dt 0.2 (0.1 until 24 December 2026),
+# shear stresses imposed).
 VARIANTS = {
     "default": [],
     "fixed shear": ["--fixed-shear"],
@@ -33,6 +34,7 @@ VARIANTS = {
     "normal damping 0.3": ["--damping", "0.3"],
     "tangential damping 0.5": ["--tangential-damping", "0.5"],
     "dt 0.05": ["--dt-fraction", "0.05"],
+    "dt 0.1": ["--dt-fraction", "0.1"],
     "no unloading rescale": ["--no-unloading-rescale"],
     "mu 0.1": ["--mu", "0.1"],
     "mu 0.5": ["--mu", "0.5"],
@@ -46,7 +48,11 @@ def run_variant(granet, start, directory, name, options):
     record = out + ".json"
     if os.path.exists(record):
         with open(record) as f:
-            return json.load(f)
+            kept = json.load(f)
+        # A variant is kept by its options, not its name alone (a record from before a rename
+        # or a change of the variant's options is run again).
+        if kept.get("options") == options:
+            return kept
     begin = time.monotonic()
     with open(out + ".log", "w") as err:
         path = subprocess.run([granet, "compress", start, "--quiet", "--json", "--out", out] + options,

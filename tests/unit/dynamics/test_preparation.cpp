@@ -190,8 +190,8 @@ TEST(OedometricPath, LateralStrainsStayZeroAndEveryStateIsInEquilibrium) {
     EXPECT_NEAR(summary.stress(0, 0) / s.sigma1, 1.0, 1e-3) << s.state.label;
   }
   EXPECT_GT(path[2].state.strain(0, 0), path[1].state.strain(0, 0)) << "loading compresses";
-  // K0 at the top of this decade of loading (0.517 measured from the minimised DHi, 0.473 from
-  // the damped dynamics' of before 24 December 2026): the bounds the K0 study supports
+  // K0 at the top of this decade of loading (0.518 measured from the minimised DHi at the time
+  // step of 0.2, 0.517 at 0.1, 0.473 from the damped dynamics' of before 24 December 2026): the bounds the K0 study supports
   // (docs/preparation.md, issue 16). Every DEM setting gave 0.47-0.51 at 0.1 MPa on a 1000-grain
   // DHi; the lateral stress is held by friction near the active limit (1 - sin phi)/(1 + sin phi)
   // ~ 0.41 (0.40-0.42 for every state at 31.2 MPa), and no setting reached the seed's 0.6
@@ -204,6 +204,33 @@ TEST(OedometricPath, LateralStrainsStayZeroAndEveryStateIsInEquilibrium) {
   // The seed's DHi trend: lateral stress locked in after unloading, K0 > 1.
   const network::ContactNetwork last = network::build_contact_network(path.back().state.packing);
   EXPECT_GT(network::summarize(path.back().state.packing, last).k0, 1.1);
+}
+
+TEST(OedometricPath, TheFrictionSetsTheK0ItFallsTo) {
+  // docs/preparation.md, "The friction coefficient, N, and the normal forces' share": on a
+  // 1000-grain DHi, K0 at 31.2 MPa is 0.60, 0.42, 0.34 for mu = 0.1, 0.3, 0.5 of the path, while
+  // every other DEM setting moved it by 0.02 at most: the lateral stress is held at a
+  // frictional limit. The same decade of loading as above, from the same 150-grain DHi, at the
+  // seed's mu and at a third of it.
+  const Packing& dhi = made("DHi").result.state.packing;
+  CompressionOptions o;
+  o.levels = {1e4, 3e4, 1e5};
+  const auto k0_at_top = [&](double friction) {
+    Packing start = dhi;
+    start.material.friction = friction;
+    const std::vector<PathState> path = oedometric_path(start, o);
+    EXPECT_TRUE(path.back().converged) << "mu " << friction;
+    const Packing& top = path.back().state.packing;
+    const network::StateSummary s = network::summarize(top, network::build_contact_network(top));
+    std::printf("mu %.1f: K0 %.3f, of the normal forces %.3f at the top\n", friction, s.k0, s.k0_normal_forces);
+    return s;
+  };
+  const network::StateSummary seed = k0_at_top(0.3), low = k0_at_top(0.1);
+  // Measured: 0.704 against 0.518 (the normal forces' 0.719 and 0.590).
+  EXPECT_GT(low.k0, seed.k0 + 0.1);
+  // Friction carries part of the deviator: the whole stress is more anisotropic than its normal
+  // forces' share.
+  EXPECT_LT(seed.k0, seed.k0_normal_forces);
 }
 
 }  // namespace
