@@ -123,6 +123,11 @@ std::vector<PathState> oedometric_path(const Packing& start, const CompressionOp
       cursor = PathCursor{level, PathCursor::reach, engine.step_count(), 0, {}};
       engine.set_control(control(sigma1));
       engine.set_max_strain_rate(rate_cap(sigma1));
+      // The contacts stiffened over the levels before (no rebuild need happen: the strains are
+      // small), so the step set at the last rebuild is too long for them: at 0.2 of sqrt(m*/K_N)
+      // a 1000-grain DHi's level at 1.25 MPa ran unstable for 20 000 steps and ended at K0 0.72
+      // between 0.50 and 0.51 (docs/dynamics.md).
+      engine.refresh_time_step();
     }
     resuming = false;
     auto report = [&, s = sigma1](const Engine& e, const EquilibriumReport& r) {

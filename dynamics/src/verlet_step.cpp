@@ -37,6 +37,11 @@ void Engine::update_time_step() {
   pending_fire_dt_ = FireParameters::md_step_fraction * std::sqrt(smallest2);
 }
 
+void Engine::refresh_time_step() {
+  update_time_step();
+  dt_ = fire_.active ? fire_.step_scale * pending_fire_dt_ : pending_dt_;
+}
+
 void Engine::kick(double half_step) {
   for (std::size_t k = 0; k < position_.size(); ++k) {
     velocity_[k] += half_step * inverse_mass_[k] * force_[k];

@@ -3,9 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <limits>
+#include <cmath>
 #include <map>
 #include <tuple>
 
+#include "granet/core/grain_inertia.hpp"
+#include "granet/core/hertz_mindlin.hpp"
 #include "granet/dynamics/compression.hpp"
 #include "granet/dynamics/preparation.hpp"
 #include "granet/network/contact_network.hpp"
@@ -204,6 +208,36 @@ TEST(OedometricPath, LateralStrainsStayZeroAndEveryStateIsInEquilibrium) {
   // The seed's DHi trend: lateral stress locked in after unloading, K0 > 1.
   const network::ContactNetwork last = network::build_contact_network(path.back().state.packing);
   EXPECT_GT(network::summarize(path.back().state.packing, last).k0, 1.1);
+}
+
+TEST(OedometricPath, EveryLevelRefreshesTheTimeStep) {
+  // The step follows the stiffest contact at rebuilds, and a path's levels stiffen the contacts
+  // without one (K_N ~ h^(1/2)): a step left from a lower level ran a 1000-grain DHi unstable
+  // at 1.25 MPa (docs/dynamics.md, "Integration"). Each level starts with a fresh step, so at
+  // its end the step exceeds the fraction of the stiffest contact's sqrt(m*/K_N) by that
+  // level's own stiffening only: levels twice apart, about (2)^(1/6) = 1.12 for the Hertz law
+  // (measured: 1.06, 1.12, 1.13, 1.13, 1.12 at the ends of the five levels above 10 kPa); without
+  // the refresh the step of 10 kPa stays, and was measured 1.06, 1.19, 1.34, 1.52, 1.70 times
+  // too long (at 0.2, 0.34 of sqrt(m*/K_N): the stability limit of docs/dynamics.md).
+  const Packing& dhi = made("DHi").result.state.packing;
+  CompressionOptions o;
+  o.levels = {1e4, 2e4, 4e4, 8e4, 1.6e5, 3.2e5};
+  const std::vector<PathState> path = oedometric_path(dhi, o);
+  ASSERT_EQ(path.size(), o.levels.size());
+  const HertzMindlinLaw law(dhi.material);
+  for (const PathState& s : path) {
+    const Packing& p = s.state.packing;
+    const network::ContactNetwork net = network::build_contact_network(p);
+    double smallest = std::numeric_limits<double>::infinity();
+    for (const network::Contact& c : net.contacts) {
+      const double mi = grain_mass(p.diameter[c.i], p.material.density), mj = grain_mass(p.diameter[c.j], p.material.density);
+      smallest = std::min(smallest, std::sqrt(mi * mj / (mi + mj) / law.normal_stiffness(c.contact_diameter, c.overlap)));
+    }
+    const double step = s.state.run_numbers.at("time_step");
+    const double fraction = o.parameters.time_step_fraction;
+    EXPECT_LT(step, 1.16 * fraction * smallest) << s.state.label << ": the step is " << step / smallest
+                                                << " of the stiffest contact's sqrt(m*/K_N)";
+  }
 }
 
 TEST(OedometricPath, TheFrictionSetsTheK0ItFallsTo) {

@@ -60,6 +60,10 @@ public:
   const EngineParameters& parameters() const { return parameters_; }
   /// Changes the strain-rate cap of stress-controlled directions (a path's levels differ).
   void set_max_strain_rate(double rate);
+  /// Sets the time step from the contacts as they are now, as a neighbour rebuild does. The
+  /// step otherwise follows the stiffest contact only at rebuilds, and a path's levels stiffen
+  /// the contacts without one (Hertz: K_N ~ h^(1/2)); docs/dynamics.md, "Integration".
+  void refresh_time_step();
   /// Changes Cundall's local damping (protocols use it in some stages only).
   void set_local_damping(double fraction);
   /// Turns the dynamics into FIRE 2.0 minimisation (fire.hpp) or back; each call starts FIRE
