@@ -115,6 +115,7 @@ std::vector<PathState> oedometric_path(const Packing& start, const CompressionOp
   std::vector<PathState> states;
   RelaxationOptions relaxation;
   relaxation.criteria = o.criteria;
+  relaxation.refresh_time_step = true;  // the levels press the contacts without rebuilds
   bool resuming = checkpoints.resume;
   for (std::size_t level = cursor.level; level < path.size(); ++level) {
     const auto [sigma1, loading] = path[level];
@@ -126,7 +127,8 @@ std::vector<PathState> oedometric_path(const Packing& start, const CompressionOp
       // The contacts stiffened over the levels before (no rebuild need happen: the strains are
       // small), so the step set at the last rebuild is too long for them: at 0.2 of sqrt(m*/K_N)
       // a 1000-grain DHi's level at 1.25 MPa ran unstable for 20 000 steps and ended at K0 0.72
-      // between 0.50 and 0.51 (docs/dynamics.md).
+      // between 0.50 and 0.51 (docs/dynamics.md). The relaxation refreshes it at every check
+      // too, as the level presses them further.
       engine.refresh_time_step();
     }
     resuming = false;

@@ -31,7 +31,9 @@ RelaxationResult relax(Engine& engine, const RelaxationOptions& options, const P
       }
       if (engine.step_count() >= options.max_steps) break;
     }
-    // Up to the next check.
+    // Up to the next check. The refresh falls at check steps, which a resumed run reaches as
+    // the uninterrupted one does: the same steps, bit for bit.
+    if (options.refresh_time_step && engine.step_count() % interval == 0) engine.refresh_time_step();
     const std::int64_t next = std::min(options.max_steps, (engine.step_count() / interval + 1) * interval);
     engine.run(next - engine.step_count());
   }

@@ -213,12 +213,13 @@ TEST(OedometricPath, LateralStrainsStayZeroAndEveryStateIsInEquilibrium) {
 TEST(OedometricPath, EveryLevelRefreshesTheTimeStep) {
   // The step follows the stiffest contact at rebuilds, and a path's levels stiffen the contacts
   // without one (K_N ~ h^(1/2)): a step left from a lower level ran a 1000-grain DHi unstable
-  // at 1.25 MPa (docs/dynamics.md, "Integration"). Each level starts with a fresh step, so at
-  // its end the step exceeds the fraction of the stiffest contact's sqrt(m*/K_N) by that
-  // level's own stiffening only: levels twice apart, about (2)^(1/6) = 1.12 for the Hertz law
-  // (measured: 1.06, 1.12, 1.13, 1.13, 1.12 at the ends of the five levels above 10 kPa); without
-  // the refresh the step of 10 kPa stays, and was measured 1.06, 1.19, 1.34, 1.52, 1.70 times
-  // too long (at 0.2, 0.34 of sqrt(m*/K_N): the stability limit of docs/dynamics.md).
+  // at 1.25 MPa (docs/dynamics.md, "Integration"). Each level starts with a fresh step and
+  // the relaxation refreshes it at every check, so at each level's end the step is the
+  // fraction of the stiffest contact's sqrt(m*/K_N) (measured: 1.0000 of it at the six levels
+  // ends). Refreshed at the levels' starts only, the step exceeded it by each level's own
+  // stiffening, 1.06, 1.12, 1.13, 1.13, 1.12 at the five above 10 kPa; not refreshed, the step
+  // of 10 kPa stayed and was 1.06, 1.19, 1.34, 1.52, 1.70 times too long (at 0.2: 0.34 of
+  // sqrt(m*/K_N), about the estimated stability limit of docs/dynamics.md).
   const Packing& dhi = made("DHi").result.state.packing;
   CompressionOptions o;
   o.levels = {1e4, 2e4, 4e4, 8e4, 1.6e5, 3.2e5};
@@ -235,7 +236,8 @@ TEST(OedometricPath, EveryLevelRefreshesTheTimeStep) {
     }
     const double step = s.state.run_numbers.at("time_step");
     const double fraction = o.parameters.time_step_fraction;
-    EXPECT_LT(step, 1.16 * fraction * smallest) << s.state.label << ": the step is " << step / smallest
+    EXPECT_GT(step, 0.99 * fraction * smallest) << s.state.label << ": shorter than the fraction asks";
+    EXPECT_LT(step, 1.03 * fraction * smallest) << s.state.label << ": the step is " << step / smallest
                                                 << " of the stiffest contact's sqrt(m*/K_N)";
   }
 }

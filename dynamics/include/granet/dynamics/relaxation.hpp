@@ -15,6 +15,10 @@ struct RelaxationOptions {
   std::int64_t check_interval = 200;
   /// The criteria must hold at this many consecutive checks.
   int consecutive_checks = 2;
+  /// Set the time step from the contacts at every check (Engine::refresh_time_step), not only
+  /// at rebuilds: for runs that press the contacts without rebuilding, a path's levels. Off in
+  /// the preparation, whose stages rebuild as they creep (and whose pinned states it keeps).
+  bool refresh_time_step = false;
 };
 
 /// What the relaxation loop carries besides the engine; a checkpoint stores it, so that a

@@ -126,7 +126,9 @@ struct Record<RelaxationOptions> {
       // The step limit is the resuming command's: a resumed run may be given more steps.
       field("relax_max_steps", &RelaxationOptions::max_steps, Presence::not_stored),
       field("relax_check_interval", &RelaxationOptions::check_interval),
-      field("relax_consecutive_checks", &RelaxationOptions::consecutive_checks));
+      field("relax_consecutive_checks", &RelaxationOptions::consecutive_checks),
+      // Newer than the relaxations it describes: a file without it did not refresh.
+      field("relax_refresh_time_step", &RelaxationOptions::refresh_time_step, Presence::optional));
 };
 
 template <>
