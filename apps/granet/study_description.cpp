@@ -32,7 +32,14 @@ void StudyDescription::validate() const {
   for (const std::string& law : laws) network::parse_contact_law(law);
   GRANET_REQUIRE(preparation_inertia > 0.0 && path_inertia > 0.0, "study: inertia numbers must be positive");
   GRANET_REQUIRE(stabilization_steps >= 0, "study: stabilization_steps: not negative");
-  GRANET_REQUIRE(time_step_fraction > 0.0 && time_step_fraction <= 0.5, "study: time_step_fraction: in (0, 0.5]");
+  // The engine's own check of the fraction, named as the study's field.
+  dynamics::EngineParameters engine;
+  engine.time_step_fraction = time_step_fraction;
+  try {
+    engine.validate();
+  } catch (const InputError& e) {
+    throw InputError(std::string("study: time_step_fraction: ") + e.what());
+  }
   GRANET_REQUIRE(solver == "direct" || solver == "iterative", "study: solver: direct or iterative");
 }
 

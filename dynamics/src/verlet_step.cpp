@@ -39,6 +39,11 @@ void Engine::update_time_step() {
 
 void Engine::refresh_time_step() {
   update_time_step();
+  take_pending_time_step();
+}
+
+void Engine::take_pending_time_step() {
+  // FIRE's step is a multiple of its own dt_MD (fire_check may change it at the next step).
   dt_ = fire_.active ? fire_.step_scale * pending_fire_dt_ : pending_dt_;
 }
 
@@ -81,8 +86,7 @@ void Engine::finish_step() {
   kick(0.5 * dt_);
   time_ += dt_;
   ++step_;
-  // FIRE's step is a multiple of the MD one (fire_check may change it at the next step).
-  dt_ = fire_.active ? fire_.step_scale * pending_fire_dt_ : pending_dt_;
+  take_pending_time_step();
 }
 
 void Engine::run(std::int64_t steps) {

@@ -38,9 +38,8 @@ std::set<std::pair<std::size_t, std::size_t>> loaded_contacts(const Packing& p) 
   return loaded;
 }
 
-/// Largest displacement between two states of the force-carrying grains of `a` (rattlers
-/// move freely and carry no force).
-/// The largest displacement from a to b of the grains that are not rattlers of `network`.
+/// The largest displacement from a to b of the grains that are not rattlers of `network`
+/// (rattlers move freely and carry no force).
 double largest_displacement(const Packing& a, const Packing& b, const Packing& network) {
   std::vector<std::pair<std::size_t, std::size_t>> edges;
   for (const StoredContact& c : network.contacts) edges.emplace_back(c.i, c.j);

@@ -138,6 +138,8 @@ private:
   void finish_step();
   void update_cell_rate();
   void update_time_step();
+  /// The step of the next step: the pending one, or FIRE's multiple of its own.
+  void take_pending_time_step();
   /// h/d of a contact under the reference stress, (sigma_ref / E~)^(2/3): the overlap scale
   /// of the time step (verlet_step.cpp) and of FIRE's cell step (cell_controller.cpp).
   double reference_overlap_strain() const;
