@@ -24,6 +24,7 @@ target_compile_definitions(core_tests PRIVATE GRANET_TEST_DATA_DIR="${GRANET_TES
 
 granet_add_gtest(NAME dynamics_tests NP 1 2
   SOURCES unit/dynamics/test_tangential_law.cpp
+          unit/dynamics/test_contact_force.cpp
           unit/dynamics/test_collision.cpp
           unit/dynamics/test_periodicity.cpp
           unit/dynamics/test_cell_control.cpp

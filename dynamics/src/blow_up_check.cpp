@@ -26,9 +26,10 @@ std::string number(double value) {
 }  // namespace
 
 void Engine::check_blow_up() const {
-  const std::string advice = "; try a smaller --dt-fraction (now " + number(parameters_.time_step_fraction) + ")";
+  // The message is only built on failure: this runs at every step.
   auto fail = [&](const std::string& what) {
-    throw NumericalError("the DEM blew up at step " + std::to_string(step_ + 1) + ": " + what + advice);
+    throw NumericalError("the DEM blew up at step " + std::to_string(step_ + 1) + ": " + what +
+                         "; try a smaller --dt-fraction (now " + number(parameters_.time_step_fraction) + ")");
   };
   auto grain = [&](std::size_t k) { return "grain " + std::to_string(template_.id[k]); };
   if (!h_.allFinite() || !velocity_gradient_.allFinite()) fail("the cell is no longer finite");

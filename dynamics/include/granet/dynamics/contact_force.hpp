@@ -48,13 +48,27 @@ inline ContactForce contact_force(const HertzMindlinLaw& law, const ContactConst
   const Eigen::Vector3d& normal = motion.normal;
   const Eigen::Vector3d& relative = motion.relative_velocity;
   const double normal_rate = relative.dot(normal);
-  const double damping_n = 2.0 * constants.normal_damping;
-  double fn = out.elastic.normal_force - damping_n * std::sqrt(constants.reduced_mass * kn) * normal_rate;
+  double fn = out.elastic.normal_force;
+  // Undamped (FIRE's elastic forces, or no damping asked), the square root is not needed: the
+  // term it would give is zero.
+  if (constants.normal_damping != 0.0)
+    fn -= 2.0 * constants.normal_damping * std::sqrt(constants.reduced_mass * kn) * normal_rate;
   if (fn < 0.0) fn = 0.0;  // no attraction, even while separating fast
-  out.sliding = advance_tangential_force(spring_force, spring_stiffness, normal, motion.twist_angle,
-                                         relative * motion.dt, kt, law.friction * out.elastic.normal_force,
-                                         constants.unloading_rescale);
-  out.force = fn * normal + spring_force;
+  if (law.friction == 0.0) {
+    // Frictionless: Coulomb's limit is zero, so the spring would be capped to zero at every
+    // step; skip it (the frictionless stages are half of a preparation's steps). The contact
+    // is marked as touching (a nonzero K_T), so that friction switched on later starts its
+    // spring from zero, as the capped spring would. It does not count as sliding: it has no
+    // tangential force to cap.
+    spring_force.setZero();
+    spring_stiffness = kt;
+    out.force = fn * normal;
+  } else {
+    out.sliding = advance_tangential_force(spring_force, spring_stiffness, normal, motion.twist_angle,
+                                           relative * motion.dt, kt, law.friction * out.elastic.normal_force,
+                                           constants.unloading_rescale);
+    out.force = fn * normal + spring_force;
+  }
   if (constants.tangential_damping > 0.0) {
     const Eigen::Vector3d tangential_rate = relative - normal_rate * normal;
     out.force -= constants.tangential_damping * 2.0 * std::sqrt(constants.reduced_mass * kt) * tangential_rate;
