@@ -7,7 +7,11 @@
 #   bash bench/run_prepare_bench.sh [N] [SEED] [STATES] [A] [B]
 #   e.g. bash bench/run_prepare_bench.sh 1000 1 "DHi DHo DLi DLo"
 #        bash bench/run_prepare_bench.sh 1000 1 "LLi LLo" "dt 0.1:--dt-fraction 0.1" "dt 0.2:--dt-fraction 0.2"
-# GRANET_BUILD_DIR: the build to measure (default build/). Not a test: timings wander by ±20 %.
+# GRANET_BUILD_DIR: the build to measure (default build/). GRANET_A, GRANET_B: the granet binary
+# of variant A or B instead (e.g. a wrapper that runs a build of another commit with its own
+# libraries), to measure a change of the code before and after:
+#   GRANET_A=/tmp/before/granet bash bench/run_prepare_bench.sh 4000 1 "DHi" "before:" "after:"
+# Not a test: timings wander by ±20 %.
 set -euo pipefail
 n=${1:-1000}
 seed=${2:-1}
@@ -19,6 +23,7 @@ for variant in "$a" "$b"; do
 done
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 granet=${GRANET_BUILD_DIR:-$root/build}/apps/granet
+declare -A binary=([a]=${GRANET_A:-$granet} [b]=${GRANET_B:-$granet})
 export OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -28,7 +33,7 @@ for state in $states; do
   for k in a b; do
     variant=${!k}
     # shellcheck disable=SC2086  # the options are words
-    "$granet" prepare --state "$state" --n "$n" --seed "$seed" --threads 1 ${variant#*:} --quiet --json \
+    "${binary[$k]}" prepare --state "$state" --n "$n" --seed "$seed" --threads 1 ${variant#*:} --quiet --json \
       --out "$work/$state-$k.h5" > "$work/$state-$k.json" &
     pids+=($!)
   done

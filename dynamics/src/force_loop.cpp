@@ -56,6 +56,9 @@ void Engine::accumulate_pairs(std::size_t begin, std::size_t end, bool need_modu
   constants.normal_damping = fire_.active ? 0.0 : parameters_.normal_damping;
   constants.tangential_damping = fire_.active ? 0.0 : parameters_.tangential_damping;
   constants.unloading_rescale = parameters_.tangential_unloading_rescale;
+  // Frictionless and undamped (FIRE's frictionless stages), a contact's force is F_N n alone
+  // (contact_force.hpp): its relative velocity and twist are not needed, nor loaded.
+  const bool kinematic = law_.friction != 0.0 || constants.normal_damping != 0.0 || constants.tangential_damping != 0.0;
   ContactKinematics motion;
   motion.dt = dt_;
   for (std::size_t p = begin; p < end; ++p) {
@@ -83,9 +86,11 @@ void Engine::accumulate_pairs(std::size_t begin, std::size_t end, bool need_modu
     const double arm_i = radius_[i], arm_j = radius_[j];
     // Relative velocity of j with respect to i at the contact point, including the affine part
     // L r_ij of the cell's deformation (velocities are fluctuations about it).
-    motion.relative_velocity = velocity_[j] - velocity_[i] - (arm_i * spin_[i] + arm_j * spin_[j]).cross(motion.normal);
-    if (deforming) motion.relative_velocity.noalias() += grad * r;
-    motion.twist_angle = 0.5 * dt_ * (spin_[i] + spin_[j]).dot(motion.normal);
+    if (kinematic) {
+      motion.relative_velocity = velocity_[j] - velocity_[i] - (arm_i * spin_[i] + arm_j * spin_[j]).cross(motion.normal);
+      if (deforming) motion.relative_velocity.noalias() += grad * r;
+      motion.twist_angle = 0.5 * dt_ * (spin_[i] + spin_[j]).dot(motion.normal);
+    }
     constants.contact_diameter = pair_diameter_[p];
     constants.reduced_mass = pair_reduced_mass_[p];
     const ContactForce contact = contact_force(law_, constants, motion, pair_force_[p], pair_stiffness_[p]);
