@@ -41,6 +41,30 @@ TEST(BlowUp, AnUnstableStepStopsNamingTheStepAndTheGrain) {
 
 TEST(BlowUp, AStableStepRunsOn) { EXPECT_EQ(blow_up_message(0.5, 2000), ""); }
 
+/// The message of one step (or "") with grain 4 moving `fraction` of its radius in that step.
+std::string one_step_moving_grain_4(double fraction) {
+  const Packing rest = Engine(start(), EngineParameters{}, CellControl::fixed()).packing();
+  Engine probe(rest, EngineParameters{}, CellControl::fixed());
+  Packing moving = rest;
+  moving.velocity[4] = Eigen::Vector3d(0.6, 0.0, 0.8) * (fraction * 0.5 * moving.diameter[4] / probe.time_step());
+  Engine engine(moving, EngineParameters{}, CellControl::fixed());
+  try {
+    engine.step();
+  } catch (const NumericalError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(BlowUp, TheRadiusTestIsExactAtItsLimit) {
+  // Just above the radius stops, just below runs on (the first half kick changes the velocity
+  // by ~1e-6 of itself).
+  const std::string above = one_step_moving_grain_4(1.001);
+  EXPECT_NE(above.find("grain " + std::to_string(start().id[4]) + " moved "), std::string::npos) << above;
+  EXPECT_EQ(one_step_moving_grain_4(0.995), "");
+  EXPECT_EQ(one_step_moving_grain_4(0.5), "");
+}
+
 TEST(BlowUp, AMinimisationTooFastForFiresSmallestStepStopsNamingTheGrain) {
   // While minimising no grain moves more than a tenth of the smallest radius a step (the step is
   // shortened), so the radius test above cannot fire; a grain that would need a step below
