@@ -34,7 +34,10 @@ void Engine::check_blow_up() const {
   auto grain = [&](std::size_t k) { return "grain " + std::to_string(template_.id[k]); };
   if (!h_.allFinite() || !velocity_gradient_.allFinite()) fail("the cell is no longer finite");
   for (std::size_t k = 0; k < position_.size(); ++k) {
-    if (!finite(position_[k]) || !finite(velocity_[k])) fail(grain(k) + " has a non-finite position or velocity");
+    // The spin too: a frictionless, undamped contact's force does not read it (contact_force.hpp),
+    // so a non-finite spin would not show in the forces.
+    if (!finite(position_[k]) || !finite(velocity_[k]) || !finite(spin_[k]))
+      fail(grain(k) + " has a non-finite position, velocity or spin");
     if (!finite(force_[k]) || !finite(torque_[k])) fail(grain(k) + " has a non-finite force or torque");
     // This step's own motion (the drift), without the cell's affine part.
     const double moved = dt_ * velocity_[k].norm();

@@ -56,7 +56,7 @@ std::string one_step_moving_grain_4(double fraction) {
   return "";
 }
 
-TEST(BlowUp, TheRadiusTestIsExactAtItsLimit) {
+TEST(BlowUp, TheRadiusTestStopsJustAboveTheRadius) {
   // Just above the radius stops, just below runs on (the first half kick changes the velocity
   // by ~1e-6 of itself).
   const std::string above = one_step_moving_grain_4(1.001);

@@ -53,13 +53,14 @@ TEST(ContactForce, AFrictionlessContactCarriesItsNormalForceAlongTheNormalOnly) 
 }
 
 TEST(ContactForce, FrictionSwitchedOnStartsTheSpringFromZero) {
-  // A contact that was frictionless, then frictional: its first frictional step gives the
-  // spring -K_T times this step's tangential displacement alone.
+  // A contact that carried a spring, then a frictionless step, then a frictional one: the
+  // frictionless step forgets the spring, so the frictional step gives -K_T times its own
+  // tangential displacement alone.
   ContactConstants constants;
   constants.contact_diameter = kDiameter;
   constants.reduced_mass = kReducedMass;
-  Eigen::Vector3d spring = Eigen::Vector3d::Zero();
-  double spring_stiffness = 0.0;
+  Eigen::Vector3d spring(0.1, 0.05, 0.0);
+  double spring_stiffness = 2e6;
   ContactKinematics motion = sliding_contact();
   motion.relative_velocity = Eigen::Vector3d(1e-4, 0.0, 0.0);  // stuck at mu = 0.3
   contact_force(law_with(0.0), constants, motion, spring, spring_stiffness);
@@ -68,6 +69,25 @@ TEST(ContactForce, FrictionSwitchedOnStartsTheSpringFromZero) {
   EXPECT_FALSE(c.sliding);
   EXPECT_DOUBLE_EQ(c.force.x(), -elastic.tangential_stiffness * 1e-4 * kDt);
   EXPECT_DOUBLE_EQ(c.force.z(), elastic.normal_force);
+}
+
+TEST(ContactForce, AFrictionlessContactKeepsItsTangentialDamping) {
+  // mu = 0 skips the spring, not the viscous tangential force: -2 zeta sqrt(m* K_T) v_t.
+  const HertzMindlinLaw law = law_with(0.0);
+  ContactConstants constants;
+  constants.contact_diameter = kDiameter;
+  constants.reduced_mass = kReducedMass;
+  constants.tangential_damping = 0.2;
+  Eigen::Vector3d spring = Eigen::Vector3d::Zero();
+  double spring_stiffness = 0.0;
+  const ContactForce c = contact_force(law, constants, sliding_contact(), spring, spring_stiffness);
+  const ContactResponse elastic = law.respond(kDiameter, kOverlap);
+  const double expected = -2.0 * 0.2 * std::sqrt(kReducedMass * elastic.tangential_stiffness) * 0.05;
+  ASSERT_LT(expected, 0.0);
+  EXPECT_DOUBLE_EQ(c.force.x(), expected);
+  EXPECT_EQ(c.force.y(), 0.0);
+  EXPECT_DOUBLE_EQ(c.force.z(), elastic.normal_force);  // no normal damping asked
+  EXPECT_EQ(spring, Eigen::Vector3d::Zero());
 }
 
 TEST(ContactForce, AnUndampedFrictionalContactIsTheLawAndTheSpring) {

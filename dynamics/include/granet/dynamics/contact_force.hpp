@@ -56,10 +56,10 @@ inline ContactForce contact_force(const HertzMindlinLaw& law, const ContactConst
   if (fn < 0.0) fn = 0.0;  // no attraction, even while separating fast
   if (law.friction == 0.0) {
     // Frictionless: Coulomb's limit is zero, so the spring would be capped to zero at every
-    // step; skip it (the frictionless stages are half of a preparation's steps). The contact
-    // is marked as touching (a nonzero K_T), so that friction switched on later starts its
-    // spring from zero, as the capped spring would. It does not count as sliding: it has no
-    // tangential force to cap.
+    // step; skip it (nearly all of DH's steps, DL's first stage). The spring's K_T is still
+    // stored, as the capped spring's was: a nonzero K_T is what marks a pair as touching for
+    // the engine (its export, stress, loads and opening test). It does not count as sliding:
+    // it has no tangential force to cap.
     spring_force.setZero();
     spring_stiffness = kt;
     out.force = fn * normal;
