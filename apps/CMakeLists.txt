@@ -13,6 +13,7 @@ add_library(granet_apps STATIC
   granet/info_command.cpp
   granet/moduli_analysis.cpp
   granet/moduli_command.cpp
+  granet/peak_memory.cpp
   granet/progress_line.cpp
   granet/engine_options.cpp
   granet/relax_command.cpp

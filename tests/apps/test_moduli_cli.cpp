@@ -46,6 +46,13 @@ TEST(ModuliCli, JsonHasTheDocumentedKeysAndTheFccValues) {
   EXPECT_NEAR(j["C"][3][3].get<double>(), (kn + kt) / a, 1e-9 * (kn + kt) / a);
   EXPECT_EQ(j["solver"]["ranks"], 1);
   EXPECT_LT(j["solver"]["residual"].get<double>(), 1e-10);
+  // The process's peak resident set: above the size of its own executable's libraries (a few
+  // MB: Trilinos alone maps more), below 1 GB for 108 grains; one rank holds it all.
+  const double peak = j["memory"]["peak_bytes_largest_rank"].get<double>();
+  EXPECT_GT(peak, 5e6);
+  EXPECT_LT(peak, 1e9);
+  EXPECT_EQ(j["memory"]["peak_bytes_all_ranks"].get<double>(), peak);
+  EXPECT_DOUBLE_EQ(j["memory"]["peak_bytes_per_grain"].get<double>(), peak / 108.0);
   // Cubic, not transversely isotropic: C44 - (C22 - C23)/2 = (K_N - K_T)/(2a), and the
   // deviation reports it relative to max |C| = C11.
   EXPECT_NEAR(j["ti_deviation"].get<double>(), (kn - kt) / (4 * (kn + kt)), 1e-9);
@@ -61,6 +68,8 @@ TEST(ModuliCli, TwoRanksAndIterativeSolverGiveTheSameTensor) {
   const nlohmann::json b = nlohmann::json::parse(two.out);
   const nlohmann::json cg = nlohmann::json::parse(run(granet_command("moduli --json --solver iterative " + path)).out);
   EXPECT_EQ(b["solver"]["ranks"], 2);
+  // Two processes' peaks: their sum exceeds the larger one.
+  EXPECT_GT(b["memory"]["peak_bytes_all_ranks"].get<double>(), b["memory"]["peak_bytes_largest_rank"].get<double>());
   const double scale = one["C"][0][0].get<double>();
   for (int i = 0; i < 6; ++i)
     for (int k = 0; k < 6; ++k) {
