@@ -102,16 +102,17 @@ nlohmann::json run_moduli(ModuliCommandOptions& options, bool root, const ReadRe
   nlohmann::json out = to_json(a);
   out["source"] = provenance_json(options.packing, read);
   out["contact_law"] = law_json(options.analysis, a.report);
+  const double per_grain = memory.all_ranks_bytes / static_cast<double>(a.state.n_grains);
   out["memory"] = {{"peak_bytes_largest_rank", memory.largest_rank_bytes},
                    {"peak_bytes_all_ranks", memory.all_ranks_bytes},
-                   {"peak_bytes_per_grain", memory.all_ranks_bytes / static_cast<double>(a.state.n_grains)}};
+                   {"peak_bytes_per_grain", per_grain}};
   if (print && options.json) {
     std::cout << out.dump(2) << std::endl;
   } else if (print) {
     print_report(options.packing.path, a);
     std::printf("  peak memory: %.1f MB on the largest of %d rank(s), %.1f MB in all, %.2f kB a grain\n",
                 memory.largest_rank_bytes / 1e6, memory.ranks, memory.all_ranks_bytes / 1e6,
-                memory.all_ranks_bytes / static_cast<double>(a.state.n_grains) / 1e3);
+                per_grain / 1e3);
     std::printf("  source: %s; contact law %s; solver %s%s\n", provenance_line(options.packing, read).c_str(),
                 options.analysis.law.c_str(), a.report.solver_choice.c_str(),
                 options.analysis.moduli.parameter_file.empty() ? "" : (" with " + options.analysis.moduli.parameter_file).c_str());

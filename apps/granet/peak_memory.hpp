@@ -3,8 +3,6 @@
 // outgrow one machine (`granet moduli`): what each rank's process has held at most so far.
 #include <mpi.h>
 
-#include <cstddef>
-
 namespace granet::apps {
 
 struct PeakMemory {

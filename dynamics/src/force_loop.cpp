@@ -56,9 +56,8 @@ void Engine::accumulate_pairs(std::size_t begin, std::size_t end, bool need_modu
   constants.normal_damping = fire_.active ? 0.0 : parameters_.normal_damping;
   constants.tangential_damping = fire_.active ? 0.0 : parameters_.tangential_damping;
   constants.unloading_rescale = parameters_.tangential_unloading_rescale;
-  // Frictionless and undamped (FIRE's frictionless stages), a contact's force is F_N n alone
-  // (contact_force.hpp): its relative velocity and twist are not needed, nor loaded.
-  const bool kinematic = law_.friction != 0.0 || constants.normal_damping != 0.0 || constants.tangential_damping != 0.0;
+  // Not formed, nor the grains' velocities and spins loaded, where the force does not read them.
+  const bool kinematic = needs_relative_motion(law_, constants);
   ContactKinematics motion;
   motion.dt = dt_;
   for (std::size_t p = begin; p < end; ++p) {

@@ -46,8 +46,8 @@ TEST(ModuliCli, JsonHasTheDocumentedKeysAndTheFccValues) {
   EXPECT_NEAR(j["C"][3][3].get<double>(), (kn + kt) / a, 1e-9 * (kn + kt) / a);
   EXPECT_EQ(j["solver"]["ranks"], 1);
   EXPECT_LT(j["solver"]["residual"].get<double>(), 1e-10);
-  // The process's peak resident set: above the size of its own executable's libraries (a few
-  // MB: Trilinos alone maps more), below 1 GB for 108 grains; one rank holds it all.
+  // The process's peak resident set: more than 5 MB (the libraries alone map more: 100 MB
+  // measured), less than 1 GB for 108 grains; one rank holds it all.
   const double peak = j["memory"]["peak_bytes_largest_rank"].get<double>();
   EXPECT_GT(peak, 5e6);
   EXPECT_LT(peak, 1e9);

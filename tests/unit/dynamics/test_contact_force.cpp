@@ -23,6 +23,14 @@ ContactKinematics sliding_contact() {
   return motion;
 }
 
+/// The pair's constants, undamped.
+ContactConstants undamped() {
+  ContactConstants constants;
+  constants.contact_diameter = kDiameter;
+  constants.reduced_mass = kReducedMass;
+  return constants;
+}
+
 HertzMindlinLaw law_with(double friction) {
   Material material;
   material.friction = friction;
@@ -31,11 +39,8 @@ HertzMindlinLaw law_with(double friction) {
 
 TEST(ContactForce, AFrictionlessContactCarriesItsNormalForceAlongTheNormalOnly) {
   const HertzMindlinLaw law = law_with(0.0);
-  ContactConstants constants;
-  constants.contact_diameter = kDiameter;
-  constants.reduced_mass = kReducedMass;
+  ContactConstants constants = undamped();
   constants.normal_damping = 0.5;
-  constants.tangential_damping = 0.0;
   Eigen::Vector3d spring(3.0, -1.0, 0.0);  // whatever a frictional past left: mu = 0 caps it to zero
   double spring_stiffness = 1.0;
   const ContactForce c = contact_force(law, constants, sliding_contact(), spring, spring_stiffness);
@@ -56,9 +61,7 @@ TEST(ContactForce, FrictionSwitchedOnStartsTheSpringFromZero) {
   // A contact that carried a spring, then a frictionless step, then a frictional one: the
   // frictionless step forgets the spring, so the frictional step gives -K_T times its own
   // tangential displacement alone.
-  ContactConstants constants;
-  constants.contact_diameter = kDiameter;
-  constants.reduced_mass = kReducedMass;
+  const ContactConstants constants = undamped();
   Eigen::Vector3d spring(0.1, 0.05, 0.0);
   double spring_stiffness = 2e6;
   ContactKinematics motion = sliding_contact();
@@ -74,9 +77,7 @@ TEST(ContactForce, FrictionSwitchedOnStartsTheSpringFromZero) {
 TEST(ContactForce, AFrictionlessContactKeepsItsTangentialDamping) {
   // mu = 0 skips the spring, not the viscous tangential force: -2 zeta sqrt(m* K_T) v_t.
   const HertzMindlinLaw law = law_with(0.0);
-  ContactConstants constants;
-  constants.contact_diameter = kDiameter;
-  constants.reduced_mass = kReducedMass;
+  ContactConstants constants = undamped();
   constants.tangential_damping = 0.2;
   Eigen::Vector3d spring = Eigen::Vector3d::Zero();
   double spring_stiffness = 0.0;
@@ -90,12 +91,30 @@ TEST(ContactForce, AFrictionlessContactKeepsItsTangentialDamping) {
   EXPECT_EQ(spring, Eigen::Vector3d::Zero());
 }
 
+TEST(ContactForce, OnlyFrictionOrADampingReadsTheRelativeMotion) {
+  // The force loop skips the relative velocity and twist where needs_relative_motion says so:
+  // the force must then not depend on them.
+  ContactConstants damped = undamped();
+  damped.normal_damping = 0.1;
+  EXPECT_TRUE(needs_relative_motion(law_with(0.3), undamped()));
+  EXPECT_TRUE(needs_relative_motion(law_with(0.0), damped));
+  ASSERT_FALSE(needs_relative_motion(law_with(0.0), undamped()));
+  ContactKinematics still = sliding_contact();
+  still.relative_velocity.setZero();
+  still.twist_angle = 0.0;
+  Eigen::Vector3d spring_a = Eigen::Vector3d::Zero(), spring_b = spring_a;
+  double stiffness_a = 0.0, stiffness_b = 0.0;
+  const ContactForce moving = contact_force(law_with(0.0), undamped(), sliding_contact(), spring_a, stiffness_a);
+  const ContactForce at_rest = contact_force(law_with(0.0), undamped(), still, spring_b, stiffness_b);
+  EXPECT_EQ(moving.force, at_rest.force);
+  EXPECT_EQ(spring_a, spring_b);
+  EXPECT_EQ(stiffness_a, stiffness_b);
+}
+
 TEST(ContactForce, AnUndampedFrictionalContactIsTheLawAndTheSpring) {
   // No damping: the normal force is F_N itself; friction 0.3 caps the spring at 0.3 F_N.
   const HertzMindlinLaw law = law_with(0.3);
-  ContactConstants constants;
-  constants.contact_diameter = kDiameter;
-  constants.reduced_mass = kReducedMass;
+  const ContactConstants constants = undamped();
   Eigen::Vector3d spring = Eigen::Vector3d::Zero();
   double spring_stiffness = 0.0;
   ContactKinematics motion = sliding_contact();

@@ -2,9 +2,9 @@
 // the oedometric path keeps its lateral strains exactly zero with every state in equilibrium.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <limits>
-#include <cmath>
 #include <map>
 #include <tuple>
 

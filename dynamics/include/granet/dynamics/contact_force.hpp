@@ -36,6 +36,13 @@ struct ContactForce {
   bool sliding = false;                             ///< the spring was capped at mu F_N
 };
 
+/// Whether contact_force reads ContactKinematics::relative_velocity and twist_angle: only for
+/// friction or a damping. Without them (FIRE's frictionless stages) the force is F_N n alone,
+/// and the force loop need not form them.
+inline bool needs_relative_motion(const HertzMindlinLaw& law, const ContactConstants& constants) {
+  return law.friction != 0.0 || constants.normal_damping != 0.0 || constants.tangential_damping != 0.0;
+}
+
 /// Advances the contact's tangential spring (`spring_force`, by i on j, and the K_T it was
 /// last evaluated with, `spring_stiffness`; 0 for a new contact) over the step and returns the
 /// contact force. The normal force is F_N minus the viscous term, never attractive.
