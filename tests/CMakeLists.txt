@@ -31,6 +31,7 @@ granet_add_gtest(NAME dynamics_tests NP 1 2
           unit/dynamics/test_checkpoint.cpp
           unit/dynamics/test_run_record.cpp
           unit/dynamics/test_blow_up.cpp
+          unit/dynamics/test_sliding_counts.cpp
           unit/dynamics/test_minimisation.cpp
   LIBS granet::dynamics)
 

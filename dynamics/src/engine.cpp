@@ -213,6 +213,9 @@ std::size_t Engine::n_contacts() const {
 }
 
 double Engine::fraction_near_coulomb(double margin) const {
+  // Without friction no contact is at a Coulomb limit (|F_T| = 0 = mu F_N is not sliding): as
+  // n_sliding(), which counts none then.
+  if (law_.friction == 0.0) return 0.0;
   std::size_t contacts = 0, near = 0;
   for (std::size_t p = 0; p < pairs_.size(); ++p) {
     if (pair_stiffness_[p] <= 0.0) continue;

@@ -105,7 +105,7 @@ public:
   std::size_t n_neighbour_rebuilds() const { return rebuilds_; }
   /// Threads of the force loop (EngineParameters::threads resolved for this packing).
   unsigned n_threads() const { return threads_; }
-  /// Fraction of contacts whose |F_T| is within `margin` of mu F_N.
+  /// Fraction of contacts whose |F_T| is within `margin` of mu F_N; 0 without friction.
   double fraction_near_coulomb(double margin = 0.01) const;
 
 private:
