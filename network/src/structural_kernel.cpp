@@ -1,5 +1,7 @@
 #include "granet/network/structural_kernel.hpp"
 
+#include <algorithm>
+
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
 
@@ -88,31 +90,48 @@ StructuralProjector::StructuralProjector(const StructuralKernel& kernel)
   for (std::size_t k = 0; k < kernel.local.size(); ++k) local_of_node_[kernel.local[k].node] = static_cast<long long>(k);
 }
 
+// The three below run on every vector an eigensolver applies its operator to, grain by grain:
+// plain loops over the grain's few rows, since Eigen's products of these dynamic-size blocks
+// allocated a temporary per grain (a fifth of a preconditioned LOBPCG run's time went to the
+// allocator and the generic matrix-vector kernel).
+
 void StructuralProjector::remove_local_modes(std::size_t first_node, std::size_t end_node, double* v) const {
   const int per = kernel_.dofs_per_grain;
   for (std::size_t node = first_node; node < end_node; ++node) {
     if (local_of_node_[node] < 0) continue;
     const Eigen::MatrixXd& basis = kernel_.local[static_cast<std::size_t>(local_of_node_[node])].basis;
-    Eigen::Map<Eigen::VectorXd> block(v + (node - first_node) * per, per);
-    block -= basis * (basis.transpose() * block);
+    double* block = v + (node - first_node) * per;
+    for (Eigen::Index m = 0; m < basis.cols(); ++m) {  // the columns are orthonormal
+      const double* q = basis.col(m).data();
+      double dot = 0.0;
+      for (int r = 0; r < per; ++r) dot += q[r] * block[r];
+      for (int r = 0; r < per; ++r) block[r] -= dot * q[r];
+    }
   }
 }
 
 void StructuralProjector::translation_dots(std::size_t first_node, std::size_t end_node, const double* v, double* dots) const {
   const int per = kernel_.dofs_per_grain;
-  const auto t = static_cast<Eigen::Index>(kernel_.translations);
-  Eigen::Map<Eigen::VectorXd> sum(dots, t);
-  sum.setZero();
-  for (std::size_t node = first_node; node < end_node; ++node)
-    sum += kernel_.translation_blocks[node].transpose() * Eigen::Map<const Eigen::VectorXd>(v + (node - first_node) * per, per);
+  const std::size_t t = kernel_.translations;
+  std::fill(dots, dots + t, 0.0);
+  for (std::size_t node = first_node; node < end_node; ++node) {
+    const double* block = v + (node - first_node) * per;
+    const double* columns = kernel_.translation_blocks[node].data();  // per x t, column-major
+    for (std::size_t k = 0; k < t; ++k)
+      for (int r = 0; r < per; ++r) dots[k] += columns[k * per + r] * block[r];
+  }
 }
 
 void StructuralProjector::remove_translations(std::size_t first_node, std::size_t end_node, const double* coefficients,
                                               double* v) const {
   const int per = kernel_.dofs_per_grain;
-  const Eigen::Map<const Eigen::VectorXd> c(coefficients, static_cast<Eigen::Index>(kernel_.translations));
-  for (std::size_t node = first_node; node < end_node; ++node)
-    Eigen::Map<Eigen::VectorXd>(v + (node - first_node) * per, per) -= kernel_.translation_blocks[node] * c;
+  const std::size_t t = kernel_.translations;
+  for (std::size_t node = first_node; node < end_node; ++node) {
+    double* block = v + (node - first_node) * per;
+    const double* columns = kernel_.translation_blocks[node].data();
+    for (std::size_t k = 0; k < t; ++k)
+      for (int r = 0; r < per; ++r) block[r] -= columns[k * per + r] * coefficients[k];
+  }
 }
 
 }  // namespace granet::network
