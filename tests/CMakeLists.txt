@@ -52,6 +52,7 @@ set_tests_properties(preparation_isotropic preparation_oedometric protocol_check
 granet_add_gtest(NAME network_tests NP 1 2
   SOURCES unit/network/test_contacts.cpp
           unit/network/test_state_summary.cpp
+          unit/network/test_structural_projector.cpp
   LIBS granet::network)
 
 # The layout of the unknowns and the block assembler: private to network/, tested through
