@@ -1,8 +1,9 @@
 // The projector off the structural kernel, applied grain by grain (StructuralProjector), against
-// the dense I - Q Q^T of the same orthonormal kernel: local modes of one grain and global
+// the dense I - Q Q^T of the same orthonormal kernel: local modes of two grains and global
 // translations, six and three unknowns a grain, on the whole vector and on a block of grains.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
 
 #include <Eigen/QR>
@@ -12,8 +13,9 @@
 namespace granet::network {
 namespace {
 
-/// A kernel of `nodes` grains: `local` orthonormal modes on grain 1, `translations` global
-/// columns orthogonal to them, orthonormal over the whole vector (as structural_kernel makes them).
+/// A kernel of `nodes` grains: `local` orthonormal modes on grains 1 and 3 each, `translations`
+/// global columns orthogonal to them, orthonormal over the whole vector (as structural_kernel
+/// makes them).
 StructuralKernel random_kernel(int per, std::size_t nodes, int local, int translations, std::mt19937_64& rng) {
   std::normal_distribution<double> normal;
   auto random = [&](Eigen::Index rows, Eigen::Index cols) {
@@ -24,11 +26,14 @@ StructuralKernel random_kernel(int per, std::size_t nodes, int local, int transl
   StructuralKernel kernel;
   kernel.dofs_per_grain = per;
   kernel.translations = static_cast<std::size_t>(translations);
-  const Eigen::MatrixXd basis = Eigen::HouseholderQR<Eigen::MatrixXd>(random(per, local)).householderQ() *
-                                Eigen::MatrixXd::Identity(per, local);
-  kernel.local.push_back({1, 2, basis});
   Eigen::MatrixXd stacked = random(per * static_cast<Eigen::Index>(nodes), translations);
-  stacked.middleRows(per, per) -= basis * (basis.transpose() * stacked.middleRows(per, per));
+  for (const std::size_t node : {std::size_t{1}, std::size_t{3}}) {
+    const Eigen::MatrixXd basis = Eigen::HouseholderQR<Eigen::MatrixXd>(random(per, local)).householderQ() *
+                                  Eigen::MatrixXd::Identity(per, local);
+    kernel.local.push_back({node, 2, basis});
+    auto rows = stacked.middleRows(per * static_cast<Eigen::Index>(node), per);
+    rows -= basis * (basis.transpose() * rows);
+  }
   stacked = Eigen::HouseholderQR<Eigen::MatrixXd>(stacked).householderQ() *
             Eigen::MatrixXd::Identity(stacked.rows(), translations);
   for (std::size_t node = 0; node < nodes; ++node)
@@ -40,9 +45,14 @@ StructuralKernel random_kernel(int per, std::size_t nodes, int local, int transl
 Eigen::MatrixXd dense_kernel(const StructuralKernel& kernel) {
   const int per = kernel.dofs_per_grain;
   const auto n = static_cast<Eigen::Index>(per * kernel.translation_blocks.size());
-  const auto local = kernel.local[0].basis.cols();
+  Eigen::Index local = 0;
+  for (const LocalKernel& l : kernel.local) local += l.basis.cols();
   Eigen::MatrixXd q = Eigen::MatrixXd::Zero(n, local + static_cast<Eigen::Index>(kernel.translations));
-  q.block(per * static_cast<Eigen::Index>(kernel.local[0].node), 0, per, local) = kernel.local[0].basis;
+  Eigen::Index column = 0;
+  for (const LocalKernel& l : kernel.local) {
+    q.block(per * static_cast<Eigen::Index>(l.node), column, per, l.basis.cols()) = l.basis;
+    column += l.basis.cols();
+  }
   for (std::size_t node = 0; node < kernel.translation_blocks.size(); ++node)
     q.block(per * static_cast<Eigen::Index>(node), local, per, q.cols() - local) = kernel.translation_blocks[node];
   return q;
@@ -54,7 +64,9 @@ Eigen::VectorXd project(const StructuralKernel& kernel, Eigen::VectorXd v, std::
   const StructuralProjector projector(kernel);
   const std::size_t nodes = kernel.translation_blocks.size(), t = kernel.translations;
   const auto per = static_cast<std::size_t>(kernel.dofs_per_grain);
-  std::vector<double> first(t), second(t), total(t);
+  // NaN: translation_dots must set its output, not add to it.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> first(t, nan), second(t, nan), total(t);
   projector.remove_local_modes(0, split, v.data());
   projector.remove_local_modes(split, nodes, v.data() + split * per);
   projector.translation_dots(0, split, v.data(), first.data());
@@ -68,7 +80,7 @@ Eigen::VectorXd project(const StructuralKernel& kernel, Eigen::VectorXd v, std::
 TEST(StructuralProjector, IsTheDenseProjectorOffTheKernel) {
   std::mt19937_64 rng(7);
   std::normal_distribution<double> normal;
-  for (const auto& [per, local, translations] : {std::tuple{6, 2, 3}, std::tuple{6, 1, 2}, std::tuple{3, 1, 3}}) {
+  for (const auto& [per, local, translations] : {std::tuple{6, 2, 3}, std::tuple{6, 1, 2}, std::tuple{6, 3, 1}, std::tuple{3, 1, 3}}) {
     const std::size_t nodes = 5;
     const StructuralKernel kernel = random_kernel(per, nodes, local, translations, rng);
     const Eigen::MatrixXd q = dense_kernel(kernel);

@@ -37,7 +37,7 @@ struct PathState {
   bool converged = false;
   std::int64_t steps = 0;
   double seconds = 0.0;
-  double near_coulomb_fraction = 0.0;  ///< contacts with |F_T| >= 0.99 mu F_N
+  double near_coulomb_fraction = 0.0;  ///< contacts with |F_T| >= 0.99 mu F_N; 0 without friction
 };
 
 /// sigma_1 levels from 10^first to 10^last [Pa], `per_decade` per decade (both ends included).
