@@ -5,10 +5,13 @@
 granet_add_module(NAME network
   SOURCES
     src/contact_network.cpp
+    src/network_part.cpp
+    src/rank_agreement.cpp
     src/state_summary.cpp
     src/physical_checks.cpp
     src/contact_stiffness.cpp
     src/rigidity_block.cpp
+    src/grain_partition.cpp
     src/elastic_dofs.cpp
     src/dof_layout.cpp
     src/dof_maps.cpp
@@ -19,5 +22,6 @@ granet_add_module(NAME network
     src/vibration_network.cpp
     src/structural_kernel.cpp
     src/vibration_system.cpp
-  PUBLIC_DEPS granet::core granet::trilinos_headers
-  PRIVATE_DEPS granet::trilinos MPI::MPI_CXX)
+  # MPI public: network_part.hpp's interface takes an MPI_Comm.
+  PUBLIC_DEPS granet::core granet::trilinos_headers MPI::MPI_CXX
+  PRIVATE_DEPS granet::trilinos)

@@ -36,6 +36,5 @@ granet_add_module(NAME solvers
     src/floppy_modes.cpp
     src/network_modes.cpp
     src/mode_file.cpp
-    src/rank_agreement.cpp
   PUBLIC_DEPS granet::network MPI::MPI_CXX
   PRIVATE_DEPS granet::trilinos granet::cholmod granet::mumps LAPACK::LAPACK $<BUILD_INTERFACE:granet_core_hdf5>)

@@ -53,7 +53,9 @@ granet_add_gtest(NAME network_tests NP 1 2
   SOURCES unit/network/test_contacts.cpp
           unit/network/test_state_summary.cpp
           unit/network/test_structural_projector.cpp
+          unit/network/test_network_part.cpp
   LIBS granet::network)
+target_compile_definitions(network_tests PRIVATE GRANET_REGRESSION_DIR="${PROJECT_SOURCE_DIR}/tests/regression")
 
 # The layout of the unknowns and the block assembler: private to network/, tested through
 # its private headers.
@@ -75,6 +77,7 @@ granet_add_gtest(NAME solver_tests NP 1 2 MAIN granet_gtest_trilinos_main
 # through its private headers on a stored packing of the regression set.
 granet_add_gtest(NAME multigrid_tests NP 1 2 MAIN granet_gtest_trilinos_main
   SOURCES unit/solvers/test_multigrid_modes.cpp
+          unit/solvers/test_network_parts.cpp
   LIBS granet::solvers granet::trilinos)
 target_include_directories(multigrid_tests PRIVATE ${PROJECT_SOURCE_DIR}/solvers/src)
 target_compile_definitions(multigrid_tests PRIVATE GRANET_REGRESSION_DIR="${PROJECT_SOURCE_DIR}/tests/regression")

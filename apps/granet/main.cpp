@@ -35,16 +35,16 @@ int main(int argc, char** argv) {
   granet::apps::register_study_command(app, mpi);
   granet::apps::register_replicate_command(app, mpi);
   // Every failure, on any rank, ends in finish_run: one status on all ranks, one message.
-  granet::solvers::Failure failure;
+  granet::network::Failure failure;
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     // Help and version requests exit 0 and are printed by rank 0 only. Every other parse error
     // is bad input (status 2, not CLI11's own codes), in one line.
     if (e.get_exit_code() == 0) return mpi.is_root() ? app.exit(e) : 0;
-    failure = {granet::solvers::FailureKind::input, std::string(e.what()) + " (see --help)", 0};
+    failure = {granet::network::FailureKind::input, std::string(e.what()) + " (see --help)", 0};
   } catch (...) {
-    failure = granet::solvers::describe_failure(std::current_exception(), mpi.rank());
+    failure = granet::network::describe_failure(std::current_exception(), mpi.rank());
   }
   return granet::apps::finish_run(mpi, failure);
 }

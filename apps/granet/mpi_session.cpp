@@ -5,7 +5,7 @@
 #include <cstdlib>
 
 #include "granet/core/test_failure.hpp"
-#include "granet/solvers/rank_agreement.hpp"
+#include "granet/network/rank_agreement.hpp"
 
 namespace granet::apps {
 namespace {
@@ -44,6 +44,6 @@ MPI_Comm agreement_comm() {
   return session_agreement_comm != MPI_COMM_NULL ? session_agreement_comm : MPI_COMM_WORLD;
 }
 
-void run_agreed(const std::function<void()>& step) { solvers::agreed_step(agreement_comm(), step); }
+void run_agreed(const std::function<void()>& step) { network::agreed_step(agreement_comm(), step); }
 
 }  // namespace granet::apps

@@ -38,7 +38,7 @@ private:
 MPI_Comm agreement_comm();
 
 /// Runs `step` on every rank; if it fails on any, every rank throws the error of the lowest
-/// failing rank (solvers::agreed_step on agreement_comm()).
+/// failing rank (network::agreed_step on agreement_comm()).
 void run_agreed(const std::function<void()>& step);
 
 /// run_agreed for a step with a value: returns it on every rank.

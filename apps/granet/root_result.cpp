@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "granet/solvers/rank_agreement.hpp"
+#include "granet/network/rank_agreement.hpp"
 
 namespace granet::apps {
 
@@ -15,12 +15,12 @@ bool is_root_rank() {
 }
 
 nlohmann::json result_from_root(const std::function<nlohmann::json()>& command) {
-  solvers::Failure failure;
+  network::Failure failure;
   std::string text;
   try {
     text = command().dump();
   } catch (...) {
-    failure = solvers::describe_failure(std::current_exception(), 0);
+    failure = network::describe_failure(std::current_exception(), 0);
     text = failure.message;
   }
   // Rank 0's kind of failure (or none), then its text: the JSON or the message.
@@ -30,8 +30,8 @@ nlohmann::json result_from_root(const std::function<nlohmann::json()>& command) 
   MPI_Bcast(&size, 1, MPI_LONG, 0, MPI_COMM_WORLD);
   text.resize(static_cast<std::size_t>(size));
   MPI_Bcast(text.data(), static_cast<int>(size), MPI_CHAR, 0, MPI_COMM_WORLD);
-  if (kind != static_cast<int>(solvers::FailureKind::none))
-    solvers::throw_failure({static_cast<solvers::FailureKind>(kind), text, 0});
+  if (kind != static_cast<int>(network::FailureKind::none))
+    network::throw_failure({static_cast<network::FailureKind>(kind), text, 0});
   return nlohmann::json::parse(text);
 }
 

@@ -11,38 +11,38 @@ namespace {
 /// How long a failed rank waits for the others at the end before aborting the job [s].
 constexpr double patience_seconds = 60.0;
 
-const char* prefix_of(solvers::FailureKind kind) {
+const char* prefix_of(network::FailureKind kind) {
   switch (kind) {
-    case solvers::FailureKind::input: return "granet: error: ";
-    case solvers::FailureKind::io: return "granet: I/O error: ";
-    case solvers::FailureKind::numerical: return "granet: numerical error: ";
-    case solvers::FailureKind::internal:
-    case solvers::FailureKind::none: break;
+    case network::FailureKind::input: return "granet: error: ";
+    case network::FailureKind::io: return "granet: I/O error: ";
+    case network::FailureKind::numerical: return "granet: numerical error: ";
+    case network::FailureKind::internal:
+    case network::FailureKind::none: break;
   }
   return "granet: internal error: ";
 }
 
-void print(const solvers::Failure& failure) {
+void print(const network::Failure& failure) {
   std::cerr << prefix_of(failure.kind) << (failure.rank > 0 ? "rank " + std::to_string(failure.rank) + ": " : "")
             << failure.message << std::endl;
 }
 
 }  // namespace
 
-int exit_status_of(solvers::FailureKind kind) {
+int exit_status_of(network::FailureKind kind) {
   switch (kind) {
-    case solvers::FailureKind::none: return exit_ok;
-    case solvers::FailureKind::input: return exit_input;
-    case solvers::FailureKind::io: return exit_io;
-    case solvers::FailureKind::numerical: return exit_numerical;
-    case solvers::FailureKind::internal: break;
+    case network::FailureKind::none: return exit_ok;
+    case network::FailureKind::input: return exit_input;
+    case network::FailureKind::io: return exit_io;
+    case network::FailureKind::numerical: return exit_numerical;
+    case network::FailureKind::internal: break;
   }
   return exit_internal;
 }
 
-int finish_run(const MpiSession& mpi, const solvers::Failure& failure) {
+int finish_run(const MpiSession& mpi, const network::Failure& failure) {
   bool complete = true;
-  const solvers::Failure agreed = solvers::agree_on_failure(mpi.agreement_comm(), failure, patience_seconds, &complete);
+  const network::Failure agreed = network::agree_on_failure(mpi.agreement_comm(), failure, patience_seconds, &complete);
   if (!complete) {
     print(agreed);
     MPI_Abort(MPI_COMM_WORLD, exit_status_of(agreed.kind));

@@ -62,10 +62,12 @@ Bins bin_grains(const Cell& cell, const std::vector<Eigen::Vector3d>& position, 
 }  // namespace
 
 std::vector<NearPair> find_near_pairs(const Cell& cell, const std::vector<Eigen::Vector3d>& position,
-                                      const std::vector<double>& radius, double margin, const char* what) {
+                                      const std::vector<double>& radius, double margin, const char* what,
+                                      const std::vector<bool>* home) {
   const std::size_t n = position.size();
   std::vector<NearPair> pairs;
   if (n == 0) return pairs;
+  GRANET_ASSERT(home == nullptr || home->size() == n, "find_near_pairs: one home flag per grain");
   const double largest = *std::max_element(radius.begin(), radius.end());
   const double reach = 2.0 * largest + margin;
   const double smallest_width = cell.widths().minCoeff();
@@ -78,16 +80,23 @@ std::vector<NearPair> find_near_pairs(const Cell& cell, const std::vector<Eigen:
                           ? "; it would for diameters half as large: does the radius column hold diameters?"
                           : ""));
   const Bins bins = bin_grains(cell, position, reach);
-  pairs.reserve(8 * n);
+  const auto is_home = [home](std::size_t k) { return home == nullptr || (*home)[k]; };
+  std::size_t n_home = n;
+  if (home != nullptr) n_home = static_cast<std::size_t>(std::count(home->begin(), home->end(), true));
+  pairs.reserve(8 * n_home);
   std::vector<std::size_t> around;
   std::vector<NearPair> row;
-  for (std::size_t i = 0; i < n; ++i) {
-    bins.neighbours(bins.bin_of[i], around);
+  bool sorted = true;  // pairs found from a home grain j > i of a foreign grain i come out of order
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!is_home(k)) continue;
+    bins.neighbours(bins.bin_of[k], around);
     row.clear();
     for (std::size_t b : around) {
       for (std::size_t m = bins.start[b]; m < bins.start[b + 1]; ++m) {
-        const std::size_t j = bins.members[m];
-        if (j <= i) continue;
+        const std::size_t other = bins.members[m];
+        // Each pair once: from its lower grain, or from its upper one when the lower is foreign.
+        if (other == k || (other < k && is_home(other))) continue;
+        const std::size_t i = std::min(k, other), j = std::max(k, other);
         NearPair pair;
         pair.branch = cell.min_image(position[j] - position[i], &pair.image);
         const double cutoff = radius[i] + radius[j] + margin;
@@ -95,11 +104,15 @@ std::vector<NearPair> find_near_pairs(const Cell& cell, const std::vector<Eigen:
         pair.i = i;
         pair.j = j;
         row.push_back(pair);
+        if (i < k) sorted = false;
       }
     }
     std::sort(row.begin(), row.end(), [](const NearPair& a, const NearPair& b) { return a.j < b.j; });
     pairs.insert(pairs.end(), row.begin(), row.end());
   }
+  if (!sorted)
+    std::sort(pairs.begin(), pairs.end(),
+              [](const NearPair& a, const NearPair& b) { return a.i != b.i ? a.i < b.i : a.j < b.j; });
   return pairs;
 }
 

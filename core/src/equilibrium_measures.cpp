@@ -12,7 +12,8 @@
 
 namespace granet {
 
-EquilibriumMeasures measure_equilibrium(const std::vector<ContactLoad>& contacts, const GrainMotion& grains) {
+EquilibriumMeasures measure_equilibrium(const std::vector<ContactLoad>& contacts, const GrainMotion& grains,
+                                        const EquilibriumShare& share) {
   EquilibriumMeasures out;
   const std::size_t n = grains.radius.size();
   GRANET_ASSERT(grains.mass.size() == n && grains.moment_of_inertia.size() == n && grains.velocity.size() == n &&
@@ -21,6 +22,9 @@ EquilibriumMeasures measure_equilibrium(const std::vector<ContactLoad>& contacts
   for (const ContactLoad& c : contacts)
     GRANET_ASSERT(c.i < n && c.j < n, "equilibrium measures: a contact names a grain beyond the " +
                                            std::to_string(n) + " grains");
+  GRANET_ASSERT((share.home == nullptr || share.home->size() == n) && (share.rattler == nullptr || share.rattler->size() == n),
+                "equilibrium measures: one home and one rattler flag per grain");
+  const auto is_home = [&](std::size_t k) { return share.home == nullptr || (*share.home)[k]; };
   std::vector<std::pair<std::size_t, std::size_t>> edges;
   edges.reserve(contacts.size());
   // `axis` holds a grain's first contact normal and is zeroed once a normal off that line is
@@ -36,9 +40,9 @@ EquilibriumMeasures measure_equilibrium(const std::vector<ContactLoad>& contacts
     }
   };
   std::vector<Eigen::Vector3d> net_force(n, Eigen::Vector3d::Zero()), net_torque(n, Eigen::Vector3d::Zero());
-  double sum_fn = 0.0, sum_energy = 0.0;
+  double sum_fn = 0.0, sum_energy = 0.0, counted = 0.0;
   for (const ContactLoad& c : contacts) {
-    edges.emplace_back(c.i, c.j);
+    if (share.rattler == nullptr) edges.emplace_back(c.i, c.j);
     see_normal(c.i, c.normal);
     see_normal(c.j, c.normal);
     const Eigen::Vector3d force = c.normal_force * c.normal + c.tangential_force;
@@ -47,11 +51,12 @@ EquilibriumMeasures measure_equilibrium(const std::vector<ContactLoad>& contacts
     net_force[c.i] -= force;
     net_torque[c.i] -= grains.radius[c.i] * moment;
     net_torque[c.j] -= grains.radius[c.j] * moment;
+    if (!is_home(std::min(c.i, c.j))) continue;  // counted by the rank of its lower grain
     sum_fn += c.normal_force;
     sum_energy += c.energy;
+    counted += 1.0;
   }
-  out.contacts = contacts.size();
-  const std::vector<bool> rattler = find_rattlers(n, edges);
+  const std::vector<bool> rattler = share.rattler != nullptr ? *share.rattler : find_rattlers(n, edges);
   // The kinetic energy is that of the motion relative to the force-carrying grains' mean
   // velocity: a uniform translation of a periodic packing does not take it out of equilibrium,
   // and Cundall's damping, which does not conserve momentum, can leave one behind after the
@@ -69,12 +74,24 @@ EquilibriumMeasures measure_equilibrium(const std::vector<ContactLoad>& contacts
     if (rattler[k]) continue;
     ++out.force_carrying_grains;
     sum_diameter += 2.0 * grains.radius[k];
+    if (!is_home(k)) continue;  // its contacts, which set its spin axis and net force, are elsewhere
     const Eigen::Vector3d resisted_spin = grains.spin[k] - grains.spin[k].dot(axis[k]) * axis[k];
     kinetic += 0.5 * grains.mass[k] * (grains.velocity[k] - drift).squaredNorm() +
                0.5 * grains.moment_of_inertia[k] * resisted_spin.squaredNorm();
     largest_force = std::max(largest_force, net_force[k].norm());
     largest_torque = std::max(largest_torque, net_torque[k].norm());
   }
+  if (share.sum) {
+    double sums[4] = {counted, sum_fn, sum_energy, kinetic};
+    share.sum(sums, 4);
+    counted = sums[0], sum_fn = sums[1], sum_energy = sums[2], kinetic = sums[3];
+  }
+  if (share.max) {
+    double largest[2] = {largest_force, largest_torque};
+    share.max(largest, 2);
+    largest_force = largest[0], largest_torque = largest[1];
+  }
+  out.contacts = static_cast<std::size_t>(counted);
   if (out.contacts == 0 || out.force_carrying_grains == 0) {
     out.force_imbalance = out.torque_imbalance = out.kinetic_ratio = std::numeric_limits<double>::infinity();
     return out;

@@ -12,6 +12,7 @@
 #include "granet/core/error.hpp"
 #include "granet/core/hertz_mindlin.hpp"
 #include "granet/core/rattlers.hpp"
+#include "network_building.hpp"
 
 namespace granet::network {
 namespace {
@@ -35,11 +36,11 @@ std::string grain_name(const Packing& packing, std::size_t k) {
 
 }  // namespace
 
-std::vector<Contact> find_contacts(const Packing& packing) {
+std::vector<Contact> find_contacts(const Packing& packing, const std::vector<bool>* home) {
   std::vector<double> radius(packing.n_grains());
   for (std::size_t k = 0; k < radius.size(); ++k) radius[k] = 0.5 * packing.diameter[k];
   std::vector<Contact> contacts;
-  for (const NearPair& pair : find_near_pairs(packing.cell, packing.position, radius, 0.0, "cell")) {
+  for (const NearPair& pair : find_near_pairs(packing.cell, packing.position, radius, 0.0, "cell", home)) {
     const double distance = pair.branch.norm();
     const double overlap = radius[pair.i] + radius[pair.j] - distance;
     if (overlap <= 0.0) continue;
@@ -69,9 +70,7 @@ std::vector<bool> find_rattlers(std::size_t n_grains, const std::vector<Contact>
   return granet::find_rattlers(n_grains, edges);
 }
 
-ContactNetwork build_contact_network(const Packing& packing) {
-  ContactNetwork network;
-  network.contacts = find_contacts(packing);
+void add_forces(const Packing& packing, ContactNetwork& network) {
   const std::size_t nc = network.contacts.size();
   const HertzMindlinLaw law(packing.material);
   network.normal_force.resize(nc);
@@ -82,24 +81,39 @@ ContactNetwork build_contact_network(const Packing& packing) {
     network.normal_force[c] = law.respond(contact.contact_diameter, contact.overlap).normal_force;
     index.emplace(key_of(contact.i, contact.j, contact.image), c);
   }
+  network.n_stale_stored_contacts = 0;
   for (const StoredContact& stored : packing.contacts) {
     // A contact stored as (j, i) has the opposite image and the opposite force.
     const bool flipped = stored.i > stored.j;
     const auto key = flipped ? key_of(stored.j, stored.i, -stored.image) : key_of(stored.i, stored.j, stored.image);
+    // A part finds every contact of its home grains: a stored contact of the lower grain
+    // counts as stale on that grain's rank only.
+    if (!network.is_home(std::get<0>(key)) && !network.is_home(std::get<1>(key))) continue;
     const auto found = index.find(key);
     if (found == index.end()) {
-      ++network.n_stale_stored_contacts;
+      if (network.is_home(std::get<0>(key))) ++network.n_stale_stored_contacts;
       continue;
     }
     network.tangential_force[found->second] = flipped ? Eigen::Vector3d(-stored.tangential_force) : stored.tangential_force;
   }
-  network.is_rattler = find_rattlers(packing.n_grains(), network.contacts);
+}
+
+void set_backbone(ContactNetwork& network) {
   network.n_rattlers = static_cast<std::size_t>(std::count(network.is_rattler.begin(), network.is_rattler.end(), true));
-  for (std::size_t c = 0; c < nc; ++c) {
+  network.backbone.clear();
+  for (std::size_t c = 0; c < network.contacts.size(); ++c) {
     if (!network.is_rattler[network.contacts[c].i] && !network.is_rattler[network.contacts[c].j]) {
       network.backbone.push_back(c);
     }
   }
+}
+
+ContactNetwork build_contact_network(const Packing& packing) {
+  ContactNetwork network;
+  network.contacts = find_contacts(packing);
+  add_forces(packing, network);
+  network.is_rattler = find_rattlers(packing.n_grains(), network.contacts);
+  set_backbone(network);
   return network;
 }
 

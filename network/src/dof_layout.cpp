@@ -6,14 +6,32 @@
 
 namespace granet::network {
 
+std::vector<std::size_t> even_blocks(std::size_t n, int n_ranks) {
+  GRANET_ASSERT(n_ranks > 0, "even_blocks: the number of ranks must be positive");
+  const std::size_t ranks = static_cast<std::size_t>(n_ranks), base = n / ranks, extra = n % ranks;
+  std::vector<std::size_t> first(ranks + 1);
+  for (std::size_t r = 0; r <= ranks; ++r) first[r] = r * base + std::min(r, extra);
+  return first;
+}
+
 DofLayout::DofLayout(std::size_t n_nodes, int dofs_per_node, int rank, int n_ranks,
                      const std::vector<ContactNodes>& contacts)
-    : n_nodes_(n_nodes), dofs_per_node_(dofs_per_node), rank_(rank), n_ranks_(n_ranks) {
-  GRANET_ASSERT(n_ranks > 0 && rank >= 0 && rank < n_ranks, "DofLayout: rank outside [0, n_ranks)");
+    : DofLayout(even_blocks(n_nodes, n_ranks), dofs_per_node, rank, contacts) {}
+
+DofLayout::DofLayout(const std::vector<std::size_t>& first_node, int dofs_per_node, int rank,
+                     const std::vector<ContactNodes>& contacts)
+    : n_nodes_(first_node.empty() ? 0 : first_node.back()),
+      dofs_per_node_(dofs_per_node),
+      rank_(rank),
+      n_ranks_(static_cast<int>(first_node.size()) - 1),
+      first_node_(first_node) {
+  GRANET_ASSERT(n_ranks_ > 0 && rank >= 0 && rank < n_ranks_, "DofLayout: rank outside [0, n_ranks)");
+  GRANET_ASSERT(first_node.front() == 0 && std::is_sorted(first_node.begin(), first_node.end()),
+                "DofLayout: the blocks must start at node 0 and ascend");
   GRANET_ASSERT(dofs_per_node > 0, "DofLayout: dofs per node must be positive");
   owned_ = nodes_of_rank(rank);
   for (std::size_t c = 0; c < contacts.size(); ++c) {
-    GRANET_ASSERT(contacts[c].i < n_nodes && contacts[c].j < n_nodes, "DofLayout: a contact names a node out of range");
+    GRANET_ASSERT(contacts[c].i < n_nodes_ && contacts[c].j < n_nodes_, "DofLayout: a contact names a node out of range");
     if (!owned_.contains(std::min(contacts[c].i, contacts[c].j))) continue;
     owned_contacts_.push_back(c);
     for (const std::size_t node : {contacts[c].i, contacts[c].j})
@@ -24,18 +42,13 @@ DofLayout::DofLayout(std::size_t n_nodes, int dofs_per_node, int rank, int n_ran
 }
 
 NodeRange DofLayout::nodes_of_rank(int rank) const {
-  const std::size_t ranks = static_cast<std::size_t>(n_ranks_), r = static_cast<std::size_t>(rank);
-  const std::size_t base = n_nodes_ / ranks, extra = n_nodes_ % ranks;
-  const std::size_t begin = r * base + std::min(r, extra);
-  return {begin, begin + base + (r < extra ? 1 : 0)};
+  return {first_node_[static_cast<std::size_t>(rank)], first_node_[static_cast<std::size_t>(rank) + 1]};
 }
 
 int DofLayout::owner_of_node(std::size_t node) const {
-  // The first `extra` ranks hold base + 1 nodes, the others base.
-  const std::size_t ranks = static_cast<std::size_t>(n_ranks_);
-  const std::size_t base = n_nodes_ / ranks, extra = n_nodes_ % ranks;
-  if (node < extra * (base + 1)) return static_cast<int>(node / (base + 1));
-  return static_cast<int>(extra + (node - extra * (base + 1)) / base);
+  // The last rank whose block starts at or before the node (empty blocks skipped).
+  const auto after = std::upper_bound(first_node_.begin(), first_node_.end() - 1, node);
+  return static_cast<int>(after - first_node_.begin()) - 1;
 }
 
 int DofLayout::owner_of_contact(const ContactNodes& contact) const {

@@ -2,6 +2,9 @@
 // the unknowns (dof_layout.hpp) and by the one block assembler (block_assembler.hpp).
 #include "granet/network/elastic_system.hpp"
 
+#include <array>
+#include <string>
+
 #include <Teuchos_CommHelpers.hpp>
 #include <Tpetra_CrsMatrix.hpp>
 #include <Tpetra_Export.hpp>
@@ -9,6 +12,7 @@
 #include <Tpetra_MultiVector.hpp>
 
 #include "block_assembler.hpp"
+#include "granet/core/error.hpp"
 #include "contact_blocks.hpp"
 
 namespace granet::network {
@@ -25,6 +29,17 @@ std::vector<long long> grounded_dofs(const ElasticDofs& dofs, const AssemblyOpti
   return fixed;
 }
 
+/// A part's layout follows its home grains; the whole network's is even blocks of nodes.
+DofLayout layout_of(const Teuchos::Comm<int>& comm, const ElasticDofs& dofs, const ContactNetwork& network,
+                    const std::vector<ContactNodes>& nodes) {
+  if (!network.is_part()) return DofLayout(dofs.n_nodes(), 6, comm.getRank(), comm.getSize(), nodes);
+  GRANET_REQUIRE(network.part.n_ranks == comm.getSize() && network.part.rank == comm.getRank(),
+                 "assembly: the network part was built for rank " + std::to_string(network.part.rank) + " of " +
+                     std::to_string(network.part.n_ranks) + ", not for this communicator's rank " +
+                     std::to_string(comm.getRank()) + " of " + std::to_string(comm.getSize()));
+  return DofLayout(dofs.first_node_of_rank, 6, comm.getRank(), nodes);
+}
+
 }  // namespace
 
 ElasticSystem assemble_elastic_system(const tpetra::CommPtr& comm, const Packing& packing,
@@ -33,18 +48,31 @@ ElasticSystem assemble_elastic_system(const tpetra::CommPtr& comm, const Packing
   ElasticSystem system;
   system.dofs = number_elastic_dofs(packing, network);
   system.volume = packing.cell.volume();
-  system.n_contacts = network.backbone.size();
-  system.n_two_coordinated = count_two_coordinated(network, packing.n_grains());
+  // Of a part, its home grains and counted contacts, summed over the ranks.
+  std::array<unsigned long long, 2> counts{count_two_coordinated(network, packing.n_grains()), 0}, totals{};
+  for (std::size_t c : network.backbone) counts[1] += network.counts(c) ? 1 : 0;
+  totals = counts;
+  if (network.is_part()) Teuchos::reduceAll<int, unsigned long long>(*comm, Teuchos::REDUCE_SUM, 2, counts.data(), totals.data());
+  system.n_two_coordinated = totals[0];
+  system.n_contacts = totals[1];
   system.grounded = options.ground;
   const ContactBlocks contacts = contact_blocks(packing, network, system.dofs, contact_law);
-  system.layout = DofLayout(system.dofs.n_nodes(), 6, comm->getRank(), comm->getSize(), contacts.nodes);
+  system.layout = layout_of(*comm, system.dofs, network, contacts.nodes);
   BlockAssembler assembler(comm, system.layout, contacts.nodes, grounded_dofs(system.dofs, options));
   system.map = assembler.maps().owned;
 
-  // A stiffness scale for the grounded rows: the mean K_N, the same on every rank.
-  double stiffness_sum = 0.0;
-  for (const ContactStiffness& s : contacts.stiffness) stiffness_sum += s.normal;
-  const double ground_scale = contacts.blocks.empty() ? 1.0 : stiffness_sum / static_cast<double>(contacts.blocks.size());
+  // A stiffness scale for the grounded rows: the mean K_N, the same on every rank (a part's
+  // counted contacts, summed over the ranks).
+  std::array<double, 2> stiffness_sums{0.0, 0.0}, stiffness_totals{0.0, 0.0};
+  for (std::size_t b = 0; b < contacts.stiffness.size(); ++b) {
+    if (!network.counts(network.backbone[b])) continue;
+    stiffness_sums[0] += contacts.stiffness[b].normal;
+    stiffness_sums[1] += 1.0;
+  }
+  stiffness_totals = stiffness_sums;
+  if (network.is_part())
+    Teuchos::reduceAll<int, double>(*comm, Teuchos::REDUCE_SUM, 2, stiffness_sums.data(), stiffness_totals.data());
+  const double ground_scale = stiffness_totals[1] == 0.0 ? 1.0 : stiffness_totals[0] / stiffness_totals[1];
 
   // 1. The contacts this rank owns: their K~ blocks, their L^T rows (on the overlapping rows)
   // and their share of k.

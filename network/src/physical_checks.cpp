@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
+#include "granet/network/network_part.hpp"
 
 namespace granet::network {
 namespace {
@@ -20,10 +22,11 @@ PhysicalCheck below(const char* name, double value, double limit, const std::str
 /// normal forces alone are from a balance that tangential forces within Coulomb's limit could
 /// restore.
 double coulomb_bound_imbalance(const ContactNetwork& network, std::size_t n_grains, double friction) {
-  if (network.contacts.empty()) return std::numeric_limits<double>::infinity();
+  // Of a part: the home grains' balances (their contacts are all here), the counted contacts'
+  // forces, over the ranks.
   std::vector<Eigen::Vector3d> net(n_grains, Eigen::Vector3d::Zero());
   std::vector<double> total(n_grains, 0.0);
-  double sum = 0.0;
+  double sums[2] = {0.0, 0.0};  // contacts, normal forces
   for (std::size_t c = 0; c < network.contacts.size(); ++c) {
     const Contact& contact = network.contacts[c];
     const double fn = network.normal_force[c];
@@ -31,12 +34,17 @@ double coulomb_bound_imbalance(const ContactNetwork& network, std::size_t n_grai
     net[contact.i] -= fn * contact.normal;
     total[contact.i] += fn;
     total[contact.j] += fn;
-    sum += fn;
+    if (!network.counts(c)) continue;
+    sums[0] += 1.0;
+    sums[1] += fn;
   }
+  sum_over_parts(network, sums, 2);
   double largest = 0.0;
   for (std::size_t k = 0; k < n_grains; ++k)
-    if (!network.is_rattler[k]) largest = std::max(largest, net[k].norm() - friction * total[k]);
-  return std::max(0.0, largest) / (sum / static_cast<double>(network.contacts.size()));
+    if (!network.is_rattler[k] && network.is_home(k)) largest = std::max(largest, net[k].norm() - friction * total[k]);
+  max_over_parts(network, &largest, 1);
+  if (sums[0] == 0.0) return std::numeric_limits<double>::infinity();
+  return std::max(0.0, largest) / (sums[1] / sums[0]);
 }
 
 }  // namespace
@@ -50,7 +58,8 @@ std::vector<PhysicalCheck> check_physics(const Packing& packing, const ContactNe
   // Phi counts whole sphere volumes: spheres overlapping by <h> pack up to 0.7405 / (1 - <h>/<D>)^3
   // (a crystal compressed uniformly), so a compressed near-crystal is no failure.
   // The allowance stops at the largest mean overlap Hertz allows: beyond it mean_overlap fails.
-  const double overlap = network.backbone.empty() ? 0.0 : std::clamp(summary.mean_overlap, 0.0, limits.mean_overlap);
+  const bool no_backbone = summary.n_backbone_contacts == 0;  // of the whole network, not of a part
+  const double overlap = no_backbone ? 0.0 : std::clamp(summary.mean_overlap, 0.0, limits.mean_overlap);
   const double densest = limits.solid_fraction / std::pow(1.0 - overlap, 3);
   // Diameters twice too large (a radius column holding diameters) multiply Phi by 8.
   const bool doubled = summary.solid_fraction / 8.0 > 0.3 && summary.solid_fraction / 8.0 <= densest;
@@ -60,15 +69,16 @@ std::vector<PhysicalCheck> check_physics(const Packing& packing, const ContactNe
                                  : "no sphere packing is denser than 0.7405: check the diameters and the cell"));
   double largest = 0.0;
   for (const Contact& c : network.contacts) largest = std::max(largest, c.overlap);
+  max_over_parts(network, &largest, 1);
   const std::string overlap_advice =
       "Hertz's law is meant for overlaps of a few percent of the diameter at most: relax the packing under a "
       "lower stress, or check the diameters (radius and diameter swapped?)";
-  checks.push_back(below("max_overlap", network.contacts.empty() ? 0.0 : largest / summary.mean_diameter,
+  checks.push_back(below("max_overlap", summary.n_geometric_contacts == 0 ? 0.0 : largest / summary.mean_diameter,
                          limits.max_overlap, overlap_advice));
-  checks.push_back(below("mean_overlap", network.backbone.empty() ? 0.0 : summary.mean_overlap, limits.mean_overlap,
+  checks.push_back(below("mean_overlap", no_backbone ? 0.0 : summary.mean_overlap, limits.mean_overlap,
                          overlap_advice));
   const std::string balance_advice =
-      network.backbone.empty()
+      no_backbone
           ? "no force-carrying contacts"
           : "the packing is not in static equilibrium, and the stiffness-matrix moduli describe an equilibrated "
             "state: relax it first (granet relax)";

@@ -1,12 +1,14 @@
 #include "granet/network/state_summary.hpp"
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "granet/core/equilibrium_measures.hpp"
 #include "granet/core/grain_inertia.hpp"
 #include "granet/core/hertz_mindlin.hpp"
+#include "granet/network/network_part.hpp"
 
 namespace granet::network {
 namespace {
@@ -32,7 +34,50 @@ EquilibriumMeasures measure_network_equilibrium(const Packing& packing, const Co
     mass[k] = grain_mass(packing.diameter[k], packing.material.density);
     inertia[k] = grain_moment_of_inertia(mass[k], packing.diameter[k]);
   }
-  return measure_equilibrium(loads, {radius, mass, inertia, packing.velocity, packing.angular_velocity});
+  EquilibriumShare share;
+  if (network.is_part()) {
+    share.home = &network.part.home;
+    share.rattler = &network.is_rattler;
+    share.sum = [&network](double* values, int count) { sum_over_parts(network, values, count); };
+    share.max = [&network](double* values, int count) { max_over_parts(network, values, count); };
+  }
+  return measure_equilibrium(loads, {radius, mass, inertia, packing.velocity, packing.angular_velocity}, share);
+}
+
+/// f2 of eq. (12) (docs/info.md): F(|n1|) fitted by least squares as b0 + b2 P2(|n1|), the
+/// leading terms of its Legendre expansion; then f2 = (1/4pi) \int F n1^2 d^2n - 1/3
+/// = b0/3 + 2 b2/15 - 1/3. When all contacts share one |n1| the P2 term is not determined and
+/// F is constant. The sums are centred (two passes) and taken over the ranks of `network`'s
+/// parts (none for the whole network, or without one).
+double fit_force_anisotropy(const std::vector<double>& normalised_force, const std::vector<double>& n1,
+                            const ContactNetwork* network) {
+  const auto sum = [network](double* values, int count) {
+    if (network != nullptr) sum_over_parts(*network, values, count);
+  };
+  double totals[3] = {0.0, 0.0, 0.0};  // contacts, sum of P2, sum of F
+  double extremes[2] = {-std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+  for (std::size_t c = 0; c < normalised_force.size(); ++c) {
+    const double p2 = legendre2(n1[c]);
+    totals[0] += 1.0;
+    totals[1] += p2;
+    totals[2] += normalised_force[c];
+    extremes[0] = std::max(extremes[0], p2);
+    extremes[1] = std::max(extremes[1], -p2);
+  }
+  sum(totals, 3);
+  if (network != nullptr) max_over_parts(*network, extremes, 2);
+  if (totals[0] == 0.0) return kNaN;
+  const double mean_p2 = totals[1] / totals[0], mean_force = totals[2] / totals[0];
+  if (std::max(extremes[0] - mean_p2, mean_p2 + extremes[1]) < 1e-12) return mean_force / 3.0 - 1.0 / 3.0;
+  double moments[2] = {0.0, 0.0};  // sum (P2 - <P2>)^2, sum (P2 - <P2>)(F - <F>)
+  for (std::size_t c = 0; c < normalised_force.size(); ++c) {
+    const double dp = legendre2(n1[c]) - mean_p2;
+    moments[0] += dp * dp;
+    moments[1] += dp * (normalised_force[c] - mean_force);
+  }
+  sum(moments, 2);
+  const double b2 = moments[1] / moments[0], b0 = mean_force - b2 * mean_p2;
+  return b0 / 3.0 + 2.0 * b2 / 15.0 - 1.0 / 3.0;
 }
 
 }  // namespace
@@ -43,31 +88,21 @@ double first_order_k0(double c2, double f2) {
 }
 
 double force_anisotropy(const std::vector<double>& normalised_force, const std::vector<double>& n1) {
-  // F(|n1|) is fitted by least squares as b0 + b2 P2(|n1|), the leading terms of its
-  // Legendre expansion; then f2 = (1/4pi) \int F n1^2 d^2n - 1/3 = b0/3 + 2 b2/15 - 1/3.
-  // When all contacts share one |n1| the P2 term is not determined and F is constant.
-  const std::size_t m = normalised_force.size();
-  if (m == 0) return kNaN;
-  Eigen::MatrixXd design(m, 2);
-  Eigen::VectorXd target(m);
-  for (std::size_t c = 0; c < m; ++c) {
-    design(c, 0) = 1.0;
-    design(c, 1) = legendre2(n1[c]);
-    target[c] = normalised_force[c];
-  }
-  const Eigen::VectorXd p2 = design.col(1);
-  const double spread = (p2.array() - p2.mean()).abs().maxCoeff();
-  if (spread < 1e-12) return target.mean() / 3.0 - 1.0 / 3.0;
-  const Eigen::Vector2d b = design.colPivHouseholderQr().solve(target);
-  return b[0] / 3.0 + 2.0 * b[1] / 15.0 - 1.0 / 3.0;
+  return fit_force_anisotropy(normalised_force, n1, nullptr);
 }
 
 StateSummary summarize(const Packing& packing, const ContactNetwork& network) {
+  // Of a part of the network, every sum over contacts runs over the contacts it counts and is
+  // summed over the ranks; the grains are whole on every rank.
   StateSummary s;
   const std::size_t n = packing.n_grains();
   s.n_grains = n;
-  s.n_geometric_contacts = network.contacts.size();
-  s.n_backbone_contacts = network.backbone.size();
+  double counts[2] = {0.0, 0.0};  // geometric, backbone contacts
+  for (std::size_t c = 0; c < network.contacts.size(); ++c) counts[0] += network.counts(c) ? 1.0 : 0.0;
+  for (std::size_t c : network.backbone) counts[1] += network.counts(c) ? 1.0 : 0.0;
+  sum_over_parts(network, counts, 2);
+  s.n_geometric_contacts = static_cast<std::size_t>(counts[0]);
+  s.n_backbone_contacts = static_cast<std::size_t>(counts[1]);
   s.n_rattlers = network.n_rattlers;
   s.n_stale_stored_contacts = network.n_stale_stored_contacts;
   s.volume = packing.cell.volume();
@@ -92,10 +127,13 @@ StateSummary summarize(const Packing& packing, const ContactNetwork& network) {
   // forces' share, whose K0 eq. (13) describes: mobilised friction carries the rest of the
   // deviator.
   for (std::size_t c = 0; c < network.contacts.size(); ++c) {
+    if (!network.counts(c)) continue;
     const Contact& contact = network.contacts[c];
     s.stress += network.force(c) * contact.branch.transpose();
     s.normal_stress += network.normal_force[c] * contact.normal * contact.branch.transpose();
   }
+  sum_over_parts(network, s.stress.data(), 9);
+  sum_over_parts(network, s.normal_stress.data(), 9);
   s.stress /= s.volume;
   s.normal_stress /= s.volume;
   s.pressure = s.stress.trace() / 3.0;
@@ -107,30 +145,35 @@ StateSummary summarize(const Packing& packing, const ContactNetwork& network) {
   s.stiffness_level = s.stress(0, 0) > 0.0 ? std::pow(packing.material.effective_modulus() / s.stress(0, 0), 2.0 / 3.0) : kNaN;
 
   // Fabric and force statistics over the force-carrying backbone.
-  const std::size_t nb = network.backbone.size();
+  const std::size_t nb = s.n_backbone_contacts;
   if (nb == 0) {
     s.fabric.setConstant(kNaN);
     s.c2 = s.f2 = s.k0_first_order = s.mean_normal_force = s.mean_overlap = s.force_imbalance = s.torque_imbalance = s.kinetic_ratio = kNaN;
     return s;
   }
-  double force_sum = 0.0, overlap_sum = 0.0;
-  for (std::size_t c : network.backbone) {
+  std::vector<std::size_t> counted;
+  counted.reserve(network.backbone.size());
+  for (std::size_t c : network.backbone)
+    if (network.counts(c)) counted.push_back(c);
+  double sums[11] = {};  // the fabric's 9 entries, the normal forces, the overlaps
+  Eigen::Map<Eigen::Matrix3d> fabric(sums);
+  for (std::size_t c : counted) {
     const Contact& contact = network.contacts[c];
-    s.fabric += contact.normal * contact.normal.transpose();
-    force_sum += network.normal_force[c];
-    overlap_sum += contact.overlap;
+    fabric += contact.normal * contact.normal.transpose();
+    sums[9] += network.normal_force[c];
+    sums[10] += contact.overlap;
   }
-  s.fabric /= static_cast<double>(nb);
+  sum_over_parts(network, sums, 11);
+  s.fabric = fabric / static_cast<double>(nb);
   s.c2 = s.fabric(0, 0) - 1.0 / 3.0;
-  s.mean_normal_force = force_sum / static_cast<double>(nb);
-  s.mean_overlap = overlap_sum / static_cast<double>(nb) / s.mean_diameter;
-  std::vector<double> normalised(nb), n1(nb);
-  for (std::size_t b = 0; b < nb; ++b) {
-    const std::size_t c = network.backbone[b];
-    normalised[b] = network.normal_force[c] / s.mean_normal_force;
-    n1[b] = std::abs(network.contacts[c].normal[0]);
+  s.mean_normal_force = sums[9] / static_cast<double>(nb);
+  s.mean_overlap = sums[10] / static_cast<double>(nb) / s.mean_diameter;
+  std::vector<double> normalised(counted.size()), n1(counted.size());
+  for (std::size_t b = 0; b < counted.size(); ++b) {
+    normalised[b] = network.normal_force[counted[b]] / s.mean_normal_force;
+    n1[b] = std::abs(network.contacts[counted[b]].normal[0]);
   }
-  s.f2 = force_anisotropy(normalised, n1);
+  s.f2 = fit_force_anisotropy(normalised, n1, &network);
   s.k0_first_order = first_order_k0(s.c2, s.f2);
 
   const EquilibriumMeasures equilibrium = measure_network_equilibrium(packing, network);

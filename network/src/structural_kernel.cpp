@@ -5,6 +5,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
 
+#include "granet/network/network_part.hpp"
 #include "granet/network/rigidity_block.hpp"
 
 namespace granet::network {
@@ -42,6 +43,8 @@ StructuralKernel structural_kernel(const Packing& packing, const ContactNetwork&
   Eigen::Matrix3d gram = Eigen::Matrix3d::Zero();
   for (std::size_t node = 0; node < n_nodes; ++node) {
     const std::size_t grain = dofs.grain_of_node[node];
+    // A part of the network holds all the contacts of its home grains only.
+    if (!springs.is_home(grain)) continue;
     const auto& mine = contacts_of[node];
     if (mine.size() == 1) ++kernel.one_contact;
     if (mine.size() == 2) ++kernel.two_contact;
@@ -68,6 +71,11 @@ StructuralKernel structural_kernel(const Packing& packing, const ContactNetwork&
     kernel.translation_blocks[node] = t;
     if (basis.cols() > 0) kernel.local.push_back({node, mine.size(), std::move(basis)});
   }
+  double counts[2] = {static_cast<double>(kernel.one_contact), static_cast<double>(kernel.two_contact)};
+  sum_over_parts(springs, counts, 2);
+  sum_over_parts(springs, gram.data(), 9);
+  kernel.one_contact = static_cast<std::size_t>(counts[0]);
+  kernel.two_contact = static_cast<std::size_t>(counts[1]);
   // Orthonormal translations: t u_k / sqrt(mu_k) for the Gram matrix's eigenpairs (mu_k, u_k).
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(gram);
   std::vector<int> kept;

@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <limits>
 
+#include "granet/network/network_part.hpp"
 #include "granet/network/rigidity_block.hpp"
 
 namespace granet::solvers {
@@ -32,6 +33,7 @@ DirectEstimates direct_estimates(const Packing& packing, const network::ContactN
   double complementary = 0;  // sum_c |F_c|^2 / K_c, normal and tangential parts
   for (std::size_t b = 0; b < net.backbone.size(); ++b) {
     const std::size_t c = net.backbone[b];
+    if (!net.counts(c)) continue;  // a part's contacts of other ranks' grains
     const network::Contact& contact = net.contacts[c];
     const network::RigidityBlock block =
         network::rigidity_block(contact, 0.5 * packing.diameter[contact.i], 0.5 * packing.diameter[contact.j]);
@@ -43,6 +45,8 @@ DirectEstimates direct_estimates(const Packing& packing, const network::ContactN
     const double fn = net.normal_force[c];
     complementary += fn * fn / stiffness[b].normal + net.tangential_force[c].squaredNorm() / stiffness[b].tangential;
   }
+  network::sum_over_parts(net, energy.data(), 81);
+  network::sum_over_parts(net, &complementary, 1);
   const double volume = packing.cell.volume();
   const Matrix6 k = energy.topLeftCorner<6, 6>();
   const Eigen::Matrix<double, 6, 3> coupling = energy.topRightCorner<6, 3>();

@@ -18,7 +18,7 @@
 #include "granet/core/error.hpp"
 #include "granet/core/test_failure.hpp"
 #include "granet/solvers/linear_solver.hpp"
-#include "granet/solvers/rank_agreement.hpp"
+#include "granet/network/rank_agreement.hpp"
 #include "mumps_factorization.hpp"
 #include "root_gather.hpp"
 #include "serial_factorization.hpp"
@@ -46,7 +46,7 @@ std::vector<double> regularisation_diagonal(const CrsMatrix& a) {
   std::vector<double> diagonal;
   double sums[12] = {};  // per component: sum of the positive diagonal entries, then their count
   // This rank's part may fail alone (memory for the whole matrix's diagonal on rank 0).
-  agreed_step(detail::raw_communicator(*a.getComm()), [&] {
+  network::agreed_step(detail::raw_communicator(*a.getComm()), [&] {
     const auto matrix = a.getLocalMatrixHost();
     const auto col_map = a.getColMap();
     diagonal.assign(n, 0.0);
@@ -216,7 +216,7 @@ private:
     });
     const std::vector<double> diagonal = regularisation_diagonal(*matrix_);
     detail::DistributedTriangle entries;
-    agreed_step(comm, [&] {
+    network::agreed_step(comm, [&] {
       inject_test_failure("factorize");
       entries = distributed_lower_triangle(*matrix_, alpha_, diagonal);
     });

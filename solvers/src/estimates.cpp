@@ -2,6 +2,9 @@
 
 #include <cmath>
 #include <limits>
+#include <vector>
+
+#include "granet/network/network_part.hpp"
 
 namespace granet::solvers {
 namespace {
@@ -15,7 +18,7 @@ ClosedFormEstimates closed_form_estimates(const Packing& packing, const network:
                                           const network::StateSummary& s) {
   ClosedFormEstimates e;
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  const std::size_t nb = network.backbone.size();
+  const std::size_t nb = s.n_backbone_contacts;  // of the whole network, if this is a part
   if (nb == 0 || !(s.pressure > 0.0) || !(s.stress(0, 0) > 0.0)) {
     e.c0 = e.d_tilde = e.z13 = e.z53_tilde = nan;
     e.voigt.setConstant(nan);
@@ -38,10 +41,15 @@ ClosedFormEstimates closed_form_estimates(const Packing& packing, const network:
   double f_mean = 0, f13 = 0, d73 = 0, dm13 = 0;
   Eigen::Vector3d a = Eigen::Vector3d::Zero();
   Eigen::Matrix3d b = Eigen::Matrix3d::Zero();
-  for (std::size_t c : network.backbone) f_mean += network.normal_force[c];
+  // A part's contacts are the ones it counts, the sums summed over the ranks.
+  std::vector<std::size_t> counted;
+  for (std::size_t c : network.backbone)
+    if (network.counts(c)) counted.push_back(c);
+  for (std::size_t c : counted) f_mean += network.normal_force[c];
+  network::sum_over_parts(network, &f_mean, 1);
   f_mean /= static_cast<double>(nb);
   double z53 = 0;
-  for (std::size_t c : network.backbone) {
+  for (std::size_t c : counted) {
     const network::Contact& contact = network.contacts[c];
     const double f = network.normal_force[c];
     const double fn13 = std::cbrt(f / f_mean);
@@ -55,6 +63,13 @@ ClosedFormEstimates closed_form_estimates(const Packing& packing, const network:
     a += fn13 * n2;
     b += fn13 * n2 * n2.transpose();
   }
+  double sums[16] = {f13, d73, dm13, z53};
+  Eigen::Map<Eigen::Vector3d>(sums + 4) = a;
+  Eigen::Map<Eigen::Matrix3d>(sums + 7) = b;
+  network::sum_over_parts(network, sums, 16);
+  f13 = sums[0], d73 = sums[1], dm13 = sums[2], z53 = sums[3];
+  a = Eigen::Map<Eigen::Vector3d>(sums + 4);
+  b = Eigen::Map<Eigen::Matrix3d>(sums + 7);
   const double count = static_cast<double>(nb);
   a /= count;
   b /= count;

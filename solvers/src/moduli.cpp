@@ -8,6 +8,7 @@
 
 #include "granet/core/error.hpp"
 #include "granet/network/elastic_system.hpp"
+#include "granet/network/network_part.hpp"
 #include "granet/network/matrix_export.hpp"
 #include "granet/solvers/schur_complement.hpp"
 #include "granet/solvers/solver_choice.hpp"
@@ -49,7 +50,10 @@ ModuliReport compute_moduli(MPI_Comm mpi_comm, const Packing& packing, const net
   const auto start = Clock::now();
   const tpetra::CommPtr comm = Teuchos::rcp(new Teuchos::MpiComm<int>(mpi_comm));
   const Teuchos::ParameterList parameters = solver_parameters(options, *comm);
-  GRANET_REQUIRE(!network.backbone.empty(), "moduli: the packing has no force-carrying contacts (every grain is a rattler)");
+  // Of a part of the network, its rank's backbone may be empty where the whole's is not.
+  double backbone = static_cast<double>(network.backbone.size());
+  network::sum_over_parts(network, &backbone, 1);
+  GRANET_REQUIRE(backbone > 0.0, "moduli: the packing has no force-carrying contacts (every grain is a rattler)");
   const network::ElasticSystem system = network::assemble_elastic_system(comm, packing, network, options.contact_law);
   ModuliReport report;
   report.assembly_seconds = std::chrono::duration<double>(Clock::now() - start).count();
@@ -72,10 +76,15 @@ ModuliReport compute_moduli(MPI_Comm mpi_comm, const Packing& packing, const net
   report.n_contacts = system.n_contacts;
   report.n_two_coordinated = system.n_two_coordinated;
   const auto stiffness = network::backbone_stiffnesses(packing, network, options.contact_law);
+  double means[2] = {0.0, 0.0};  // K_N, d over the backbone contacts (a part's counted ones)
   for (std::size_t b = 0; b < stiffness.size(); ++b) {
-    report.mean_normal_stiffness += stiffness[b].normal / static_cast<double>(stiffness.size());
-    report.mean_contact_diameter += network.contacts[network.backbone[b]].contact_diameter / static_cast<double>(stiffness.size());
+    if (!network.counts(network.backbone[b])) continue;
+    means[0] += stiffness[b].normal / static_cast<double>(system.n_contacts);
+    means[1] += network.contacts[network.backbone[b]].contact_diameter / static_cast<double>(system.n_contacts);
   }
+  network::sum_over_parts(network, means, 2);
+  report.mean_normal_stiffness = means[0];
+  report.mean_contact_diameter = means[1];
   if (!options.export_directory.empty()) {
     const auto matrices = network::build_rigidity_matrices(comm, packing, network, options.contact_law);
     network::write_matrices(options.export_directory, matrices, packing);

@@ -13,7 +13,7 @@
 #include <sstream>
 
 #include "granet/core/error.hpp"
-#include "granet/solvers/rank_agreement.hpp"
+#include "granet/network/rank_agreement.hpp"
 #include "block_scaling.hpp"
 #include "rigid_body_modes.hpp"
 #include "root_gather.hpp"
@@ -108,24 +108,24 @@ namespace detail {
 /// parameters, whatever the verbosity.
 void agreed_collective(const tpetra::Comm& comm, const std::string& what, bool show_output,
                        const std::function<void()>& step) {
-  Failure mine;
+  network::Failure mine;
   std::ostringstream held;
   std::streambuf* const out = std::cout.rdbuf(held.rdbuf());
   try {
     step();
   } catch (const Teuchos::Exceptions::InvalidParameter& e) {
-    mine = {FailureKind::input, "solver parameters: " + what + ": " + parameter_error_summary(e.what()), comm.getRank()};
+    mine = {network::FailureKind::input, "solver parameters: " + what + ": " + parameter_error_summary(e.what()), comm.getRank()};
   } catch (const std::invalid_argument& e) {  // Belos's factory: no solver of that name
-    mine = {FailureKind::input, "solver parameters: " + what + ": " + parameter_error_summary(e.what()), comm.getRank()};
+    mine = {network::FailureKind::input, "solver parameters: " + what + ": " + parameter_error_summary(e.what()), comm.getRank()};
   } catch (const Belos::BelosError& e) {
-    mine = {FailureKind::numerical, what + ": " + e.what(), comm.getRank()};
+    mine = {network::FailureKind::numerical, what + ": " + e.what(), comm.getRank()};
   } catch (...) {
-    mine = describe_failure(std::current_exception(), comm.getRank());
+    mine = network::describe_failure(std::current_exception(), comm.getRank());
   }
   std::cout.rdbuf(out);
   if (!mine && show_output) std::cout << held.str();
-  const Failure agreed = agree_on_failure(detail::raw_communicator(comm), mine);
-  if (agreed) throw_failure(agreed);
+  const network::Failure agreed = network::agree_on_failure(detail::raw_communicator(comm), mine);
+  if (agreed) network::throw_failure(agreed);
 }
 
 void prepare_muelu_list(Teuchos::ParameterList& muelu, const RigidBodyModes& modes, const tpetra::CrsMatrix& matrix) {

@@ -8,7 +8,7 @@
 #include <Tpetra_MultiVector.hpp>
 
 #include "granet/core/error.hpp"
-#include "granet/solvers/rank_agreement.hpp"
+#include "granet/network/rank_agreement.hpp"
 
 namespace granet::solvers::detail {
 
@@ -59,7 +59,7 @@ MPI_Comm raw_communicator(const tpetra::Comm& comm) {
 
 void on_root(const tpetra::Comm& comm, const std::function<void()>& step) {
   const bool root = comm.getRank() == 0;
-  agreed_step(raw_communicator(comm), [&] {
+  network::agreed_step(raw_communicator(comm), [&] {
     if (root) step();
   });
 }

@@ -1,12 +1,15 @@
 #include "structural_reduction.hpp"
 
 #include <Tpetra_CrsMatrix.hpp>
+#include <Tpetra_Import.hpp>
 #include <Tpetra_Map.hpp>
 #include <Tpetra_MultiVector.hpp>
 
 #include <Eigen/QR>
+#include <algorithm>
 
 #include "granet/core/error.hpp"
+#include "granet/network/network_part.hpp"
 #include "granet/network/structural_kernel.hpp"
 #include "granet/network/vibration_network.hpp"
 #include "grain_rows.hpp"
@@ -21,18 +24,76 @@ StructuralReduction::StructuralReduction(const Packing& packing, const network::
   std::vector<double> scale(6 * system.dofs.n_nodes(), 1.0);
   for (std::size_t node = 0; node < system.dofs.n_nodes(); ++node)
     for (int c = 3; c < 6; ++c) scale[6 * node + c] = 0.5 * packing.diameter[system.dofs.grain_of_node[node]];
-  const network::ContactNetwork springs = network::spring_network(network, network::SpringSet::backbone);
+  // The backbone's springs are the network's own contacts (spring_network would copy them).
   const network::StructuralKernel kernel =
-      network::structural_kernel(packing, springs, system.dofs, network::VibrationOptions{}, scale);
+      network::structural_kernel(packing, network, system.dofs, network::VibrationOptions{}, scale);
   for (const network::LocalKernel& local : kernel.local) {
     if (system.grounded && local.node == system.dofs.grounded_node) continue;
     Eigen::MatrixXd n = local.basis;
     for (int c = 3; c < 6; ++c) n.row(c) /= scale[6 * local.node + c];
     const Eigen::HouseholderQR<Eigen::MatrixXd> qr(n);
-    index_of_node_[local.node] = static_cast<int>(bases_.size());
-    bases_.push_back(qr.householderQ() * Matrix6::Identity());
-    kernel_size_.push_back(static_cast<int>(n.cols()));
+    add_basis(local.node, qr.householderQ() * Matrix6::Identity(), static_cast<int>(n.cols()));
     removed_ += static_cast<std::size_t>(n.cols());
+  }
+  double removed = static_cast<double>(removed_);
+  network::sum_over_parts(network, &removed, 1);
+  // A part found the bases of its own grains: its neighbours' come from their owners.
+  if (network.is_part() && network.part.n_ranks > 1) import_neighbour_bases(system);
+  removed_ = static_cast<std::size_t>(removed);
+}
+
+void StructuralReduction::add_basis(std::size_t node, const Matrix6& q, int kernel_size) {
+  index_of_node_[node] = static_cast<int>(bases_.size());
+  bases_.push_back(q);
+  kernel_size_.push_back(kernel_size);
+}
+
+void StructuralReduction::import_neighbour_bases(const network::ElasticSystem& system) {
+  // Per owned grain, its six rows hold Q (six columns) and, in its first row, its kernel size
+  // (column 6; 0 for Q = I). Imported onto the neighbours' rows, their Q bit for bit.
+  tpetra::MultiVector owned(system.map, 7);
+  const network::NodeRange nodes = system.layout.owned_nodes();
+  {
+    auto view = owned.getLocalViewHost(Tpetra::Access::ReadWrite);
+    for (std::size_t node = nodes.begin; node < nodes.end; ++node) {
+      const Matrix6* q = basis(node);
+      if (q == nullptr) continue;
+      const std::size_t row = 6 * (node - nodes.begin);
+      for (int r = 0; r < 6; ++r)
+        for (int c = 0; c < 6; ++c) view(row + r, c) = (*q)(r, c);
+      view(row, 6) = kernel_size_[static_cast<std::size_t>(index_of_node_[node])];
+    }
+  }
+  // The other grains K~'s owned rows couple to: the columns of its column map beyond the owned
+  // rows (not only the layout's ghosts, which are those of the contacts this rank assembles).
+  std::vector<std::size_t> neighbours;
+  const auto columns = system.k_tilde->getColMap()->getNodeElementList();
+  for (const long long column : columns) {
+    const auto node = static_cast<std::size_t>(column / 6);
+    if (!nodes.contains(node)) neighbours.push_back(node);
+  }
+  std::sort(neighbours.begin(), neighbours.end());
+  neighbours.erase(std::unique(neighbours.begin(), neighbours.end()), neighbours.end());
+  std::vector<long long> ids;
+  ids.reserve(6 * neighbours.size());
+  for (const std::size_t node : neighbours)
+    for (int c = 0; c < 6; ++c) ids.push_back(system.dofs.dof(node, c));
+  const auto neighbour_map = Teuchos::rcp(new tpetra::Map(Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid(),
+                                                          Teuchos::ArrayView<const long long>(ids.data(), ids.size()), 0,
+                                                          system.map->getComm()));
+  tpetra::MultiVector imported(neighbour_map, 7);
+  imported.doImport(owned, tpetra::Import(system.map, neighbour_map), Tpetra::INSERT);
+  const auto view = imported.getLocalViewHost(Tpetra::Access::ReadOnly);
+  std::size_t row = 0;
+  for (const std::size_t node : neighbours) {
+    const int kernel_size = static_cast<int>(view(row, 6));
+    if (kernel_size > 0) {
+      Matrix6 q;
+      for (int r = 0; r < 6; ++r)
+        for (int c = 0; c < 6; ++c) q(r, c) = view(row + r, c);
+      add_basis(node, q, kernel_size);
+    }
+    row += 6;
   }
 }
 

@@ -22,8 +22,9 @@ namespace granet::solvers::detail {
 class StructuralReduction {
 public:
   using Matrix6 = Eigen::Matrix<double, 6, 6>;
-  /// The local kernel of every backbone grain (replicated on every rank: each rank holds the
-  /// packing). The grounded grain keeps Q = I: with its translations fixed it has no local mode.
+  /// The local kernel of every backbone grain (replicated on every rank of the whole network;
+  /// of a part of it, a rank's own grains' and its neighbours', imported from their owners). The
+  /// grounded grain keeps Q = I: with its translations fixed it has no local mode. Collective.
   StructuralReduction(const Packing& packing, const network::ContactNetwork& network, const network::ElasticSystem& system);
 
   std::size_t removed_modes() const { return removed_; }
@@ -39,12 +40,14 @@ public:
 private:
   const Matrix6* basis(std::size_t node) const;  ///< Q, or null for Q = I
   void transform(tpetra::MultiVector& v, bool transpose) const;
+  void add_basis(std::size_t node, const Matrix6& q, int kernel_size);
+  void import_neighbour_bases(const network::ElasticSystem& system);
 
   std::size_t first_node_ = 0;
   std::vector<int> index_of_node_;  ///< into bases_ and kernel_size_, or -1
   std::vector<Matrix6> bases_;
   std::vector<int> kernel_size_;
-  std::size_t removed_ = 0;
+  std::size_t removed_ = 0;  ///< of the whole network
 };
 
 }  // namespace granet::solvers::detail

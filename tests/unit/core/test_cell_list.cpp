@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 #include <tuple>
 
@@ -46,6 +47,48 @@ TEST(CellList, FindsExactlyThePairsWithinReachInOrder) {
       EXPECT_LT((f.branch - (x[f.j] - x[f.i] + cell.h() * f.image.cast<double>())).norm(), 1e-12);
     }
   }
+}
+
+TEST(CellList, AHomeSetFindsItsPairsOfTheWholeSearchBitForBit) {
+  // A rank's part of the search: the pairs with a home grain, as the whole search finds them,
+  // for a random home set and for a slab (the pairs across its faces found from either side).
+  const Cell cell = Cell::orthogonal(10.0, 12.0, 9.0, Eigen::Vector3d(-1.0, 0.5, 2.0));
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<Eigen::Vector3d> x(400);
+  std::vector<double> r(400);
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    x[k] = cell.to_cartesian(Eigen::Vector3d(u(rng), u(rng), u(rng)));
+    r[k] = 0.5 + 0.4 * u(rng);
+  }
+  const auto whole = find_near_pairs(cell, x, r, 0.1, "test");
+  std::vector<bool> random_set(x.size()), slab(x.size());
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    random_set[k] = u(rng) < 0.3;
+    slab[k] = cell.to_fractional(x[k])[0] < 0.5;
+  }
+  for (const auto* home : {&random_set, &slab}) {
+    std::vector<NearPair> expected;
+    for (const NearPair& p : whole)
+      if ((*home)[p.i] || (*home)[p.j]) expected.push_back(p);
+    const auto found = find_near_pairs(cell, x, r, 0.1, "test", home);
+    ASSERT_EQ(found.size(), expected.size());
+    ASSERT_GT(found.size(), 100u);
+    for (std::size_t p = 0; p < found.size(); ++p) {
+      EXPECT_EQ(found[p].i, expected[p].i);
+      EXPECT_EQ(found[p].j, expected[p].j);
+      EXPECT_EQ(found[p].image, expected[p].image);
+      EXPECT_EQ(found[p].branch, expected[p].branch);  // bitwise: computed from i to j either way
+    }
+  }
+  // Home sets that cover the grains between them find every pair, those across a face twice.
+  std::vector<bool> other(x.size());
+  for (std::size_t k = 0; k < x.size(); ++k) other[k] = !slab[k];
+  const std::size_t crossing = static_cast<std::size_t>(std::count_if(
+      whole.begin(), whole.end(), [&](const NearPair& p) { return slab[p.i] != slab[p.j]; }));
+  EXPECT_GT(crossing, 10u);
+  EXPECT_EQ(find_near_pairs(cell, x, r, 0.1, "test", &slab).size() + find_near_pairs(cell, x, r, 0.1, "test", &other).size(),
+            whole.size() + crossing);
 }
 
 TEST(CellList, RejectsACellNarrowerThanTwiceTheReach) {

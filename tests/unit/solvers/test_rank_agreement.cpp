@@ -9,10 +9,16 @@
 
 #include "granet/core/error.hpp"
 #include "granet/solvers/linear_solver.hpp"
-#include "granet/solvers/rank_agreement.hpp"
+#include "granet/network/rank_agreement.hpp"
 
 namespace granet::solvers {
 namespace {
+
+using network::agree_on_failure;
+using network::agreed_step;
+using network::describe_failure;
+using network::FailureKind;
+using network::throw_failure;
 
 int rank_of(MPI_Comm comm) {
   int rank = 0;

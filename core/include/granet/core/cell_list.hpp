@@ -22,7 +22,12 @@ struct NearPair {
 /// Every pair i < j with |r_ij| < R_i + R_j + margin, sorted by (i, j). Throws InputError when
 /// the smallest cell width is not above twice the reach (2 max R + margin): below that the
 /// minimum image of a pair is not unique. `what` names the caller in that message.
+///
+/// With `home` (one flag per grain), only the pairs with at least one home grain, the same pairs
+/// to the last bit as the whole search finds, in the same order: a rank's part of the search,
+/// in time and memory proportional to its home grains (the bins still hold every grain).
 std::vector<NearPair> find_near_pairs(const Cell& cell, const std::vector<Eigen::Vector3d>& position,
-                                      const std::vector<double>& radius, double margin, const char* what);
+                                      const std::vector<double>& radius, double margin, const char* what,
+                                      const std::vector<bool>* home = nullptr);
 
 }  // namespace granet

@@ -11,6 +11,7 @@
 // force-carrying grains. The kinetic energy leaves out the spin of a grain about the line its
 // contact normals all lie on: no contact resists that spin (no twisting resistance in the law).
 #include <cstddef>
+#include <functional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -48,6 +49,18 @@ struct EquilibriumMeasures {
   double kinetic_ratio = 0.0;
 };
 
-EquilibriumMeasures measure_equilibrium(const std::vector<ContactLoad>& contacts, const GrainMotion& grains);
+/// One MPI rank's share of the measures (granet::network's parts of a network): the contacts
+/// given are every contact of its `home` grains, the `rattler` flags are the whole network's,
+/// and `sum` and `max` combine values over the ranks, in place. Each contact counts on the rank
+/// of its lower grain; the net forces are measured on the home grains. The default share
+/// measures the contacts given alone, their rattlers found from them.
+struct EquilibriumShare {
+  const std::vector<bool>* home = nullptr;
+  const std::vector<bool>* rattler = nullptr;
+  std::function<void(double*, int)> sum, max;
+};
+
+EquilibriumMeasures measure_equilibrium(const std::vector<ContactLoad>& contacts, const GrainMotion& grains,
+                                        const EquilibriumShare& share = {});
 
 }  // namespace granet

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <mpi.h>
 
 #include "granet/core/packing.hpp"
 
@@ -24,16 +25,30 @@ struct Contact {
 /// All overlapping pairs, sorted by (i, j). Linked-cell search, O(N).
 /// Throws InputError if a cell width is below twice the largest diameter, where the minimum
 /// image would not be unique.
-std::vector<Contact> find_contacts(const Packing& packing);
+/// With `home` (one flag per grain, e.g. a rank's home_grains): only the contacts that touch a
+/// home grain, exactly as the whole search gives them.
+std::vector<Contact> find_contacts(const Packing& packing, const std::vector<bool>* home = nullptr);
 
 /// Grains that carry no force: those left without contacts when grains with fewer than two
 /// contacts are removed repeatedly (docs/info.md says why). Returns one flag per grain.
 std::vector<bool> find_rattlers(std::size_t n_grains, const std::vector<Contact>& contacts);
 
+/// Which part of the network a rank holds (network_part.hpp); the whole network by default.
+struct NetworkPart {
+  MPI_Comm comm = MPI_COMM_SELF;  ///< the ranks whose parts make the network
+  int rank = 0, n_ranks = 1;
+  /// The grains this part is for (grain_partition.hpp's home_grains); empty: every grain.
+  std::vector<bool> home;
+};
+
 /// The network with its forces. Forces are those exerted by i on j:
 /// F_ij = normal_force n_ij + tangential_force.
+///
+/// A part of the network (built by build_network_part) holds the contacts that touch its home
+/// grains: each home grain's contacts are all there, and a contact between two ranks' grains
+/// is on both. Its per-grain and count fields are whole (the same on every rank).
 struct ContactNetwork {
-  std::vector<Contact> contacts;                  ///< every geometric contact
+  std::vector<Contact> contacts;                  ///< every geometric contact (of the part)
   std::vector<double> normal_force;               ///< Hertz F_N of each contact [N]
   std::vector<Eigen::Vector3d> tangential_force;  ///< stored F_T, zero if none [N]
   std::vector<bool> is_rattler;                   ///< per grain
@@ -41,6 +56,13 @@ struct ContactNetwork {
   std::size_t n_rattlers = 0;
   /// Stored contacts (from the file) that no longer overlap; their forces are ignored.
   std::size_t n_stale_stored_contacts = 0;
+  NetworkPart part;
+
+  bool is_part() const { return !part.home.empty(); }
+  bool is_home(std::size_t grain) const { return part.home.empty() || part.home[grain]; }
+  /// Whether this rank counts contact c in sums over contacts: the rank of its lower grain
+  /// does, so that over the ranks each contact counts once.
+  bool counts(std::size_t c) const { return is_home(contacts[c].i); }
 
   Eigen::Vector3d force(std::size_t c) const {
     return normal_force[c] * contacts[c].normal + tangential_force[c];

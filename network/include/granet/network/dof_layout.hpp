@@ -3,8 +3,9 @@
 // assembles (K~ of the moduli, A of the modes, G and K of the export). Trilinos-free.
 //
 //   nodes      0 ........ n0-1 | n0 ........ n1-1 | ...      grains in ElasticDofs order
-//   rank           0           |        1         | ...      contiguous blocks of whole nodes,
-//                                                            sizes differing by at most one
+//   rank           0           |        1         | ...      contiguous blocks of whole nodes:
+//                                                            sizes differing by at most one, or
+//                                                            the nodes of each rank's home grains
 //   dofs       dofs_per_node consecutive unknowns per node (6: u, theta; 3 frictionless: u)
 //   contacts   assembled by one rank: the owner of the contact's lower node
 //   ghosts     the other node of an owned contact, when another rank owns it: its rows are
@@ -29,12 +30,20 @@ struct NodeRange {
   bool contains(std::size_t node) const { return node >= begin && node < end; }
 };
 
+/// `n` items over `n_ranks` contiguous blocks of sizes differing by at most one (the first
+/// n % n_ranks hold one more): rank r's are [first[r], first[r + 1]), n_ranks + 1 entries.
+std::vector<std::size_t> even_blocks(std::size_t n, int n_ranks);
+
 class DofLayout {
 public:
   DofLayout() = default;
   /// The layout of `n_nodes` nodes over `n_ranks` ranks, seen from `rank`: which of
   /// `contacts` it assembles and which nodes they make its ghosts.
   DofLayout(std::size_t n_nodes, int dofs_per_node, int rank, int n_ranks, const std::vector<ContactNodes>& contacts);
+  /// The same with the blocks given: rank r owns nodes [first_node[r], first_node[r + 1]),
+  /// first_node ascending from 0 to the number of nodes, one entry more than there are ranks.
+  DofLayout(const std::vector<std::size_t>& first_node, int dofs_per_node, int rank,
+            const std::vector<ContactNodes>& contacts);
 
   std::size_t n_nodes() const { return n_nodes_; }
   int dofs_per_node() const { return dofs_per_node_; }
@@ -66,6 +75,7 @@ private:
   std::size_t n_nodes_ = 0;
   int dofs_per_node_ = 6;
   int rank_ = 0, n_ranks_ = 1;
+  std::vector<std::size_t> first_node_;  ///< rank r's nodes start at first_node_[r]
   NodeRange owned_;
   std::vector<std::size_t> owned_contacts_, ghost_nodes_;
 };

@@ -15,6 +15,10 @@ struct ElasticDofs {
   std::vector<long long> node_of_grain;    ///< grain -> node, or -1 for a rattler
   /// The node whose translations are fixed (grounded) to remove the global translations.
   std::size_t grounded_node = 0;
+  /// For a part of the network: rank r owns the nodes of its home grains, nodes
+  /// [first_node_of_rank[r], first_node_of_rank[r + 1]) (contiguous: both follow spatial_order).
+  /// Empty for the whole network, which any layout may split.
+  std::vector<std::size_t> first_node_of_rank;
 
   std::size_t n_nodes() const { return grain_of_node.size(); }
   std::size_t n_dofs() const { return 6 * n_nodes(); }
@@ -28,6 +32,7 @@ ElasticDofs number_elastic_dofs(const Packing& packing, const ContactNetwork& ne
 
 /// Backbone grains with exactly two backbone contacts: each has one floppy mode (a rigid
 /// rotation about the line through its two contact points), which does not couple to strain.
+/// Of a part of the network, those among its home grains.
 std::size_t count_two_coordinated(const ContactNetwork& network, std::size_t n_grains);
 
 }  // namespace granet::network

@@ -47,7 +47,9 @@ struct StructuralKernel {
 };
 
 /// `springs` from spring_network(), `dofs` from number_elastic_dofs(packing, springs), `scale`
-/// from coordinate_scale().
+/// from coordinate_scale(). Of a part of the network (network_part.hpp), the local modes and
+/// translation blocks of its home grains only (the other blocks empty), with the counts and the
+/// translations of the whole; local_modes() then counts this rank's. Collective for a part.
 StructuralKernel structural_kernel(const Packing& packing, const ContactNetwork& springs, const ElasticDofs& dofs,
                                    const VibrationOptions& options, const std::vector<double>& scale);
 

@@ -12,7 +12,7 @@
 #include <functional>
 #include <string>
 
-namespace granet::solvers {
+namespace granet::network {
 
 /// The kinds of failure, as the exit statuses tell them apart (README, "Exit status").
 enum class FailureKind : int { none = 0, input, io, numerical, internal };
@@ -44,4 +44,4 @@ Failure agree_on_failure(MPI_Comm comm, const Failure& mine, double patience_sec
 /// collectives of `comm` (a rank that has thrown would not join them).
 void agreed_step(MPI_Comm comm, const std::function<void()>& step);
 
-}  // namespace granet::solvers
+}  // namespace granet::network

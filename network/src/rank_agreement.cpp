@@ -1,4 +1,4 @@
-#include "granet/solvers/rank_agreement.hpp"
+#include "granet/network/rank_agreement.hpp"
 
 #include <chrono>
 #include <new>
@@ -7,7 +7,7 @@
 
 #include "granet/core/error.hpp"
 
-namespace granet::solvers {
+namespace granet::network {
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -102,4 +102,4 @@ void agreed_step(MPI_Comm comm, const std::function<void()>& step) {
   if (agreed) throw_failure(agreed);
 }
 
-}  // namespace granet::solvers
+}  // namespace granet::network

@@ -1,0 +1,33 @@
+#pragma once
+// A rank's part of the contact network: the contacts that touch its home grains
+// (grain_partition.hpp), from which the ranks together find what the whole network gives.
+// Each rank holds the grains whole but only its part of the contacts. MPI, no Trilinos.
+#include <vector>
+
+#include <mpi.h>
+
+#include "granet/network/contact_network.hpp"
+
+namespace granet::network {
+
+/// The rattlers of the whole packing, the same flags on every rank as find_rattlers on every
+/// contact, from each rank's `home` flags and `contacts`: every contact that touches one of its
+/// home grains (find_contacts with that home set), the home sets of the ranks covering every
+/// grain once. Each rank peels its home grains as far as it can, then the ranks exchange
+/// which grains they removed, until a round removes none. Collective on `comm`; a contact
+/// touching no home grain throws InputError on every rank.
+std::vector<bool> find_rattlers(MPI_Comm comm, const std::vector<bool>& home, const std::vector<Contact>& contacts);
+
+/// This rank's part of the network of `packing`, whose grains every rank holds: the contacts of
+/// its home grains (block `rank` of spatial_order) with their forces, and of the whole network
+/// the rattlers, their count and the stale stored contacts. On one rank, the whole network (a
+/// part with every grain home). Collective; an error on one rank (coinciding grains, a cell
+/// too small) is thrown on every rank.
+ContactNetwork build_network_part(MPI_Comm comm, const Packing& packing);
+
+/// `values` summed (or their maxima taken) over the ranks whose parts make `network`, in place;
+/// unchanged for the whole network. Collective over the part's communicator.
+void sum_over_parts(const ContactNetwork& network, double* values, int count);
+void max_over_parts(const ContactNetwork& network, double* values, int count);
+
+}  // namespace granet::network

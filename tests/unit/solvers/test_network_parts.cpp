@@ -1,0 +1,107 @@
+// The moduli from each rank's part of the network (network_part.hpp) against those from the
+// whole network, on a stored frictional packing with rattlers and two-coordinated grains
+// replicated, on 1 and 2 ranks: the same K~, L^T and k (their layouts differ, the
+// matrices not), the same structural reduction (the neighbour grains' bases imported), the
+// same C and the same estimates.
+#include <gtest/gtest.h>
+
+#include <Tpetra_Core.hpp>
+
+#include <Eigen/Core>
+#include <array>
+
+#include "granet/core/packing_io.hpp"
+#include "granet/core/replicate.hpp"
+#include "granet/network/contact_network.hpp"
+#include "granet/network/elastic_system.hpp"
+#include "granet/network/network_part.hpp"
+#include "granet/network/state_summary.hpp"
+#include "granet/solvers/direct_estimates.hpp"
+#include "granet/solvers/estimates.hpp"
+#include "granet/solvers/moduli.hpp"
+#include "structural_reduction.hpp"
+#include "tpetra_dense.hpp"
+
+namespace granet::solvers::detail {
+namespace {
+
+using testing::to_dense;
+
+/// The stored cell replicated `times`: the slabs of two ranks are then each several grains thick.
+Packing stored_replica(const std::array<int, 3>& times) {
+  const Packing cell =
+      read_granet_hdf5_state(std::string(GRANET_REGRESSION_DIR) + "/packings/dlo_100_frictional.h5").packing;
+  return replicate(cell, times);
+}
+
+double relative_difference(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  return (a - b).cwiseAbs().maxCoeff() / b.cwiseAbs().maxCoeff();
+}
+
+TEST(NetworkParts, AssembleTheWholeNetworksSystemAndReduction) {
+  const Packing p = stored_replica({2, 1, 1});  // dense matrices of 1200 rows
+  const network::ContactNetwork whole = network::build_contact_network(p);
+  const network::ContactNetwork part = network::build_network_part(MPI_COMM_WORLD, p);
+  const auto comm = Tpetra::getDefaultComm();
+  const network::ElasticSystem a = network::assemble_elastic_system(comm, p, part, {});
+  const network::ElasticSystem b = network::assemble_elastic_system(comm, p, whole, {});
+  ASSERT_EQ(a.dofs.grain_of_node, b.dofs.grain_of_node);
+  EXPECT_EQ(a.n_contacts, b.n_contacts);
+  EXPECT_EQ(a.n_two_coordinated, b.n_two_coordinated);
+  EXPECT_GT(b.n_two_coordinated, 0u);
+  // Each rank owns the nodes of its home grains.
+  for (std::size_t node = a.layout.owned_nodes().begin; node < a.layout.owned_nodes().end; ++node)
+    EXPECT_TRUE(part.is_home(a.dofs.grain_of_node[node]));
+  const long n = static_cast<long>(b.dofs.n_dofs());
+  const Eigen::MatrixXd ka = to_dense(*a.k_tilde, n, n), kb = to_dense(*b.k_tilde, n, n);
+  EXPECT_LT(relative_difference(ka, kb), 1e-14);
+  EXPECT_LT(relative_difference(to_dense(*a.l_transpose, n), to_dense(*b.l_transpose, n)), 1e-14);
+  EXPECT_LT(relative_difference(a.k_strain, b.k_strain), 1e-14);
+
+  const StructuralReduction ra(p, part, a), rb(p, whole, b);
+  EXPECT_EQ(ra.removed_modes(), rb.removed_modes());
+  EXPECT_GE(rb.removed_modes(), b.n_two_coordinated);
+  EXPECT_LT(relative_difference(to_dense(*ra.reduce(*a.k_tilde), n, n), to_dense(*rb.reduce(*b.k_tilde), n, n)), 1e-14);
+}
+
+TEST(NetworkParts, GiveTheWholeNetworksModuliByEverySolver) {
+  const Packing p = stored_replica({2, 2, 2});
+  const network::ContactNetwork whole = network::build_contact_network(p);
+  const network::ContactNetwork part = network::build_network_part(MPI_COMM_WORLD, p);
+  for (const char* method : {"direct", "multigrid"}) {
+    ModuliOptions options;
+    options.method = method;
+    const ModuliReport a = compute_moduli(MPI_COMM_WORLD, p, part, options);
+    const ModuliReport b = compute_moduli(MPI_COMM_WORLD, p, whole, options);
+    EXPECT_EQ(a.solver_choice, method);
+    EXPECT_LT(relative_difference(a.moduli, b.moduli), 1e-10) << method;
+    EXPECT_EQ(a.n_contacts, b.n_contacts) << method;
+    EXPECT_EQ(a.n_nodes, b.n_nodes) << method;
+    EXPECT_NEAR(a.mean_normal_stiffness, b.mean_normal_stiffness, 1e-12 * b.mean_normal_stiffness) << method;
+    EXPECT_NEAR(a.mean_contact_diameter, b.mean_contact_diameter, 1e-12 * b.mean_contact_diameter) << method;
+  }
+}
+
+TEST(NetworkParts, GiveTheWholeNetworksEstimates) {
+  const Packing p = stored_replica({2, 2, 2});
+  const network::ContactNetwork whole = network::build_contact_network(p);
+  const network::ContactNetwork part = network::build_network_part(MPI_COMM_WORLD, p);
+  const network::StateSummary sa = network::summarize(p, part), sb = network::summarize(p, whole);
+  const ClosedFormEstimates a = closed_form_estimates(p, part, sa), b = closed_form_estimates(p, whole, sb);
+  EXPECT_GT(b.c0, 0.0);
+  EXPECT_NEAR(a.c0, b.c0, 1e-12 * b.c0);
+  EXPECT_NEAR(a.z13, b.z13, 1e-12);
+  EXPECT_NEAR(a.z53_tilde, b.z53_tilde, 1e-12);
+  EXPECT_NEAR(a.d_tilde, b.d_tilde, 1e-12 * b.d_tilde);
+  EXPECT_LT(relative_difference(a.voigt, b.voigt), 1e-12);
+  EXPECT_LT(relative_difference(a.voigt_common_spin, b.voigt_common_spin), 1e-12);
+  EXPECT_NEAR(a.proportional_compliance, b.proportional_compliance, 1e-12 * b.proportional_compliance);
+  const DirectEstimates da = direct_estimates(p, part, {}, sa.stress), db = direct_estimates(p, whole, {}, sb.stress);
+  EXPECT_LT(relative_difference(da.voigt, db.voigt), 1e-12);
+  EXPECT_LT(relative_difference(da.voigt_common_spin, db.voigt_common_spin), 1e-12);
+  EXPECT_GT(db.reuss_compliance, 0.0);
+  EXPECT_NEAR(da.reuss_compliance, db.reuss_compliance, 1e-12 * db.reuss_compliance);
+}
+
+}  // namespace
+}  // namespace granet::solvers::detail
