@@ -76,7 +76,10 @@ nlohmann::json law_json(const AnalysisOptions& options, const solvers::ModuliRep
 }
 
 Analysis analyse(const std::string& path, const ReadResult& read, AnalysisOptions& options, bool strict, bool warn) {
-  CheckedNetwork checked = checked_network(path, read, strict, warn);
+  // Each rank holds the contacts of its own grains; the matrix export numbers every contact,
+  // and so takes the whole network.
+  const NetworkHeld held = options.moduli.export_directory.empty() ? NetworkHeld::part : NetworkHeld::whole;
+  CheckedNetwork checked = checked_network(path, read, strict, warn, held);
   const network::ContactNetwork& net = checked.network;
   Analysis a;
   a.state = checked.summary;

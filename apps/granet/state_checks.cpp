@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "granet/core/error.hpp"
+#include "granet/network/network_part.hpp"
 #include "json_output.hpp"
 
 namespace granet::apps {
@@ -37,10 +38,12 @@ std::string checks_field(const std::vector<network::PhysicalCheck>& checks) {
   return failed.empty() ? "passed" : failed;
 }
 
-CheckedNetwork checked_network(const std::string& path, const ReadResult& read, bool strict, bool warn) {
+CheckedNetwork checked_network(const std::string& path, const ReadResult& read, bool strict, bool warn,
+                               NetworkHeld held) {
   CheckedNetwork out;
   try {
-    out.network = network::build_contact_network(read.packing);
+    out.network = held == NetworkHeld::part ? network::build_network_part(MPI_COMM_WORLD, read.packing)
+                                            : network::build_contact_network(read.packing);
   } catch (const InputError& e) {
     throw InputError(path + ": " + e.what());
   }

@@ -20,9 +20,16 @@ struct CheckedNetwork {
   std::vector<network::PhysicalCheck> checks;
 };
 
+/// How much of the network each rank holds.
+enum class NetworkHeld {
+  whole,  ///< every rank the whole network
+  part    ///< each rank the contacts of its own grains (network_part.hpp; collective on MPI_COMM_WORLD)
+};
+
 /// Builds the network of `read` (a failure names `path`), summarizes and checks it. `warn`:
 /// print the failed checks on stderr. `strict`: throw InputError if any failed.
-CheckedNetwork checked_network(const std::string& path, const ReadResult& read, bool strict, bool warn);
+CheckedNetwork checked_network(const std::string& path, const ReadResult& read, bool strict, bool warn,
+                               NetworkHeld held = NetworkHeld::whole);
 
 /// For a report line: "all passed", or "FAILED: name, name (see the warnings)".
 std::string checks_line(const std::vector<network::PhysicalCheck>& checks);

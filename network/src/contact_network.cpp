@@ -108,6 +108,14 @@ void set_backbone(ContactNetwork& network) {
   }
 }
 
+void sum_over_parts(const ContactNetwork& network, double* values, int count) {
+  if (network.is_part()) network.part.sum(values, count);
+}
+
+void max_over_parts(const ContactNetwork& network, double* values, int count) {
+  if (network.is_part()) network.part.max(values, count);
+}
+
 ContactNetwork build_contact_network(const Packing& packing) {
   ContactNetwork network;
   network.contacts = find_contacts(packing);

@@ -81,7 +81,12 @@ std::vector<bool> find_rattlers(MPI_Comm comm, const std::vector<bool>& home, co
 
 ContactNetwork build_network_part(MPI_Comm comm, const Packing& packing) {
   ContactNetwork network;
-  network.part.comm = comm;
+  network.part.sum = [comm](double* values, int count) {
+    MPI_Allreduce(MPI_IN_PLACE, values, count, MPI_DOUBLE, MPI_SUM, comm);
+  };
+  network.part.max = [comm](double* values, int count) {
+    MPI_Allreduce(MPI_IN_PLACE, values, count, MPI_DOUBLE, MPI_MAX, comm);
+  };
   MPI_Comm_rank(comm, &network.part.rank);
   MPI_Comm_size(comm, &network.part.n_ranks);
   network.part.home = home_grains(spatial_order(packing), network.part.rank, network.part.n_ranks);
@@ -95,23 +100,6 @@ ContactNetwork build_network_part(MPI_Comm comm, const Packing& packing) {
   network.is_rattler = find_rattlers(comm, network.part.home, network.contacts);
   set_backbone(network);
   return network;
-}
-
-namespace {
-
-void reduce_over_parts(const ContactNetwork& network, double* values, int count, MPI_Op op) {
-  if (!network.is_part()) return;
-  MPI_Allreduce(MPI_IN_PLACE, values, count, MPI_DOUBLE, op, network.part.comm);
-}
-
-}  // namespace
-
-void sum_over_parts(const ContactNetwork& network, double* values, int count) {
-  reduce_over_parts(network, values, count, MPI_SUM);
-}
-
-void max_over_parts(const ContactNetwork& network, double* values, int count) {
-  reduce_over_parts(network, values, count, MPI_MAX);
 }
 
 }  // namespace granet::network

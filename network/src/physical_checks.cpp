@@ -4,8 +4,6 @@
 #include <cmath>
 #include <limits>
 
-#include "granet/network/network_part.hpp"
-
 namespace granet::network {
 namespace {
 

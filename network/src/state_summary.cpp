@@ -8,7 +8,6 @@
 #include "granet/core/equilibrium_measures.hpp"
 #include "granet/core/grain_inertia.hpp"
 #include "granet/core/hertz_mindlin.hpp"
-#include "granet/network/network_part.hpp"
 
 namespace granet::network {
 namespace {
@@ -38,8 +37,8 @@ EquilibriumMeasures measure_network_equilibrium(const Packing& packing, const Co
   if (network.is_part()) {
     share.home = &network.part.home;
     share.rattler = &network.is_rattler;
-    share.sum = [&network](double* values, int count) { sum_over_parts(network, values, count); };
-    share.max = [&network](double* values, int count) { max_over_parts(network, values, count); };
+    share.sum = network.part.sum;
+    share.max = network.part.max;
   }
   return measure_equilibrium(loads, {radius, mass, inertia, packing.velocity, packing.angular_velocity}, share);
 }

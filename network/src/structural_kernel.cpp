@@ -5,7 +5,6 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
 
-#include "granet/network/network_part.hpp"
 #include "granet/network/rigidity_block.hpp"
 
 namespace granet::network {

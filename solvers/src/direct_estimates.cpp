@@ -3,7 +3,6 @@
 #include <Eigen/Eigenvalues>
 #include <limits>
 
-#include "granet/network/network_part.hpp"
 #include "granet/network/rigidity_block.hpp"
 
 namespace granet::solvers {

@@ -4,8 +4,6 @@
 #include <limits>
 #include <vector>
 
-#include "granet/network/network_part.hpp"
-
 namespace granet::solvers {
 namespace {
 

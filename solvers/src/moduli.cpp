@@ -8,7 +8,6 @@
 
 #include "granet/core/error.hpp"
 #include "granet/network/elastic_system.hpp"
-#include "granet/network/network_part.hpp"
 #include "granet/network/matrix_export.hpp"
 #include "granet/solvers/schur_complement.hpp"
 #include "granet/solvers/solver_choice.hpp"

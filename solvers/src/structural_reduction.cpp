@@ -9,7 +9,6 @@
 #include <algorithm>
 
 #include "granet/core/error.hpp"
-#include "granet/network/network_part.hpp"
 #include "granet/network/structural_kernel.hpp"
 #include "granet/network/vibration_network.hpp"
 #include "grain_rows.hpp"

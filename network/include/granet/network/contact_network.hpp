@@ -2,10 +2,10 @@
 // The contact network of a packing: geometric contacts under the minimum-image convention,
 // their Hertz forces (plus stored tangential forces), and the force-carrying backbone.
 #include <cstddef>
+#include <functional>
 #include <vector>
 
 #include <Eigen/Core>
-#include <mpi.h>
 
 #include "granet/core/packing.hpp"
 
@@ -35,10 +35,12 @@ std::vector<bool> find_rattlers(std::size_t n_grains, const std::vector<Contact>
 
 /// Which part of the network a rank holds (network_part.hpp); the whole network by default.
 struct NetworkPart {
-  MPI_Comm comm = MPI_COMM_SELF;  ///< the ranks whose parts make the network
   int rank = 0, n_ranks = 1;
   /// The grains this part is for (grain_partition.hpp's home_grains); empty: every grain.
   std::vector<bool> home;
+  /// Sum, or maximum, of values over the ranks whose parts make the network, in place
+  /// (collectives over their communicator, which the data model does not name).
+  std::function<void(double*, int)> sum, max;
 };
 
 /// The network with its forces. Forces are those exerted by i on j:
@@ -70,5 +72,10 @@ struct ContactNetwork {
 };
 
 ContactNetwork build_contact_network(const Packing& packing);
+
+/// `values` summed (or their maxima taken) over the ranks whose parts make `network`, in place;
+/// unchanged for the whole network. Collective over the parts' ranks.
+void sum_over_parts(const ContactNetwork& network, double* values, int count);
+void max_over_parts(const ContactNetwork& network, double* values, int count);
 
 }  // namespace granet::network

@@ -25,9 +25,4 @@ std::vector<bool> find_rattlers(MPI_Comm comm, const std::vector<bool>& home, co
 /// too small) is thrown on every rank.
 ContactNetwork build_network_part(MPI_Comm comm, const Packing& packing);
 
-/// `values` summed (or their maxima taken) over the ranks whose parts make `network`, in place;
-/// unchanged for the whole network. Collective over the part's communicator.
-void sum_over_parts(const ContactNetwork& network, double* values, int count);
-void max_over_parts(const ContactNetwork& network, double* values, int count);
-
 }  // namespace granet::network
