@@ -24,14 +24,17 @@ std::vector<ContactStiffness> backbone_stiffnesses(const Packing& packing, const
                                                    const ContactLawOptions& options) {
   const HertzMindlinLaw law(packing.material);
   std::vector<ContactStiffness> stiffness(network.backbone.size());
-  double sum = 0.0;
+  double sums[2] = {0.0, 0.0};  // K_N, contacts: of a part, those it counts, over the ranks
   for (std::size_t b = 0; b < network.backbone.size(); ++b) {
     stiffness[b] = hertz_stiffness(law, network.contacts[network.backbone[b]]);
-    sum += stiffness[b].normal;
+    if (!network.counts(network.backbone[b])) continue;
+    sums[0] += stiffness[b].normal;
+    sums[1] += 1.0;
   }
   if (options.law == ContactLaw::hertz) return stiffness;
-  const double uniform = options.linear_normal_stiffness.value_or(
-      stiffness.empty() ? 0.0 : sum / static_cast<double>(stiffness.size()));
+  // Collective for a part, whether or not K_N is given, so that every rank takes this step.
+  sum_over_parts(network, sums, 2);
+  const double uniform = options.linear_normal_stiffness.value_or(sums[1] == 0.0 ? 0.0 : sums[0] / sums[1]);
   GRANET_REQUIRE(std::isfinite(uniform) && uniform > 0.0, "linear contact law: K_N must be positive");
   for (auto& s : stiffness) s = {uniform, law.tangential_stiffness(uniform)};
   return stiffness;

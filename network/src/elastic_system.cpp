@@ -2,7 +2,6 @@
 // the unknowns (dof_layout.hpp) and by the one block assembler (block_assembler.hpp).
 #include "granet/network/elastic_system.hpp"
 
-#include <array>
 #include <string>
 
 #include <Teuchos_CommHelpers.hpp>
@@ -37,7 +36,12 @@ DofLayout layout_of(const Teuchos::Comm<int>& comm, const ElasticDofs& dofs, con
                  "assembly: the network part was built for rank " + std::to_string(network.part.rank) + " of " +
                      std::to_string(network.part.n_ranks) + ", not for this communicator's rank " +
                      std::to_string(comm.getRank()) + " of " + std::to_string(comm.getSize()));
-  return DofLayout(dofs.first_node_of_rank, 6, comm.getRank(), nodes);
+  DofLayout layout(dofs.first_node_of_rank, 6, comm.getRank(), nodes);
+  // The rank owns the nodes of its home grains (their contacts are all here), as
+  // number_elastic_dofs numbers them from the part's blocks of the spatial order.
+  for (std::size_t node = layout.owned_nodes().begin; node < layout.owned_nodes().end; ++node)
+    GRANET_ASSERT(network.is_home(dofs.grain_of_node[node]), "assembly: a part must be build_network_part's");
+  return layout;
 }
 
 }  // namespace
@@ -49,12 +53,11 @@ ElasticSystem assemble_elastic_system(const tpetra::CommPtr& comm, const Packing
   system.dofs = number_elastic_dofs(packing, network);
   system.volume = packing.cell.volume();
   // Of a part, its home grains and counted contacts, summed over the ranks.
-  std::array<unsigned long long, 2> counts{count_two_coordinated(network, packing.n_grains()), 0}, totals{};
-  for (std::size_t c : network.backbone) counts[1] += network.counts(c) ? 1 : 0;
-  totals = counts;
-  if (network.is_part()) Teuchos::reduceAll<int, unsigned long long>(*comm, Teuchos::REDUCE_SUM, 2, counts.data(), totals.data());
-  system.n_two_coordinated = totals[0];
-  system.n_contacts = totals[1];
+  double counts[2] = {static_cast<double>(count_two_coordinated(network, packing.n_grains())), 0.0};
+  for (std::size_t c : network.backbone) counts[1] += network.counts(c) ? 1.0 : 0.0;
+  sum_over_parts(network, counts, 2);
+  system.n_two_coordinated = static_cast<std::size_t>(counts[0]);
+  system.n_contacts = static_cast<std::size_t>(counts[1]);
   system.grounded = options.ground;
   const ContactBlocks contacts = contact_blocks(packing, network, system.dofs, contact_law);
   system.layout = layout_of(*comm, system.dofs, network, contacts.nodes);
@@ -63,16 +66,14 @@ ElasticSystem assemble_elastic_system(const tpetra::CommPtr& comm, const Packing
 
   // A stiffness scale for the grounded rows: the mean K_N, the same on every rank (a part's
   // counted contacts, summed over the ranks).
-  std::array<double, 2> stiffness_sums{0.0, 0.0}, stiffness_totals{0.0, 0.0};
+  double stiffness_sums[2] = {0.0, 0.0};
   for (std::size_t b = 0; b < contacts.stiffness.size(); ++b) {
     if (!network.counts(network.backbone[b])) continue;
     stiffness_sums[0] += contacts.stiffness[b].normal;
     stiffness_sums[1] += 1.0;
   }
-  stiffness_totals = stiffness_sums;
-  if (network.is_part())
-    Teuchos::reduceAll<int, double>(*comm, Teuchos::REDUCE_SUM, 2, stiffness_sums.data(), stiffness_totals.data());
-  const double ground_scale = stiffness_totals[1] == 0.0 ? 1.0 : stiffness_totals[0] / stiffness_totals[1];
+  sum_over_parts(network, stiffness_sums, 2);
+  const double ground_scale = stiffness_sums[1] == 0.0 ? 1.0 : stiffness_sums[0] / stiffness_sums[1];
 
   // 1. The contacts this rank owns: their K~ blocks, their L^T rows (on the overlapping rows)
   // and their share of k.

@@ -36,12 +36,23 @@ Teuchos::ParameterList default_multigrid_parameters() {
   muelu.set("verbosity", "none");
   muelu.set("number of equations", 6);
   muelu.set("problem: symmetric", true);
-  // Unsmoothed aggregation: the tentative prolongator (six columns per aggregate, six entries a
-  // row), without smoothed aggregation's product A P, whose fill made the set-up's memory
-  // peak. At 10^5 grains it took a third less memory (12.8 against 18.9 kB a grain, DHi) and on
-  // the loose LLi replica fewer seconds (84 s against 127 s, 90 iterations each); on the dense
-  // DHi one more iterations (39 against 19, 51 s against 45 s).
-  muelu.set("multigrid algorithm", "unsmoothed");
+  // Smoothed aggregation below the finest level only. The finest transfer keeps the tentative
+  // prolongator (damping 0: six columns per aggregate, six entries a row), since smoothing it,
+  // A P's fill, made the set-up's memory peak (18.9 against 12.8 kB a grain at 10^5, DHi);
+  // the coarser transfers are smoothed, on levels a tenth the size and less. With the coarse
+  // correction scaled by 1.6 (below 2, so the V-cycle stays symmetric positive definite for
+  // block CG), the dense DHi replicas took 22, 26, 26, 27 iterations from 4000 to 10^6 grains,
+  // where unsmoothed aggregation everywhere took 23, 31, 39, 57; the loose LLi ones 70, 92, 93
+  // against 69, 89, 90. Peak memory on one rank the same at 10^6 grains (11 814 against 11 821
+  // MB, DHi), on two at 10^5 3-9 % more (docs/benchmarks.md, "Iterations at scale").
+  // "rap: triple product" false is MueLu's default for sa, set here all the same: its
+  // "unsmoothed" algorithm turns it on, level lists inherit it, and with a smoothed level the
+  // triple product crashed in MueLu 13.2 (Tpetra's mult_R_A_P).
+  muelu.set("multigrid algorithm", "sa");
+  muelu.sublist("level 1").set("sa: damping factor", 0.0);
+  muelu.set("rap: triple product", false);
+  muelu.set("transpose: use implicit", true);
+  muelu.set("coarse grid correction scaling factor", 1.6);
   muelu.set("aggregation: type", "uncoupled");
   muelu.set("aggregation: drop tol", 0.0);
   // Chebyshev on the block-scaled matrix (Block Scaling above): a polynomial in D^T K D, i.e.

@@ -108,7 +108,9 @@ bool StructuralReduction::is_removed(std::size_t node, int component) const {
 
 Teuchos::RCP<tpetra::CrsMatrix> StructuralReduction::reduce(const tpetra::CrsMatrix& k_tilde) const {
   auto out = Teuchos::rcp(new tpetra::CrsMatrix(k_tilde, Teuchos::Copy));
-  if (bases_.empty()) return out;
+  // removed_ is the whole network's: every rank fills its copy alike, bases or not (the
+  // fill-complete below is collective).
+  if (removed_ == 0) return out;
   out->resumeFill();
   const std::size_t n_rows = k_tilde.getRowMap()->getNodeNumElements();
   GRANET_REQUIRE(n_rows % 6 == 0, "structural reduction: K~ must hold whole grains on each rank");

@@ -2,6 +2,7 @@
 // 1 and 2 ranks, the iterative solver, matrix export, and errors.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -76,6 +77,18 @@ TEST(ModuliCli, TwoRanksAndIterativeSolverGiveTheSameTensor) {
       EXPECT_NEAR(b["C"][i][k].get<double>(), one["C"][i][k].get<double>(), 1e-10 * scale);
       EXPECT_NEAR(cg["C"][i][k].get<double>(), one["C"][i][k].get<double>(), 1e-8 * scale);
     }
+  // On two ranks each holds the contacts of its own grains: the state's summary and checks are
+  // the one rank's, to round-off.
+  std::size_t compared = 0;
+  for (const auto& [key, value] : one["state"].items()) {
+    if (!value.is_number()) continue;
+    ASSERT_TRUE(b["state"].contains(key)) << key;
+    const double x = value.get<double>(), y = b["state"][key].get<double>();
+    EXPECT_NEAR(y, x, 1e-10 * std::max(1.0, std::abs(x))) << key;
+    ++compared;
+  }
+  EXPECT_GT(compared, 10u);
+  EXPECT_EQ(b["checks"]["passed"], one["checks"]["passed"]);
 }
 
 TEST(ModuliCli, ExportsMatrixMarketFiles) {

@@ -233,6 +233,7 @@ TEST(NetworkPart, SummaryAndChecksAreTheWholeNetworks) {
   const ContactNetwork bare_whole = build_contact_network(p), bare_part = build_network_part(MPI_COMM_WORLD, p);
   const auto bare_a = check_physics(p, bare_part, summarize(p, bare_part), {});
   const auto bare_b = check_physics(p, bare_whole, summarize(p, bare_whole), {});
+  ASSERT_EQ(bare_a.size(), bare_b.size());
   for (std::size_t k = 0; k < bare_a.size(); ++k) expect_close(bare_a[k].value, bare_b[k].value, bare_b[k].name.c_str());
 }
 

@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <string>
 
 #include "granet/core/packing_io.hpp"
 #include "granet/core/replicate.hpp"
@@ -20,6 +21,7 @@
 #include "granet/solvers/estimates.hpp"
 #include "granet/solvers/moduli.hpp"
 #include "structural_reduction.hpp"
+#include "lattice_factory.hpp"
 #include "tpetra_dense.hpp"
 
 namespace granet::solvers::detail {
@@ -64,22 +66,43 @@ TEST(NetworkParts, AssembleTheWholeNetworksSystemAndReduction) {
   EXPECT_LT(relative_difference(to_dense(*ra.reduce(*a.k_tilde), n, n), to_dense(*rb.reduce(*b.k_tilde), n, n)), 1e-14);
 }
 
-TEST(NetworkParts, GiveTheWholeNetworksModuliByEverySolver) {
+TEST(NetworkParts, GiveTheWholeNetworksModuliByEverySolverAndLaw) {
   const Packing p = stored_replica({2, 2, 2});
   const network::ContactNetwork whole = network::build_contact_network(p);
   const network::ContactNetwork part = network::build_network_part(MPI_COMM_WORLD, p);
-  for (const char* method : {"direct", "multigrid"}) {
+  for (const char* method : {"direct", "multigrid", "iterative", "linear law"}) {
     ModuliOptions options;
     options.method = method;
+    // The linear law's K_N, the mean Hertz K_N, is the whole network's on every rank.
+    if (std::string(method) == "linear law") {
+      options.method = "multigrid";
+      options.contact_law.law = network::ContactLaw::linear;
+    }
     const ModuliReport a = compute_moduli(MPI_COMM_WORLD, p, part, options);
     const ModuliReport b = compute_moduli(MPI_COMM_WORLD, p, whole, options);
-    EXPECT_EQ(a.solver_choice, method);
-    EXPECT_LT(relative_difference(a.moduli, b.moduli), 1e-10) << method;
+    EXPECT_EQ(a.solver_choice, options.method);
+    EXPECT_LT(relative_difference(a.moduli, b.moduli), std::string(method) == "iterative" ? 1e-8 : 1e-10) << method;
     EXPECT_EQ(a.n_contacts, b.n_contacts) << method;
     EXPECT_EQ(a.n_nodes, b.n_nodes) << method;
     EXPECT_NEAR(a.mean_normal_stiffness, b.mean_normal_stiffness, 1e-12 * b.mean_normal_stiffness) << method;
     EXPECT_NEAR(a.mean_contact_diameter, b.mean_contact_diameter, 1e-12 * b.mean_contact_diameter) << method;
   }
+}
+
+TEST(NetworkParts, ARankWithoutLocalModesJoinsTheReduction) {
+  // One two-coordinated grain (index 36, in the crystal's second layer along x) and its two
+  // neighbours, all on rank 0 of two: rank 1 has no local mode near it, yet the reduction's
+  // collectives are every rank's.
+  const Packing p = testing::simple_cubic_with_two_coordinated_grain(6, 1e-3, 2e-3, 36);
+  const network::ContactNetwork whole = network::build_contact_network(p);
+  const network::ContactNetwork part = network::build_network_part(MPI_COMM_WORLD, p);
+  ModuliOptions options;
+  options.method = "multigrid";
+  const ModuliReport a = compute_moduli(MPI_COMM_WORLD, p, part, options);
+  const ModuliReport b = compute_moduli(MPI_COMM_WORLD, p, whole, options);
+  EXPECT_EQ(b.n_two_coordinated, 1u);
+  EXPECT_EQ(a.n_two_coordinated, 1u);
+  EXPECT_LT(relative_difference(a.moduli, b.moduli), 1e-10);
 }
 
 TEST(NetworkParts, GiveTheWholeNetworksEstimates) {
