@@ -18,7 +18,7 @@ RigidityMatrices build_rigidity_matrices(const tpetra::CommPtr& comm, const Pack
                                          const ContactNetwork& network, const ContactLawOptions& contact_law) {
   using GO = tpetra::GlobalOrdinal;
   // The rows of G are the backbone's contacts by index: every contact, once.
-  GRANET_ASSERT(!network.is_part() || network.part.n_ranks == 1, "matrix export: needs the whole network, not a part");
+  GRANET_ASSERT(network.holds_every_contact(), "matrix export: needs the whole network, not a part");
   RigidityMatrices out;
   out.dofs = number_elastic_dofs(packing, network);
   const ElasticDofs& dofs = out.dofs;

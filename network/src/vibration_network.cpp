@@ -20,7 +20,7 @@ ContactNetwork spring_network(const ContactNetwork& network, SpringSet set) {
   ContactNetwork springs = network;
   if (set == SpringSet::backbone) return springs;
   // The springless grains below are found from every contact: the whole network's.
-  GRANET_ASSERT(!network.is_part() || network.part.n_ranks == 1, "spring_network: needs the whole network, not a part");
+  GRANET_ASSERT(network.holds_every_contact(), "spring_network: needs the whole network, not a part");
   const std::size_t n = network.is_rattler.size();
   springs.backbone.resize(network.contacts.size());
   for (std::size_t c = 0; c < network.contacts.size(); ++c) springs.backbone[c] = c;

@@ -61,6 +61,8 @@ struct ContactNetwork {
   NetworkPart part;
 
   bool is_part() const { return !part.home.empty(); }
+  /// Whether this rank holds every contact: the whole network, or a part on one rank.
+  bool holds_every_contact() const { return !is_part() || part.n_ranks == 1; }
   bool is_home(std::size_t grain) const { return part.home.empty() || part.home[grain]; }
   /// Whether this rank counts contact c in sums over contacts: the rank of its lower grain
   /// does, so that over the ranks each contact counts once.
