@@ -18,6 +18,7 @@ granet_add_gtest(NAME core_tests NP 1 2
           unit/core/test_plain_text.cpp
           unit/core/test_lammps_dump.cpp
           unit/core/test_granet_hdf5.cpp
+          unit/core/test_stored_contacts_read.cpp
           unit/core/test_replicate.cpp
   LIBS granet::core HDF5::HDF5 MPI::MPI_CXX)
 target_compile_definitions(core_tests PRIVATE GRANET_TEST_DATA_DIR="${GRANET_TEST_DATA_DIR}")

@@ -75,11 +75,12 @@ nlohmann::json law_json(const AnalysisOptions& options, const solvers::ModuliRep
   return law;
 }
 
+NetworkHeld network_held(const AnalysisOptions& options) {
+  return options.moduli.export_directory.empty() ? NetworkHeld::part : NetworkHeld::whole;
+}
+
 Analysis analyse(const std::string& path, const ReadResult& read, AnalysisOptions& options, bool strict, bool warn) {
-  // Each rank holds the contacts of its own grains; the matrix export numbers every contact,
-  // and so takes the whole network.
-  const NetworkHeld held = options.moduli.export_directory.empty() ? NetworkHeld::part : NetworkHeld::whole;
-  CheckedNetwork checked = checked_network(path, read, strict, warn, held);
+  CheckedNetwork checked = checked_network(path, read, strict, warn, network_held(options));
   const network::ContactNetwork& net = checked.network;
   Analysis a;
   a.state = checked.summary;

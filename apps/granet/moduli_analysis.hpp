@@ -15,6 +15,7 @@
 #include "granet/solvers/elastic_analysis.hpp"
 #include "granet/solvers/estimates.hpp"
 #include "granet/solvers/moduli.hpp"
+#include "state_checks.hpp"
 
 namespace granet::apps {
 
@@ -35,6 +36,10 @@ struct Analysis {
   solvers::ClosedFormEstimates estimates;
   std::vector<network::PhysicalCheck> checks;
 };
+
+/// How analyse holds the network: each rank the contacts of its own grains, except for the
+/// matrix export, which numbers every contact. Read the packing with stored_contacts_for it.
+NetworkHeld network_held(const AnalysisOptions& options);
 
 /// Analyses one state (collective over MPI_COMM_WORLD). `path` names it in messages; `strict`:
 /// failed physical checks are bad input; `warn`: print them (rank 0). Sets the contact law of

@@ -91,6 +91,8 @@ nlohmann::json run_moduli_all_states(ModuliCommandOptions& options, bool root, b
 
 /// The report's JSON on rank 0 (null elsewhere); printed (as JSON or a report) if `print`.
 nlohmann::json run_moduli(ModuliCommandOptions& options, bool root, const ReadResult* in_memory, bool print) {
+  // Each rank reads only the stored contacts of the network it will hold.
+  options.packing.keep_contacts_of = stored_contacts_for(network_held(options.analysis));
   if (options.packing.all_states && !in_memory) return run_moduli_all_states(options, root, print);
   const ReadResult read = options.packing.read(in_memory);
   const Analysis a = analyse(options.packing.path, read, options.analysis, options.packing.strict, root && print);

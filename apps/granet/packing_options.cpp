@@ -50,6 +50,7 @@ ReadOptions PackingOptions::read_options() const {
   options.frame = frame;
   options.state = state;
   options.material = material;
+  options.keep_contacts_of = keep_contacts_of;
   return options;
 }
 

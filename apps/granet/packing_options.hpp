@@ -1,6 +1,8 @@
 #pragma once
 // Options shared by every command that reads a packing.
+#include <functional>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -16,6 +18,8 @@ struct PackingOptions {
   MaterialOverride material;
   bool all_states = false;
   bool strict = false;
+  /// ReadOptions::keep_contacts_of for the command's reads (all stored contacts if empty).
+  std::function<std::vector<bool>(const Packing&)> keep_contacts_of;
 
   /// Declares PACKING, --format, --frame, --state, --E, --nu, --mu, --density on `command`.
   void declare(CLI::App& command);

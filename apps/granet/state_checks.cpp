@@ -38,6 +38,11 @@ std::string checks_field(const std::vector<network::PhysicalCheck>& checks) {
   return failed.empty() ? "passed" : failed;
 }
 
+std::function<std::vector<bool>(const Packing&)> stored_contacts_for(NetworkHeld held) {
+  if (held == NetworkHeld::whole) return {};
+  return network::stored_contacts_of_part(MPI_COMM_WORLD);
+}
+
 CheckedNetwork checked_network(const std::string& path, const ReadResult& read, bool strict, bool warn,
                                NetworkHeld held) {
   CheckedNetwork out;

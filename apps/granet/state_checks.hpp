@@ -2,6 +2,7 @@
 // The contact network of a packing a command has read, with its summary and the physical
 // checks of network/physical_checks.hpp: failed checks are warnings on stderr (rank 0), and
 // bad input on every rank under --strict.
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,10 @@ enum class NetworkHeld {
   whole,  ///< every rank the whole network
   part    ///< each rank the contacts of its own grains (network_part.hpp; collective on MPI_COMM_WORLD)
 };
+
+/// For ReadOptions::keep_contacts_of: the stored contacts a rank needs to build the network as
+/// `held` says; empty (all of them) for the whole network.
+std::function<std::vector<bool>(const Packing&)> stored_contacts_for(NetworkHeld held);
 
 /// Builds the network of `read` (a failure names `path`), summarizes and checks it. `warn`:
 /// print the failed checks on stderr. `strict`: throw InputError if any failed.

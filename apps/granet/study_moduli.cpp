@@ -75,6 +75,8 @@ std::size_t run_series_moduli(const StudyDescription& d, const StudySeries& seri
     ++made;
     ReadOptions read_options;
     read_options.state = static_cast<long>(k);
+    // Each law's analysis holds the network in parts (no matrix export): each rank reads its own.
+    read_options.keep_contacts_of = stored_contacts_for(network_held(AnalysisOptions{}));
     const ReadResult read = agreed([&] { return read_packing(series.file, read_options); });
     std::map<std::string, StateResults> results;
     for (const std::string& law : missing[k]) {

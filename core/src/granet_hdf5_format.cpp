@@ -62,7 +62,8 @@ void write_state(const H5Location& states, std::size_t index, const PackingState
   detail::write_results(at);
 }
 
-PackingState read_state(const H5Location& states, std::size_t index) {
+/// With `grains_only`, no stored contacts (read_granet_hdf5_contacts reads them after).
+PackingState read_state(const H5Location& states, std::size_t index, bool grains_only = false) {
   const std::string name = detail::state_name(index);
   Hid group = detail::open_group(states, name);
   const H5Location at{group.get(), states.file, states.path + "/" + name};
@@ -74,7 +75,7 @@ PackingState read_state(const H5Location& states, std::size_t index) {
   detail::read_material(at, state.packing.material);
   state.packing.cell = detail::read_cell(at);
   detail::read_grains(at, state.packing);
-  detail::read_contacts(at, state.packing);
+  if (!grains_only) detail::read_contacts(at, state.packing);
   detail::read_loading(at, state);
   detail::read_run(at, state);
   return state;
@@ -84,6 +85,7 @@ PackingState read_state(const H5Location& states, std::size_t index) {
 
 void write_granet_hdf5(const std::string& path, const std::vector<PackingState>& states) {
   GRANET_REQUIRE(!states.empty(), path + ": nothing to write (no states)");
+  for (const PackingState& state : states) state.packing.require_every_stored_contact(path + ": cannot write");
   write_atomically(path, [&](const std::string& temporary) {
     detail::QuietHdf5Errors quiet;
     Hid file = detail::create_file_in_memory(temporary);
@@ -111,7 +113,11 @@ std::size_t count_granet_hdf5_states(const std::string& path) {
   return detail::open_checked(path, file);
 }
 
-PackingState read_granet_hdf5_state(const std::string& path, long index) {
+namespace {
+
+/// Opens `path` and its state `index` (negative from the end) for `read`.
+template <class Read>
+auto with_state(const std::string& path, long index, const Read& read) {
   detail::QuietHdf5Errors quiet;
   Hid file;
   const long n_states = static_cast<long>(detail::open_checked(path, file));
@@ -120,7 +126,25 @@ PackingState read_granet_hdf5_state(const std::string& path, long index) {
                                              std::to_string(n_states) + " state(s)");
   const H5Location root{file.get(), path, "/"};
   Hid states_group = detail::open_group(root, "states");
-  return read_state(H5Location{states_group.get(), path, "/states"}, static_cast<std::size_t>(k));
+  return read(H5Location{states_group.get(), path, "/states"}, static_cast<std::size_t>(k));
+}
+
+}  // namespace
+
+PackingState read_granet_hdf5_state(const std::string& path, long index, StoredContactsRead contacts) {
+  return with_state(path, index, [&](const H5Location& states, std::size_t k) {
+    return read_state(states, k, contacts == StoredContactsRead::later);
+  });
+}
+
+void read_granet_hdf5_contacts(const std::string& path, long index, Packing& packing, const std::vector<bool>& keep) {
+  with_state(path, index, [&](const H5Location& states, std::size_t k) {
+    const std::string name = detail::state_name(k);
+    Hid group = detail::open_group(states, name);
+    detail::read_contacts(H5Location{group.get(), states.file, states.path + "/" + name}, packing, &keep);
+    packing.contacts_kept_for = keep;
+    return 0;
+  });
 }
 
 std::vector<PackingState> read_granet_hdf5(const std::string& path) {

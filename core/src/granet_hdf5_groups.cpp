@@ -1,6 +1,7 @@
 // The groups of a granet HDF5 state, a write/read pair each (granet_hdf5_groups.hpp).
 #include "granet_hdf5_groups.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "granet/core/error.hpp"
@@ -62,6 +63,13 @@ void require_finite(const std::vector<double>& values, const std::string& where)
 std::vector<Eigen::Vector3d> read_vectors(const H5Location& at, const std::string& name, hsize_t n) {
   std::vector<hsize_t> dims{n, 3};
   const auto values = read_doubles(at, name, dims);
+  require_finite(values, at.where(name));
+  return unflatten(values);
+}
+
+std::vector<Eigen::Vector3d> read_vector_rows(const H5Location& at, const std::string& name, hsize_t n, RowRange rows) {
+  std::vector<hsize_t> dims{n, 3};
+  const auto values = read_double_rows(at, name, dims, rows);
   require_finite(values, at.where(name));
   return unflatten(values);
 }
@@ -172,42 +180,56 @@ void write_contacts(const H5Location& state, const Packing& p) {
   write_doubles(g.at, "tangential_stiffness", stiffness.data(), {nc});
 }
 
-void read_contacts(const H5Location& state, Packing& p) {
+void read_contacts(const H5Location& state, Packing& p, const std::vector<bool>* keep) {
   if (!has_link(state, "contacts")) return;
   const Group g = open(state, "contacts");
   const H5Location& contacts = g.at;
   const hsize_t n = p.n_grains();
+  GRANET_ASSERT(!keep || keep->size() == n, "read_contacts: one flag per grain");
   std::vector<hsize_t> dc{0};
-  const auto i = read_int64s(contacts, "i", dc);
+  read_int64_rows(contacts, "i", dc, {0, 0});
   const hsize_t nc = dc[0];
-  std::vector<hsize_t> dc1{nc}, dc3{nc, 3};
-  const auto j = read_int64s(contacts, "j", dc1);
-  const auto image = read_int32s(contacts, "image", dc3);
-  const auto displacement = read_vectors(contacts, "tangential_displacement", nc);
-  const auto tangential = read_vectors(contacts, "tangential_force", nc);
-  std::vector<hsize_t> dn_c{nc};
-  const auto normal = read_doubles(contacts, "normal_force", dn_c);
-  require_finite(normal, contacts.where("normal_force"));
-  std::vector<double> stiffness(nc, 0.0);
-  if (has_link(contacts, "tangential_stiffness")) {
-    stiffness = read_doubles(contacts, "tangential_stiffness", dn_c);
-    require_finite(stiffness, contacts.where("tangential_stiffness"));
-  }
+  const bool has_stiffness = has_link(contacts, "tangential_stiffness");
   p.has_contacts = true;
-  p.contacts.resize(nc);
-  for (std::size_t c = 0; c < nc; ++c) {
-    GRANET_REQUIRE(i[c] >= 0 && j[c] >= 0 && static_cast<hsize_t>(i[c]) < n && static_cast<hsize_t>(j[c]) < n,
-                   contacts.where("i") + ": contact " + std::to_string(c) + " refers to a grain index outside [0, " +
-                       std::to_string(n) + ")");
-    StoredContact& s = p.contacts[c];
-    s.i = static_cast<std::size_t>(i[c]);
-    s.j = static_cast<std::size_t>(j[c]);
-    s.image = Eigen::Vector3i(image[3 * c], image[3 * c + 1], image[3 * c + 2]);
-    s.tangential_displacement = displacement[c];
-    s.tangential_force = tangential[c];
-    s.normal_force = normal[c];
-    s.tangential_stiffness = stiffness[c];
+  p.contacts.clear();
+  // Every row when all are kept (nc is bounded by the bytes the file holds, read_dataset checks).
+  if (!keep) p.contacts.reserve(nc);
+  // In blocks of rows, so that a reader keeping a few of many contacts never holds them all.
+  constexpr hsize_t block = hsize_t{1} << 16;
+  for (hsize_t first = 0; first < nc; first += block) {
+    const RowRange rows{first, std::min(block, nc - first)};
+    std::vector<hsize_t> d1{nc}, d3{nc, 3};
+    const auto i = read_int64_rows(contacts, "i", d1, rows);
+    const auto j = read_int64_rows(contacts, "j", d1, rows);
+    const auto image = read_int32_rows(contacts, "image", d3, rows);
+    const auto displacement = read_vector_rows(contacts, "tangential_displacement", nc, rows);
+    const auto tangential = read_vector_rows(contacts, "tangential_force", nc, rows);
+    const auto normal = read_double_rows(contacts, "normal_force", d1, rows);
+    require_finite(normal, contacts.where("normal_force"));
+    std::vector<double> stiffness(rows.count, 0.0);
+    if (has_stiffness) {
+      stiffness = read_double_rows(contacts, "tangential_stiffness", d1, rows);
+      require_finite(stiffness, contacts.where("tangential_stiffness"));
+    }
+    for (std::size_t r = 0; r < rows.count; ++r) {
+      const std::string row = ": contact " + std::to_string(first + r);
+      GRANET_REQUIRE(i[r] >= 0 && j[r] >= 0 && static_cast<hsize_t>(i[r]) < n && static_cast<hsize_t>(j[r]) < n,
+                     contacts.where("i") + row + " refers to a grain index outside [0, " + std::to_string(n) + ")");
+      GRANET_REQUIRE(i[r] != j[r], contacts.where("j") + row + " joins grain " + std::to_string(i[r]) + " to itself");
+      StoredContact s;
+      s.i = static_cast<std::size_t>(i[r]);
+      s.j = static_cast<std::size_t>(j[r]);
+      if (keep && !(*keep)[s.i] && !(*keep)[s.j]) continue;
+      s.image = Eigen::Vector3i(image[3 * r], image[3 * r + 1], image[3 * r + 2]);
+      s.tangential_displacement = displacement[r];
+      s.tangential_force = tangential[r];
+      s.normal_force = normal[r];
+      s.tangential_stiffness = stiffness[r];
+      p.contacts.push_back(s);
+    }
   }
+  // A few of many kept: the vector's doubling would hold up to twice them for the whole run.
+  if (keep) p.contacts.shrink_to_fit();
 }
 
 // ---- loading/ --------------------------------------------------------------------------------

@@ -25,7 +25,9 @@ void read_grains(const H5Location& state, Packing& packing);
 
 /// contacts/ (when the packing has its contact state; needs the grains read first).
 void write_contacts(const H5Location& state, const Packing& packing);
-void read_contacts(const H5Location& state, Packing& packing);
+/// Read in blocks of rows, each row checked; with `keep` (one flag per grain), only the contacts
+/// that touch a flagged grain are kept.
+void read_contacts(const H5Location& state, Packing& packing, const std::vector<bool>* keep = nullptr);
 
 /// loading/: imposed_stress, strain, cell_rate (optional on read: zero).
 void write_loading(const H5Location& state, const PackingState& values);

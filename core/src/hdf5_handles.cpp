@@ -88,9 +88,11 @@ void write_dataset(const H5Location& at, const std::string& name, hid_t file_typ
                  at.where(name) + ": write failed");
 }
 
+/// The whole dataset, or with `rows` only rows [rows->first, rows->first + rows->count) of its
+/// first dimension, read as a hyperslab (the checks of shape and size are of the whole dataset).
 template <class T>
 std::vector<T> read_dataset(const H5Location& at, const std::string& name, hid_t memory_type, H5T_class_t type_class,
-                            std::vector<hsize_t>& dims) {
+                            std::vector<hsize_t>& dims, const RowRange* rows = nullptr) {
   const std::string where = at.where(name);
   GRANET_REQUIRE(has_link(at, name), where + ": missing dataset");
   Hid dataset(H5Dopen2(at.id, name.c_str(), H5P_DEFAULT));
@@ -129,9 +131,27 @@ std::vector<T> read_dataset(const H5Location& at, const std::string& name, hid_t
                                                   std::to_string(element) + " bytes but holds " + std::to_string(stored) +
                                                   " bytes (truncated or corrupt file?)");
   }
-  std::vector<T> values(total);
-  if (total > 0) {
-    GRANET_REQUIRE(H5Dread(dataset.get(), memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) >= 0,
+  if (!rows) {
+    std::vector<T> values(total);
+    if (total > 0) {
+      GRANET_REQUIRE(H5Dread(dataset.get(), memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) >= 0,
+                     where + ": read failed (corrupt or truncated file?)");
+    }
+    return values;
+  }
+  GRANET_ASSERT(!actual.empty() && rows->first <= actual[0] && rows->count <= actual[0] - rows->first,
+                "read_dataset: rows outside the dataset");
+  std::vector<hsize_t> start(actual.size(), 0), count = actual;
+  start[0] = rows->first;
+  count[0] = rows->count;
+  hsize_t selected = 1;
+  for (hsize_t d : count) selected *= d;
+  std::vector<T> values(selected);
+  if (selected > 0) {
+    GRANET_REQUIRE(H5Sselect_hyperslab(space.get(), H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr) >= 0,
+                   where + ": cannot select rows");
+    Hid memory(H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr));
+    GRANET_REQUIRE(H5Dread(dataset.get(), memory_type, memory.get(), space.get(), H5P_DEFAULT, values.data()) >= 0,
                    where + ": read failed (corrupt or truncated file?)");
   }
   return values;
@@ -169,6 +189,18 @@ std::vector<long long> read_int64s(const H5Location& at, const std::string& name
 }
 std::vector<int> read_int32s(const H5Location& at, const std::string& name, std::vector<hsize_t>& dims) {
   return read_dataset<int>(at, name, H5T_NATIVE_INT, H5T_INTEGER, dims);
+}
+std::vector<double> read_double_rows(const H5Location& at, const std::string& name, std::vector<hsize_t>& dims,
+                                     RowRange rows) {
+  return read_dataset<double>(at, name, H5T_NATIVE_DOUBLE, H5T_FLOAT, dims, &rows);
+}
+std::vector<long long> read_int64_rows(const H5Location& at, const std::string& name, std::vector<hsize_t>& dims,
+                                       RowRange rows) {
+  return read_dataset<long long>(at, name, H5T_NATIVE_LLONG, H5T_INTEGER, dims, &rows);
+}
+std::vector<int> read_int32_rows(const H5Location& at, const std::string& name, std::vector<hsize_t>& dims,
+                                 RowRange rows) {
+  return read_dataset<int>(at, name, H5T_NATIVE_INT, H5T_INTEGER, dims, &rows);
 }
 
 void write_attribute(hid_t object, const std::string& name, const std::string& value) {

@@ -70,6 +70,20 @@ std::vector<double> read_doubles(const H5Location& at, const std::string& name, 
 std::vector<long long> read_int64s(const H5Location& at, const std::string& name, std::vector<hsize_t>& dims);
 std::vector<int> read_int32s(const H5Location& at, const std::string& name, std::vector<hsize_t>& dims);
 
+/// Rows [first, first + count) of a dataset's first dimension.
+struct RowRange {
+  hsize_t first = 0, count = 0;
+};
+/// As read_doubles (and the integer readers), `dims` checked and filled in the same way, but
+/// only the rows `rows` are read: an HDF5 hyperslab, so that a large dataset can be read in
+/// blocks. The rows must lie inside the dataset.
+std::vector<double> read_double_rows(const H5Location& at, const std::string& name, std::vector<hsize_t>& dims,
+                                     RowRange rows);
+std::vector<long long> read_int64_rows(const H5Location& at, const std::string& name, std::vector<hsize_t>& dims,
+                                       RowRange rows);
+std::vector<int> read_int32_rows(const H5Location& at, const std::string& name, std::vector<hsize_t>& dims,
+                                 RowRange rows);
+
 void write_attribute(hid_t object, const std::string& name, const std::string& value);
 void write_attribute(hid_t object, const std::string& name, double value);
 void write_attribute(hid_t object, const std::string& name, long long value);

@@ -30,6 +30,8 @@ void Packing::validate(const std::string& source) const {
                  source + ": per-grain arrays have different lengths");
   GRANET_REQUIRE(reported_force.empty() || reported_force.size() == n,
                  source + ": per-grain forces do not match the number of grains");
+  GRANET_REQUIRE(contacts_kept_for.empty() || contacts_kept_for.size() == n,
+                 source + ": the grains whose contacts were kept do not match the number of grains");
   try {
     material.validate();
   } catch (const InputError& e) {
@@ -64,21 +66,31 @@ void Packing::validate(const std::string& source) const {
   }
 }
 
-std::size_t Packing::wrap_into_cell() {
-  // Moving grain k by h s_k changes the branch vector r_ij = x_j + h image - x_i unless the
-  // stored image shifts follow: image' = image + s_i - s_j.
-  std::vector<Eigen::Vector3i> shift(n_grains(), Eigen::Vector3i::Zero());
+void Packing::require_every_stored_contact(const std::string& what) const {
+  GRANET_REQUIRE(holds_every_stored_contact(), what + ": the packing holds only part of its stored contacts (read for "
+                                                      "one MPI rank's part of the network); read it whole");
+}
+
+std::size_t Packing::wrap_into_cell(std::vector<Eigen::Vector3i>* shifts) {
+  std::vector<Eigen::Vector3i> shift;
   std::size_t moved = 0;
   for (std::size_t k = 0; k < n_grains(); ++k) {
     if (!cell.contains(position[k])) {
+      if (shift.empty()) shift.assign(n_grains(), Eigen::Vector3i::Zero());
       position[k] = cell.wrap(position[k], &shift[k]);
       ++moved;
     }
   }
-  if (moved > 0) {
-    for (auto& contact : contacts) contact.image += shift[contact.i] - shift[contact.j];
-  }
+  shift_images(contacts, shift);
+  if (shifts) *shifts = std::move(shift);
   return moved;
+}
+
+void shift_images(std::vector<StoredContact>& contacts, const std::vector<Eigen::Vector3i>& shifts) {
+  // Moving grain k by h s_k changes the branch vector r_ij = x_j + h image - x_i unless the
+  // stored image shifts follow: image' = image + s_i - s_j.
+  if (shifts.empty()) return;
+  for (auto& contact : contacts) contact.image += shifts[contact.i] - shifts[contact.j];
 }
 
 }  // namespace granet

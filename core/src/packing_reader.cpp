@@ -57,7 +57,9 @@ ReadResult read_packing(const std::string& path, const ReadOptions& options) {
   result.format = options.format == PackingFormat::automatic ? detect_format(path) : options.format;
   switch (result.format) {
     case PackingFormat::granet_hdf5: {
-      PackingState state = read_granet_hdf5_state(path, options.state);
+      const StoredContactsRead contacts =
+          options.keep_contacts_of ? StoredContactsRead::later : StoredContactsRead::with_grains;
+      PackingState state = read_granet_hdf5_state(path, options.state, contacts);
       result.packing = std::move(state.packing);
       result.label = std::move(state.label);
       const auto record = state.run_texts.find("equilibrium");
@@ -71,7 +73,15 @@ ReadResult read_packing(const std::string& path, const ReadOptions& options) {
   }
   options.material.apply(result.packing.material);
   result.packing.validate(path);
-  const std::size_t moved = result.packing.wrap_into_cell();
+  std::vector<Eigen::Vector3i> shifts;
+  const std::size_t moved = result.packing.wrap_into_cell(&shifts);
+  if (options.keep_contacts_of && result.format == PackingFormat::granet_hdf5) {
+    // The contacts to keep depend on the grains where the network will see them: in the cell.
+    const std::vector<bool> keep = options.keep_contacts_of(result.packing);
+    GRANET_ASSERT(keep.size() == result.packing.n_grains(), "keep_contacts_of: one flag per grain");
+    read_granet_hdf5_contacts(path, options.state, result.packing, keep);
+    shift_images(result.packing.contacts, shifts);
+  }
   if (moved > 0) {
     result.notes.push_back(std::to_string(moved) + " grain(s) outside the cell were wrapped into it");
   }

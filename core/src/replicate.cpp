@@ -13,6 +13,7 @@ int floor_div(int a, int n) { return a >= 0 ? a / n : -((-a + n - 1) / n); }
 }  // namespace
 
 Packing replicate(const Packing& cell, const std::array<int, 3>& times) {
+  cell.require_every_stored_contact("replicate");
   for (int d = 0; d < 3; ++d)
     GRANET_REQUIRE(times[d] >= 1, "replicate: --times must be three positive integers, got " + std::to_string(times[d]));
   const std::size_t n = cell.n_grains();

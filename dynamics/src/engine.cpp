@@ -69,6 +69,7 @@ Engine::Engine(const Packing& packing, const EngineParameters& parameters, const
 }
 
 void Engine::initialise(const Packing& packing) {
+  packing.require_every_stored_contact("the DEM engine");
   packing.validate("engine");
   template_ = packing;
   template_.contacts.clear();

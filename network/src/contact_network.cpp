@@ -39,8 +39,10 @@ std::string grain_name(const Packing& packing, std::size_t k) {
 std::vector<Contact> find_contacts(const Packing& packing, const std::vector<bool>* home) {
   std::vector<double> radius(packing.n_grains());
   for (std::size_t k = 0; k < radius.size(); ++k) radius[k] = 0.5 * packing.diameter[k];
+  const std::vector<NearPair> pairs = find_near_pairs(packing.cell, packing.position, radius, 0.0, "cell", home);
   std::vector<Contact> contacts;
-  for (const NearPair& pair : find_near_pairs(packing.cell, packing.position, radius, 0.0, "cell", home)) {
+  contacts.reserve(pairs.size());  // at most one each: no doubling's slack held for the run
+  for (const NearPair& pair : pairs) {
     const double distance = pair.branch.norm();
     const double overlap = radius[pair.i] + radius[pair.j] - distance;
     if (overlap <= 0.0) continue;
@@ -117,6 +119,7 @@ void max_over_parts(const ContactNetwork& network, double* values, int count) {
 }
 
 ContactNetwork build_contact_network(const Packing& packing) {
+  packing.require_every_stored_contact("the whole contact network");
   ContactNetwork network;
   network.contacts = find_contacts(packing);
   add_forces(packing, network);

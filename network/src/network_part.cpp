@@ -79,6 +79,13 @@ std::vector<bool> find_rattlers(MPI_Comm comm, const std::vector<bool>& home, co
   return std::vector<bool>(removed.begin(), removed.end());
 }
 
+std::function<std::vector<bool>(const Packing&)> stored_contacts_of_part(MPI_Comm comm) {
+  int rank = 0, n_ranks = 1;
+  MPI_Comm_rank(comm, &rank);
+  MPI_Comm_size(comm, &n_ranks);
+  return [rank, n_ranks](const Packing& packing) { return home_grains(spatial_order(packing), rank, n_ranks); };
+}
+
 ContactNetwork build_network_part(MPI_Comm comm, const Packing& packing) {
   ContactNetwork network;
   network.part.sum = [comm](double* values, int count) {
@@ -91,6 +98,13 @@ ContactNetwork build_network_part(MPI_Comm comm, const Packing& packing) {
   MPI_Comm_size(comm, &network.part.n_ranks);
   network.part.home = home_grains(spatial_order(packing), network.part.rank, network.part.n_ranks);
   agreed_step(comm, [&] {
+    if (!packing.holds_every_stored_contact()) {
+      // Read for a part (stored_contacts_of_part): it must be this rank's, or forces are lost.
+      for (std::size_t k = 0; k < packing.n_grains(); ++k)
+        GRANET_REQUIRE(!network.part.home[k] || packing.contacts_kept_for[k],
+                       "the packing was read with the stored contacts of another part (grain " +
+                           std::to_string(k) + " is home here but its contacts were not kept)");
+    }
     network.contacts = find_contacts(packing, &network.part.home);
     add_forces(packing, network);
   });

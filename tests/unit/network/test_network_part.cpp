@@ -17,6 +17,7 @@
 #include "granet/network/network_part.hpp"
 #include "granet/network/physical_checks.hpp"
 #include "granet/network/state_summary.hpp"
+#include "lattice_factory.hpp"
 
 namespace granet::network {
 namespace {
@@ -235,6 +236,47 @@ TEST(NetworkPart, SummaryAndChecksAreTheWholeNetworks) {
   const auto bare_b = check_physics(p, bare_whole, summarize(p, bare_whole), {});
   ASSERT_EQ(bare_a.size(), bare_b.size());
   for (std::size_t k = 0; k < bare_a.size(); ++k) expect_close(bare_a[k].value, bare_b[k].value, bare_b[k].name.c_str());
+}
+
+TEST(NetworkPart, ReadWithOnlyItsStoredContactsItIsThePartOfTheWholeRead) {
+  const std::string path = testing::scratch_path("stored_part.h5");
+  write_granet_hdf5(path, stored_packing());
+  const Packing whole_read = read_packing(path).packing;
+  ReadOptions own;
+  own.keep_contacts_of = stored_contacts_of_part(MPI_COMM_WORLD);
+  const Packing part_read = read_packing(path, own).packing;
+  EXPECT_EQ(part_read.contacts_kept_for, home_grains(spatial_order(whole_read), rank(), n_ranks()));
+  if (n_ranks() > 1) {
+    EXPECT_LT(part_read.contacts.size(), whole_read.contacts.size());
+  }
+  const ContactNetwork expected = build_network_part(MPI_COMM_WORLD, whole_read);
+  const ContactNetwork part = build_network_part(MPI_COMM_WORLD, part_read);
+  ASSERT_EQ(part.contacts.size(), expected.contacts.size());
+  for (std::size_t c = 0; c < part.contacts.size(); ++c) {
+    EXPECT_EQ(part.contacts[c].j, expected.contacts[c].j);
+    EXPECT_EQ(part.normal_force[c], expected.normal_force[c]);
+    EXPECT_EQ(part.tangential_force[c], expected.tangential_force[c]);
+  }
+  EXPECT_EQ(part.is_rattler, expected.is_rattler);
+  EXPECT_EQ(part.n_stale_stored_contacts, expected.n_stale_stored_contacts);
+  // The whole network cannot be built from a part of the stored contacts (on two ranks).
+  if (n_ranks() > 1) {
+    EXPECT_THROW(build_contact_network(part_read), InputError);
+  }
+}
+
+TEST(NetworkPart, AnotherPartsStoredContactsFailEveryRank) {
+  // Each rank reads the stored contacts of the next rank's grains (on one rank, of none): the
+  // forces of its own contacts would be lost, and every rank must say so.
+  const std::string path = testing::scratch_path("other_part.h5");
+  write_granet_hdf5(path, stored_packing());
+  ReadOptions other;
+  other.keep_contacts_of = [](const Packing& grains) {
+    if (n_ranks() == 1) return std::vector<bool>(grains.n_grains(), false);
+    return home_grains(spatial_order(grains), (rank() + 1) % n_ranks(), n_ranks());
+  };
+  const Packing read = read_packing(path, other).packing;
+  EXPECT_THROW(build_network_part(MPI_COMM_WORLD, read), InputError);
 }
 
 TEST(NetworkPart, AContactOutsideTheRanksGrainsFailsEveryRank) {

@@ -42,6 +42,10 @@ struct Packing {
   std::vector<Eigen::Vector3d> reported_force;    ///< net force per grain from the file [N]
   bool has_contacts = false;                  ///< whether `contacts` was stored
   std::vector<StoredContact> contacts;
+  /// Empty when `contacts` holds every stored contact. When a reader kept only the stored
+  /// contacts that touch some grains (ReadOptions::keep_contacts_of: an MPI rank's part of a
+  /// large packing), one flag per grain, those grains; such a packing cannot be written or run.
+  std::vector<bool> contacts_kept_for;
 
   std::size_t n_grains() const { return position.size(); }
   /// Appends a grain at rest.
@@ -49,9 +53,19 @@ struct Packing {
   /// Checks sizes, finiteness, positive diameters, unique ids, contact indices and the
   /// material; throws InputError with `source` as the location prefix.
   void validate(const std::string& source = "packing") const;
-  /// Maps every centre into the cell; returns how many grains were moved.
-  std::size_t wrap_into_cell();
+  bool holds_every_stored_contact() const { return contacts_kept_for.empty(); }
+  /// Throws InputError naming `what` (the operation) unless the packing holds every stored
+  /// contact: writing or running a packing read in part would lose the contacts left out.
+  void require_every_stored_contact(const std::string& what) const;
+  /// Maps every centre into the cell, the stored contacts' images following their grains;
+  /// returns how many grains were moved. With `shifts`, each grain's move in cell vectors
+  /// (x' = x + h shift), for contacts read afterwards (shift_images).
+  std::size_t wrap_into_cell(std::vector<Eigen::Vector3i>* shifts = nullptr);
 };
+
+/// Moves the images of `contacts` with grains moved by `shifts` (Packing::wrap_into_cell), so that
+/// every branch vector r_ij = x_j + h image - x_i is unchanged; nothing when `shifts` is empty.
+void shift_images(std::vector<StoredContact>& contacts, const std::vector<Eigen::Vector3i>& shifts);
 
 /// One state along a loading path, as the granet HDF5 format stores it.
 struct PackingState {

@@ -31,6 +31,13 @@ struct ReadOptions {
   /// State of a granet HDF5 series, 0-based; negative counts from the end.
   long state = -1;
   MaterialOverride material;
+  /// When set, the packing keeps only the stored contacts that touch a grain this function
+  /// flags (one flag per grain), given the grains as read: validated, wrapped into the cell and
+  /// with `material` applied. Every stored contact is still checked, but read in blocks and
+  /// dropped when not kept, so that no reader holds them all; the packing records the flags
+  /// (Packing::contacts_kept_for). For MPI ranks that each hold a part of a large network
+  /// (network_part.hpp's stored_contacts_of_part). Formats other than granet HDF5 store none.
+  std::function<std::vector<bool>(const Packing&)> keep_contacts_of;
 };
 
 struct ReadResult {
@@ -65,8 +72,17 @@ void write_lammps_dump(const std::string& path, const Packing& packing, std::int
 
 /// All states of a granet HDF5 file, in order.
 std::vector<PackingState> read_granet_hdf5(const std::string& path);
+/// Whether read_granet_hdf5_state reads the stored contacts, or leaves them for
+/// read_granet_hdf5_contacts.
+enum class StoredContactsRead { with_grains, later };
 /// One state (0-based; negative counts from the end) without reading the others.
-PackingState read_granet_hdf5_state(const std::string& path, long index = -1);
+PackingState read_granet_hdf5_state(const std::string& path, long index = -1,
+                                    StoredContactsRead contacts = StoredContactsRead::with_grains);
+/// The stored contacts of state `index` that touch a grain flagged in `keep` (one flag per
+/// grain), read into `packing` (that state's grains, as read with StoredContactsRead::later:
+/// images as stored, not shifted by a wrap), which records `keep` as its contacts_kept_for.
+/// Every stored contact is checked; they are read in blocks and only the kept ones held.
+void read_granet_hdf5_contacts(const std::string& path, long index, Packing& packing, const std::vector<bool>& keep);
 /// Number of states without reading them.
 std::size_t count_granet_hdf5_states(const std::string& path);
 void write_granet_hdf5(const std::string& path, const std::vector<PackingState>& states);

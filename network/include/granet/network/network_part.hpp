@@ -1,7 +1,9 @@
 #pragma once
 // A rank's part of the contact network: the contacts that touch its home grains
 // (grain_partition.hpp), from which the ranks together find what the whole network gives.
-// Each rank holds the grains whole but only its part of the contacts. MPI, no Trilinos.
+// Each rank holds the grains whole but only its part of the contacts, stored ones included.
+// MPI, no Trilinos.
+#include <functional>
 #include <vector>
 
 #include <mpi.h>
@@ -18,11 +20,16 @@ namespace granet::network {
 /// touching no home grain throws InputError on every rank.
 std::vector<bool> find_rattlers(MPI_Comm comm, const std::vector<bool>& home, const std::vector<Contact>& contacts);
 
+/// For ReadOptions::keep_contacts_of: the grains whose stored contacts this rank's part needs
+/// (its home grains), so that it reads only those. Not collective.
+std::function<std::vector<bool>(const Packing&)> stored_contacts_of_part(MPI_Comm comm);
+
 /// This rank's part of the network of `packing`, whose grains every rank holds: the contacts of
 /// its home grains (block `rank` of spatial_order) with their forces, and of the whole network
 /// the rattlers, their count and the stale stored contacts. On one rank, the whole network (a
-/// part with every grain home). Collective; an error on one rank (coinciding grains, a cell
-/// too small) is thrown on every rank.
+/// part with every grain home). `packing` may hold only this rank's stored contacts (read with
+/// stored_contacts_of_part). Collective; an error on one rank (coinciding grains, a cell too
+/// small, the stored contacts of another part) is thrown on every rank.
 ContactNetwork build_network_part(MPI_Comm comm, const Packing& packing);
 
 }  // namespace granet::network
