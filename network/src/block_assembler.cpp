@@ -2,7 +2,6 @@
 
 #include <Tpetra_CrsGraph.hpp>
 #include <Tpetra_CrsMatrix.hpp>
-#include <Tpetra_Export.hpp>
 #include <Tpetra_Map.hpp>
 
 #include <algorithm>
@@ -83,16 +82,8 @@ BlockAssembler::BlockAssembler(const tpetra::CommPtr& comm, const DofLayout& lay
     : layout_(layout), maps_(build_dof_maps(comm, layout)), fixed_(std::move(fixed_dofs)) {
   std::sort(fixed_.begin(), fixed_.end());
   fixed_.erase(std::unique(fixed_.begin(), fixed_.end()), fixed_.end());
-  build_overlapping_graph(contacts);
-  overlapping_ = Teuchos::rcp(new tpetra::CrsMatrix(overlapping_graph_));
-  if (comm->getSize() == 1) {
-    // One rank: no ghosts, the overlapping matrix is the owned one.
-    owned_graph_ = overlapping_graph_;
-    owned_ = overlapping_;
-  } else {
-    build_owned_graph(contacts);
-    owned_ = Teuchos::rcp(new tpetra::CrsMatrix(owned_graph_));
-  }
+  build_graph(contacts);
+  owned_ = Teuchos::rcp(new tpetra::CrsMatrix(graph_));
   begin_fill();
   end_fill(0.0);
 }
@@ -101,56 +92,43 @@ BlockAssembler::~BlockAssembler() = default;
 
 bool BlockAssembler::is_fixed(long long dof) const { return is_listed(fixed_, dof); }
 
-void BlockAssembler::build_overlapping_graph(const std::vector<ContactNodes>& contacts) {
+void BlockAssembler::build_graph(const std::vector<ContactNodes>& contacts) {
   const NodeRange owned = layout_.owned_nodes();
   std::vector<std::size_t> rows;
   for (std::size_t node = owned.begin; node < owned.end; ++node) rows.push_back(node);
-  rows.insert(rows.end(), layout_.ghost_nodes().begin(), layout_.ghost_nodes().end());
-  overlapping_graph_ = block_graph(maps_.overlapping, maps_.owned, layout_, rows,
-                                   column_nodes(rows, contacts, layout_.owned_contacts(), layout_.n_nodes()), fixed_);
-  // Local indices of each owned contact's dofs, so that a fill needs no global lookups.
+  graph_ = block_graph(maps_.owned, maps_.owned, layout_, rows,
+                       column_nodes(rows, contacts, layout_.touching_contacts(), layout_.n_nodes()), fixed_);
+  // Local indices of each touching contact's dofs, so that a fill needs no global lookups.
   const int p = layout_.dofs_per_node();
-  const auto row_map = overlapping_graph_->getRowMap();
-  const auto column_map = overlapping_graph_->getColMap();
+  const auto row_map = graph_->getRowMap();
+  const auto column_map = graph_->getColMap();
   contact_rows_.clear();
   contact_columns_.clear();
-  for (const std::size_t c : layout_.owned_contacts())
+  for (const std::size_t c : layout_.touching_contacts())
     for (const std::size_t node : {contacts[c].i, contacts[c].j})
       for (int k = 0; k < p; ++k) {
         const GO dof = layout_.dof(node, k);
         const bool fixed = is_fixed(dof);
-        contact_rows_.push_back(fixed ? -1 : row_map->getLocalElement(dof));
+        contact_rows_.push_back(fixed || !layout_.owns_node(node) ? -1 : row_map->getLocalElement(dof));
         contact_columns_.push_back(fixed ? -1 : column_map->getLocalElement(dof));
       }
 }
 
-void BlockAssembler::build_owned_graph(const std::vector<ContactNodes>& contacts) {
-  const NodeRange owned = layout_.owned_nodes();
-  std::vector<std::size_t> rows, touching;
-  for (std::size_t node = owned.begin; node < owned.end; ++node) rows.push_back(node);
-  for (std::size_t c = 0; c < contacts.size(); ++c)
-    if (owned.contains(contacts[c].i) || owned.contains(contacts[c].j)) touching.push_back(c);
-  owned_graph_ = block_graph(maps_.owned, maps_.owned, layout_, rows,
-                             column_nodes(rows, contacts, touching, layout_.n_nodes()), fixed_);
-}
-
 void BlockAssembler::begin_fill() {
   if (filling_) throw std::logic_error("BlockAssembler: begin_fill() twice without end_fill()");
-  for (const auto& matrix : {overlapping_, owned_}) {
-    matrix->resumeFill();
-    matrix->setAllToScalar(0.0);
-  }
+  owned_->resumeFill();
+  owned_->setAllToScalar(0.0);
   filling_ = true;
 }
 
 void BlockAssembler::add(std::size_t contact, const Eigen::Ref<const Eigen::MatrixXd>& block) {
-  const auto& owned = layout_.owned_contacts();
-  const auto at = std::lower_bound(owned.begin(), owned.end(), contact);
-  if (!filling_ || at == owned.end() || *at != contact)
-    throw std::logic_error("BlockAssembler: add() of a contact this rank does not own, or outside a fill");
+  const auto& touching = layout_.touching_contacts();
+  const auto at = std::lower_bound(touching.begin(), touching.end(), contact);
+  if (!filling_ || at == touching.end() || *at != contact)
+    throw std::logic_error("BlockAssembler: add() of a contact not touching this rank's nodes, or outside a fill");
   const int width = 2 * layout_.dofs_per_node();
   if (block.rows() != width || block.cols() != width) throw std::logic_error("BlockAssembler: block of the wrong size");
-  const std::size_t first = static_cast<std::size_t>(at - owned.begin()) * static_cast<std::size_t>(width);
+  const std::size_t first = static_cast<std::size_t>(at - touching.begin()) * static_cast<std::size_t>(width);
   const int* rows = contact_rows_.data() + first;
   const int* columns = contact_columns_.data() + first;
   std::vector<int> kept_columns;
@@ -166,7 +144,7 @@ void BlockAssembler::add(std::size_t contact, const Eigen::Ref<const Eigen::Matr
         kept_columns.push_back(columns[k]);
         values.push_back(block(r, k));
       }
-    overlapping_->sumIntoLocalValues(rows[r], static_cast<int>(values.size()), values.data(), kept_columns.data(), false);
+    owned_->sumIntoLocalValues(rows[r], static_cast<int>(values.size()), values.data(), kept_columns.data(), false);
   }
 }
 
@@ -174,12 +152,8 @@ void BlockAssembler::end_fill(double fixed_diagonal) {
   if (!filling_) throw std::logic_error("BlockAssembler: end_fill() without begin_fill()");
   for (const long long dof : fixed_)
     if (layout_.owns_node(static_cast<std::size_t>(dof / layout_.dofs_per_node())))
-      overlapping_->sumIntoGlobalValues(dof, Teuchos::tuple<GO>(dof), Teuchos::tuple<double>(fixed_diagonal));
-  overlapping_->fillComplete(maps_.owned, maps_.owned);
-  if (owned_ != overlapping_) {
-    owned_->doExport(*overlapping_, *maps_.to_owned, Tpetra::ADD);
-    owned_->fillComplete(maps_.owned, maps_.owned);
-  }
+      owned_->sumIntoGlobalValues(dof, Teuchos::tuple<GO>(dof), Teuchos::tuple<double>(fixed_diagonal));
+  owned_->fillComplete(maps_.owned, maps_.owned);
   filling_ = false;
 }
 

@@ -32,8 +32,9 @@ DofLayout::DofLayout(const std::vector<std::size_t>& first_node, int dofs_per_no
   owned_ = nodes_of_rank(rank);
   for (std::size_t c = 0; c < contacts.size(); ++c) {
     GRANET_ASSERT(contacts[c].i < n_nodes_ && contacts[c].j < n_nodes_, "DofLayout: a contact names a node out of range");
-    if (!owned_.contains(std::min(contacts[c].i, contacts[c].j))) continue;
-    owned_contacts_.push_back(c);
+    if (!owned_.contains(contacts[c].i) && !owned_.contains(contacts[c].j)) continue;
+    touching_contacts_.push_back(c);
+    if (owned_.contains(std::min(contacts[c].i, contacts[c].j))) owned_contacts_.push_back(c);
     for (const std::size_t node : {contacts[c].i, contacts[c].j})
       if (!owned_.contains(node)) ghost_nodes_.push_back(node);
   }
@@ -59,13 +60,6 @@ std::vector<long long> DofLayout::owned_dofs() const {
   std::vector<long long> ids;
   ids.reserve(owned_.size() * static_cast<std::size_t>(dofs_per_node_));
   for (std::size_t node = owned_.begin; node < owned_.end; ++node)
-    for (int k = 0; k < dofs_per_node_; ++k) ids.push_back(dof(node, k));
-  return ids;
-}
-
-std::vector<long long> DofLayout::overlapping_dofs() const {
-  std::vector<long long> ids = owned_dofs();
-  for (const std::size_t node : ghost_nodes_)
     for (int k = 0; k < dofs_per_node_; ++k) ids.push_back(dof(node, k));
   return ids;
 }

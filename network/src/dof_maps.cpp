@@ -1,6 +1,5 @@
 #include "dof_maps.hpp"
 
-#include <Tpetra_Export.hpp>
 #include <Tpetra_Map.hpp>
 
 #include "granet/core/error.hpp"
@@ -15,10 +14,6 @@ DofMaps build_dof_maps(const tpetra::CommPtr& comm, const DofLayout& layout) {
   const auto n_dofs = static_cast<Tpetra::global_size_t>(layout.n_dofs());
   // Contiguous blocks in rank order: the owned map is Tpetra's contiguous map of that size.
   maps.owned = Teuchos::rcp(new tpetra::Map(n_dofs, layout.owned_nodes().size() * layout.dofs_per_node(), GO(0), comm));
-  const std::vector<GO> overlapping = layout.overlapping_dofs();
-  maps.overlapping = Teuchos::rcp(new tpetra::Map(Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid(),
-                                                  Teuchos::ArrayView<const GO>(overlapping), GO(0), comm));
-  maps.to_owned = Teuchos::rcp(new tpetra::Export(maps.overlapping, maps.owned));
   return maps;
 }
 

@@ -6,10 +6,7 @@
 namespace granet::network {
 
 struct DofMaps {
-  Teuchos::RCP<const tpetra::Map> owned;        ///< this rank's dofs, one-to-one
-  Teuchos::RCP<const tpetra::Map> overlapping;  ///< owned dofs, then the ghosts' dofs
-  /// overlapping -> owned: with Tpetra::ADD, sums the ghost rows into their owners.
-  Teuchos::RCP<const tpetra::Export> to_owned;
+  Teuchos::RCP<const tpetra::Map> owned;  ///< this rank's dofs, one-to-one
 };
 
 /// Collective.

@@ -6,7 +6,6 @@
 
 #include <Teuchos_CommHelpers.hpp>
 #include <Tpetra_CrsMatrix.hpp>
-#include <Tpetra_Export.hpp>
 #include <Tpetra_Map.hpp>
 #include <Tpetra_MultiVector.hpp>
 
@@ -75,25 +74,27 @@ ElasticSystem assemble_elastic_system(const tpetra::CommPtr& comm, const Packing
   sum_over_parts(network, stiffness_sums, 2);
   const double ground_scale = stiffness_sums[1] == 0.0 ? 1.0 : stiffness_sums[0] / stiffness_sums[1];
 
-  // 1. The contacts this rank owns: their K~ blocks, their L^T rows (on the overlapping rows)
-  // and their share of k.
-  tpetra::MultiVector l_overlapping(assembler.maps().overlapping, 6);
+  // 1. The contacts touching this rank's nodes: their K~ blocks and L^T rows on its own rows;
+  // of the contacts it owns, their share of k.
+  system.l_transpose = Teuchos::rcp(new tpetra::MultiVector(system.map, 6));
   Matrix6 k_local = Matrix6::Zero();
   assembler.begin_fill();
   {
-    auto l_rows = l_overlapping.getLocalViewHost(Tpetra::Access::ReadWrite);
-    const auto& rows = *assembler.maps().overlapping;
-    for (const std::size_t b : system.layout.owned_contacts()) {
+    auto l_rows = system.l_transpose->getLocalViewHost(Tpetra::Access::ReadWrite);
+    const auto& rows = *system.map;
+    const int rank = system.layout.rank();
+    for (const std::size_t b : system.layout.touching_contacts()) {
       const RigidityBlock& g = contacts.blocks[b];
       const Eigen::Vector3d local(contacts.stiffness[b].normal, contacts.stiffness[b].tangential,
                                   contacts.stiffness[b].tangential);
       const Matrix3x6 ks = local.asDiagonal() * g.strain;
       const Matrix12 kb = g.grains.transpose() * local.asDiagonal() * g.grains;
       const Matrix12x6 lb = g.grains.transpose() * ks;
-      k_local += g.strain.transpose() * ks;
+      if (system.layout.owner_of_contact(contacts.nodes[b]) == rank) k_local += g.strain.transpose() * ks;
       assembler.add(b, kb);
       for (int side = 0; side < 2; ++side) {
         const std::size_t node = side == 0 ? contacts.nodes[b].i : contacts.nodes[b].j;
+        if (!system.layout.owns_node(node)) continue;
         for (int r = 0; r < 6; ++r) {
           const long long row = system.dofs.dof(node, r);
           if (assembler.is_fixed(row)) continue;
@@ -103,15 +104,11 @@ ElasticSystem assemble_elastic_system(const tpetra::CommPtr& comm, const Packing
       }
     }
   }
-  // 2. K~: the ghost rows summed into their owners, fill-complete.
+  // 2. K~ fill-complete.
   assembler.end_fill(ground_scale);
   system.k_tilde = assembler.matrix();
 
-  // 3. L^T: the overlapping rows exported (added) to the owned rows.
-  system.l_transpose = Teuchos::rcp(new tpetra::MultiVector(system.map, 6));
-  system.l_transpose->doExport(l_overlapping, *assembler.maps().to_owned, Tpetra::ADD);
-
-  // 4. k: summed over all ranks' contacts.
+  // 3. k: summed over all ranks' contacts.
   Teuchos::reduceAll<int, double>(*comm, Teuchos::REDUCE_SUM, 36, k_local.data(), system.k_strain.data());
   return system;
 }

@@ -58,7 +58,7 @@ VibrationSystem assemble_vibration_system(const tpetra::CommPtr& comm, const Pac
   std::vector<double> scale(width);
   Eigen::VectorXd local(rows_per_contact);
   assembler.begin_fill();
-  for (const std::size_t b : system.layout.owned_contacts()) {
+  for (const std::size_t b : system.layout.touching_contacts()) {
     for (int k = 0; k < width; ++k) g.col(k) = contacts.blocks[b].grains.block(0, columns_of_block[k], rows_per_contact, 1);
     local[0] = contacts.stiffness[b].normal;
     if (!options.frictionless) local[1] = local[2] = contacts.stiffness[b].tangential;

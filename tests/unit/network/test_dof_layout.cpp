@@ -57,15 +57,24 @@ TEST(DofLayout, EachContactIsOwnedByTheOwnerOfItsLowerNodeOnly) {
   std::vector<int> owners(contacts.size(), 0);
   for (int r = 0; r < n_ranks; ++r) {
     const DofLayout layout(n_nodes, 6, r, n_ranks, contacts);
-    std::set<std::size_t> touched_elsewhere;
     for (const std::size_t c : layout.owned_contacts()) {
       ++owners[c];
       EXPECT_EQ(layout.owner_of_node(std::min(contacts[c].i, contacts[c].j)), r);
       EXPECT_EQ(layout.owner_of_contact(contacts[c]), r);
+    }
+    // The touching contacts are those with a node here, the owned ones among them; the ghosts
+    // are exactly the other ranks' nodes that they couple to.
+    std::vector<std::size_t> touching;
+    std::set<std::size_t> touched_elsewhere;
+    for (std::size_t c = 0; c < contacts.size(); ++c) {
+      if (!layout.owns_node(contacts[c].i) && !layout.owns_node(contacts[c].j)) continue;
+      touching.push_back(c);
       for (const std::size_t node : {contacts[c].i, contacts[c].j})
         if (!layout.owns_node(node)) touched_elsewhere.insert(node);
     }
-    // The ghosts are exactly the other ranks' nodes that this rank's contacts touch.
+    EXPECT_EQ(layout.touching_contacts(), touching);
+    EXPECT_TRUE(std::includes(touching.begin(), touching.end(), layout.owned_contacts().begin(),
+                              layout.owned_contacts().end()));
     EXPECT_EQ(std::vector<std::size_t>(touched_elsewhere.begin(), touched_elsewhere.end()), layout.ghost_nodes());
     if (r < n_ranks - 1) {
       EXPECT_FALSE(layout.ghost_nodes().empty());
@@ -74,7 +83,7 @@ TEST(DofLayout, EachContactIsOwnedByTheOwnerOfItsLowerNodeOnly) {
   for (std::size_t c = 0; c < contacts.size(); ++c) EXPECT_EQ(owners[c], 1) << "contact " << c;
 }
 
-TEST(DofMaps, OwnedMapsPartitionTheDofsAndTheOverlappingMapHoldsEveryDofOfTheRanksContacts) {
+TEST(DofMaps, OwnedMapsPartitionTheDofs) {
   const auto comm = Tpetra::getDefaultComm();
   std::size_t n_nodes = 0;
   const std::vector<ContactNodes> contacts = disordered_contacts(n_nodes);
@@ -91,13 +100,6 @@ TEST(DofMaps, OwnedMapsPartitionTheDofsAndTheOverlappingMapHoldsEveryDofOfTheRan
     EXPECT_EQ(total, static_cast<long long>(layout.n_dofs()));
     const std::vector<long long> owned = layout.owned_dofs();
     for (std::size_t k = 0; k < owned.size(); ++k) EXPECT_EQ(maps.owned->getGlobalElement(static_cast<int>(k)), owned[k]);
-    // The overlapping map: the owned dofs first, then every dof the rank's contacts touch.
-    for (std::size_t k = 0; k < owned.size(); ++k)
-      EXPECT_EQ(maps.overlapping->getGlobalElement(static_cast<int>(k)), owned[k]);
-    for (const std::size_t c : layout.owned_contacts())
-      for (const std::size_t node : {contacts[c].i, contacts[c].j})
-        for (int k = 0; k < per_node; ++k) EXPECT_TRUE(maps.overlapping->isNodeGlobalElement(layout.dof(node, k)));
-    EXPECT_EQ(maps.overlapping->getNodeNumElements(), (layout.owned_nodes().size() + layout.ghost_nodes().size()) * per_node);
   }
 }
 
@@ -135,7 +137,7 @@ Eigen::MatrixXd dense_reference(const DofLayout& layout, const std::vector<Conta
 void fill(BlockAssembler& assembler, double seed, double factor, double fixed_diagonal) {
   const int width = 2 * assembler.layout().dofs_per_node();
   assembler.begin_fill();
-  for (const std::size_t c : assembler.layout().owned_contacts()) assembler.add(c, factor * block_of(c, width, seed));
+  for (const std::size_t c : assembler.layout().touching_contacts()) assembler.add(c, factor * block_of(c, width, seed));
   assembler.end_fill(fixed_diagonal);
 }
 

@@ -7,12 +7,15 @@
 //                                                            sizes differing by at most one, or
 //                                                            the nodes of each rank's home grains
 //   dofs       dofs_per_node consecutive unknowns per node (6: u, theta; 3 frictionless: u)
-//   contacts   assembled by one rank: the owner of the contact's lower node
-//   ghosts     the other node of an owned contact, when another rank owns it: its rows are
-//              summed on this rank and sent (added) to their owner
+//   rows       each rank assembles its own nodes' rows whole, from every contact touching one
+//              of them (a network part holds all of those): nothing is sent, and a row's sum
+//              is the same on any number of ranks
+//   contacts   owned by one rank, the owner of the contact's lower node, for what counts each
+//              contact once (the strain block k, G's rows)
+//   ghosts     the other ranks' nodes that contacts touching this rank's nodes couple to:
+//              the columns beyond its own
 //
-// The owned map lists a rank's dofs in node order; the overlapping map lists the owned dofs
-// first, then the ghosts' dofs in node order (Tpetra's finite-element assembly pattern).
+// The owned map lists a rank's dofs in node order.
 #include <cstddef>
 #include <vector>
 
@@ -60,16 +63,16 @@ public:
   /// The ownership rule: a contact is assembled by the owner of its lower node.
   int owner_of_contact(const ContactNodes& contact) const;
 
-  /// This rank's nodes, contacts (indices into the list given, ascending) and ghost nodes
-  /// (ascending).
+  /// This rank's nodes; its contacts and the contacts touching its nodes (indices into the
+  /// list given, ascending); its ghost nodes (ascending).
   NodeRange owned_nodes() const { return owned_; }
   const std::vector<std::size_t>& owned_contacts() const { return owned_contacts_; }
+  const std::vector<std::size_t>& touching_contacts() const { return touching_contacts_; }
   const std::vector<std::size_t>& ghost_nodes() const { return ghost_nodes_; }
   bool owns_node(std::size_t node) const { return owned_.contains(node); }
 
-  /// Global indices of the owned map and of the overlapping (owned, then ghost) map.
+  /// Global indices of the owned map.
   std::vector<long long> owned_dofs() const;
-  std::vector<long long> overlapping_dofs() const;
 
 private:
   std::size_t n_nodes_ = 0;
@@ -77,7 +80,7 @@ private:
   int rank_ = 0, n_ranks_ = 1;
   std::vector<std::size_t> first_node_;  ///< rank r's nodes start at first_node_[r]
   NodeRange owned_;
-  std::vector<std::size_t> owned_contacts_, ghost_nodes_;
+  std::vector<std::size_t> owned_contacts_, touching_contacts_, ghost_nodes_;
 };
 
 }  // namespace granet::network
