@@ -142,7 +142,7 @@ void read_granet_hdf5_contacts(const std::string& path, long index, Packing& pac
     const std::string name = detail::state_name(k);
     Hid group = detail::open_group(states, name);
     detail::read_contacts(H5Location{group.get(), states.file, states.path + "/" + name}, packing, &keep);
-    packing.contacts_kept_for = keep;
+    if (packing.has_contacts) packing.contacts_kept_for = keep;
     return 0;
   });
 }

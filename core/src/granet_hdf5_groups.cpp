@@ -67,10 +67,11 @@ std::vector<Eigen::Vector3d> read_vectors(const H5Location& at, const std::strin
   return unflatten(values);
 }
 
-std::vector<Eigen::Vector3d> read_vector_rows(const H5Location& at, const std::string& name, hsize_t n, RowRange rows) {
+std::vector<Eigen::Vector3d> read_vector_rows(const H5Location& at, const std::string& name, hsize_t n, RowRange rows,
+                                              const std::string& which_rows) {
   std::vector<hsize_t> dims{n, 3};
   const auto values = read_double_rows(at, name, dims, rows);
-  require_finite(values, at.where(name));
+  require_finite(values, at.where(name) + which_rows);
   return unflatten(values);
 }
 
@@ -186,6 +187,8 @@ void read_contacts(const H5Location& state, Packing& p, const std::vector<bool>*
   const H5Location& contacts = g.at;
   const hsize_t n = p.n_grains();
   GRANET_ASSERT(!keep || keep->size() == n, "read_contacts: one flag per grain");
+  for (const char* name : {"i", "j", "image", "tangential_displacement", "normal_force", "tangential_force"})
+    GRANET_REQUIRE(has_link(contacts, name), contacts.where(name) + ": missing dataset");
   std::vector<hsize_t> dc{0};
   read_int64_rows(contacts, "i", dc, {0, 0});
   const hsize_t nc = dc[0];
@@ -202,20 +205,24 @@ void read_contacts(const H5Location& state, Packing& p, const std::vector<bool>*
     const auto i = read_int64_rows(contacts, "i", d1, rows);
     const auto j = read_int64_rows(contacts, "j", d1, rows);
     const auto image = read_int32_rows(contacts, "image", d3, rows);
-    const auto displacement = read_vector_rows(contacts, "tangential_displacement", nc, rows);
-    const auto tangential = read_vector_rows(contacts, "tangential_force", nc, rows);
+    // The block's rows, for the messages of the checks on whole blocks.
+    const std::string in_rows = " (contacts " + std::to_string(first) + " to " + std::to_string(first + rows.count - 1) + ")";
+    const auto displacement = read_vector_rows(contacts, "tangential_displacement", nc, rows, in_rows);
+    const auto tangential = read_vector_rows(contacts, "tangential_force", nc, rows, in_rows);
     const auto normal = read_double_rows(contacts, "normal_force", d1, rows);
-    require_finite(normal, contacts.where("normal_force"));
+    require_finite(normal, contacts.where("normal_force") + in_rows);
     std::vector<double> stiffness(rows.count, 0.0);
     if (has_stiffness) {
       stiffness = read_double_rows(contacts, "tangential_stiffness", d1, rows);
-      require_finite(stiffness, contacts.where("tangential_stiffness"));
+      require_finite(stiffness, contacts.where("tangential_stiffness") + in_rows);
     }
     for (std::size_t r = 0; r < rows.count; ++r) {
-      const std::string row = ": contact " + std::to_string(first + r);
+      const auto row = [&] { return ": contact " + std::to_string(first + r); };  // for a message only
       GRANET_REQUIRE(i[r] >= 0 && j[r] >= 0 && static_cast<hsize_t>(i[r]) < n && static_cast<hsize_t>(j[r]) < n,
-                     contacts.where("i") + row + " refers to a grain index outside [0, " + std::to_string(n) + ")");
-      GRANET_REQUIRE(i[r] != j[r], contacts.where("j") + row + " joins grain " + std::to_string(i[r]) + " to itself");
+                     contacts.where("i") + row() + " refers to a grain index outside [0, " + std::to_string(n) + ")");
+      GRANET_REQUIRE(i[r] != j[r], contacts.where("j") + row() + " joins grain " + std::to_string(i[r]) + " to itself");
+      // (Packing::validate checks these too, but of the kept contacts only: every row is checked
+      // here so that every reader, whatever it keeps, fails on the same row.)
       StoredContact s;
       s.i = static_cast<std::size_t>(i[r]);
       s.j = static_cast<std::size_t>(j[r]);

@@ -40,38 +40,33 @@ std::vector<std::vector<std::size_t>> column_nodes(const std::vector<std::size_t
   return columns;
 }
 
-/// The fill-complete graph on `row_map` (rows: the dofs of `row_nodes`, in order) of the block
-/// pattern `columns`, fixed dofs reduced to their diagonal.
-Teuchos::RCP<tpetra::CrsGraph> block_graph(const Teuchos::RCP<const tpetra::Map>& row_map,
-                                           const Teuchos::RCP<const tpetra::Map>& owned_map, const DofLayout& layout,
-                                           const std::vector<std::size_t>& row_nodes,
+/// The fill-complete graph on `map` (rows: the dofs of this rank's nodes, in order; `columns`
+/// the nodes each node's rows couple to), fixed dofs reduced to their diagonal.
+Teuchos::RCP<tpetra::CrsGraph> block_graph(const Teuchos::RCP<const tpetra::Map>& map, const DofLayout& layout,
                                            const std::vector<std::vector<std::size_t>>& columns,
                                            const std::vector<long long>& fixed) {
   const int p = layout.dofs_per_node();
-  std::vector<std::vector<GO>> row_columns(row_nodes.size());
-  Teuchos::Array<std::size_t> counts(row_nodes.size() * static_cast<std::size_t>(p), 0);
-  for (std::size_t r = 0; r < row_nodes.size(); ++r) {
+  const NodeRange owned = layout.owned_nodes();
+  std::vector<std::vector<GO>> row_columns(owned.size());
+  Teuchos::Array<std::size_t> counts(owned.size() * static_cast<std::size_t>(p), 0);
+  for (std::size_t r = 0; r < owned.size(); ++r) {
     for (const std::size_t node : columns[r])
       for (int k = 0; k < p; ++k)
         if (!is_listed(fixed, layout.dof(node, k))) row_columns[r].push_back(layout.dof(node, k));
-    for (int k = 0; k < p; ++k) {
-      const GO row = layout.dof(row_nodes[r], k);
-      // A fixed row holds its diagonal, on its owner only.
-      if (is_listed(fixed, row)) counts[r * p + k] = layout.owns_node(row_nodes[r]) ? 1 : 0;
-      else counts[r * p + k] = row_columns[r].size();
-    }
+    for (int k = 0; k < p; ++k)
+      counts[r * p + k] = is_listed(fixed, layout.dof(owned.begin + r, k)) ? 1 : row_columns[r].size();
   }
-  auto graph = Teuchos::rcp(new tpetra::CrsGraph(row_map, counts()));
-  for (std::size_t r = 0; r < row_nodes.size(); ++r)
+  auto graph = Teuchos::rcp(new tpetra::CrsGraph(map, counts()));
+  for (std::size_t r = 0; r < owned.size(); ++r)
     for (int k = 0; k < p; ++k) {
-      const GO row = layout.dof(row_nodes[r], k);
+      const GO row = layout.dof(owned.begin + r, k);
       if (is_listed(fixed, row)) {
-        if (layout.owns_node(row_nodes[r])) graph->insertGlobalIndices(row, Teuchos::tuple<GO>(row));
+        graph->insertGlobalIndices(row, Teuchos::tuple<GO>(row));  // a fixed row holds its diagonal
       } else if (!row_columns[r].empty()) {
         graph->insertGlobalIndices(row, Teuchos::ArrayView<const GO>(row_columns[r]));
       }
     }
-  graph->fillComplete(owned_map, owned_map);
+  graph->fillComplete(map, map);
   return graph;
 }
 
@@ -96,8 +91,8 @@ void BlockAssembler::build_graph(const std::vector<ContactNodes>& contacts) {
   const NodeRange owned = layout_.owned_nodes();
   std::vector<std::size_t> rows;
   for (std::size_t node = owned.begin; node < owned.end; ++node) rows.push_back(node);
-  graph_ = block_graph(maps_.owned, maps_.owned, layout_, rows,
-                       column_nodes(rows, contacts, layout_.touching_contacts(), layout_.n_nodes()), fixed_);
+  graph_ = block_graph(maps_.owned, layout_, column_nodes(rows, contacts, layout_.touching_contacts(), layout_.n_nodes()),
+                       fixed_);
   // Local indices of each touching contact's dofs, so that a fill needs no global lookups.
   const int p = layout_.dofs_per_node();
   const auto row_map = graph_->getRowMap();

@@ -1,6 +1,6 @@
 #pragma once
 // Private to network/: the one assembler of granet's sparse symmetric matrices (K~ of the
-// moduli, A of the modes) over a DofLayout, in Tpetra's finite-element assembly pattern.
+// moduli, A of the modes) over a DofLayout, each rank its own rows.
 //
 // Graph once, values many times. The constructor builds the sparsity of the rank's own rows
 // from the block pattern of the contacts touching its nodes (contact i-j couples the dofs of i

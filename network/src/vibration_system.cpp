@@ -9,6 +9,7 @@
 #include <algorithm>
 
 #include "block_assembler.hpp"
+#include "granet/core/error.hpp"
 #include "contact_blocks.hpp"
 
 namespace granet::network {
@@ -31,6 +32,8 @@ double max_row_sum(const tpetra::CrsMatrix& a) {
 
 VibrationSystem assemble_vibration_system(const tpetra::CommPtr& comm, const Packing& packing,
                                           const ContactNetwork& network, const VibrationOptions& options) {
+  // Its layout is even blocks of the nodes, whose contacts only the whole network holds.
+  GRANET_ASSERT(network.holds_every_contact(), "assemble_vibration_system: needs the whole network, not a part");
   VibrationSystem system;
   system.options = options;
   system.springs = spring_network(network, options.springs);

@@ -245,14 +245,17 @@ TEST(NetworkPart, ReadWithOnlyItsStoredContactsItIsThePartOfTheWholeRead) {
   ReadOptions own;
   own.keep_contacts_of = stored_contacts_of_part(MPI_COMM_WORLD);
   const Packing part_read = read_packing(path, own).packing;
-  EXPECT_EQ(part_read.contacts_kept_for, home_grains(spatial_order(whole_read), rank(), n_ranks()));
   if (n_ranks() > 1) {
+    EXPECT_EQ(part_read.contacts_kept_for, home_grains(spatial_order(whole_read), rank(), n_ranks()));
     EXPECT_LT(part_read.contacts.size(), whole_read.contacts.size());
+  } else {
+    EXPECT_TRUE(part_read.holds_every_stored_contact());  // one rank's part is the whole
   }
   const ContactNetwork expected = build_network_part(MPI_COMM_WORLD, whole_read);
   const ContactNetwork part = build_network_part(MPI_COMM_WORLD, part_read);
   ASSERT_EQ(part.contacts.size(), expected.contacts.size());
   for (std::size_t c = 0; c < part.contacts.size(); ++c) {
+    EXPECT_EQ(part.contacts[c].i, expected.contacts[c].i);
     EXPECT_EQ(part.contacts[c].j, expected.contacts[c].j);
     EXPECT_EQ(part.normal_force[c], expected.normal_force[c]);
     EXPECT_EQ(part.tangential_force[c], expected.tangential_force[c]);

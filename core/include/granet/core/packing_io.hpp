@@ -80,7 +80,8 @@ PackingState read_granet_hdf5_state(const std::string& path, long index = -1,
                                     StoredContactsRead contacts = StoredContactsRead::with_grains);
 /// The stored contacts of state `index` that touch a grain flagged in `keep` (one flag per
 /// grain), read into `packing` (that state's grains, as read with StoredContactsRead::later:
-/// images as stored, not shifted by a wrap), which records `keep` as its contacts_kept_for.
+/// images as stored, not shifted by a wrap), which records `keep` as its contacts_kept_for
+/// (when the state stores contacts).
 /// Every stored contact is checked; they are read in blocks and only the kept ones held.
 void read_granet_hdf5_contacts(const std::string& path, long index, Packing& packing, const std::vector<bool>& keep);
 /// Number of states without reading them.

@@ -41,7 +41,7 @@ class DofLayout {
 public:
   DofLayout() = default;
   /// The layout of `n_nodes` nodes over `n_ranks` ranks, seen from `rank`: which of
-  /// `contacts` it assembles and which nodes they make its ghosts.
+  /// `contacts` touch its nodes, which it owns, and which nodes they make its ghosts.
   DofLayout(std::size_t n_nodes, int dofs_per_node, int rank, int n_ranks, const std::vector<ContactNodes>& contacts);
   /// The same with the blocks given: rank r owns nodes [first_node[r], first_node[r + 1]),
   /// first_node ascending from 0 to the number of nodes, one entry more than there are ranks.
@@ -60,7 +60,7 @@ public:
   /// The nodes any rank owns.
   NodeRange nodes_of_rank(int rank) const;
   int owner_of_node(std::size_t node) const;
-  /// The ownership rule: a contact is assembled by the owner of its lower node.
+  /// The ownership rule: a contact is counted (in k, in G's rows) by the owner of its lower node.
   int owner_of_contact(const ContactNodes& contact) const;
 
   /// This rank's nodes; its contacts and the contacts touching its nodes (indices into the

@@ -5,7 +5,8 @@
 //                         k  : 6 x 6, replicated on every rank
 // Unknowns: backbone grains only (rattlers carry no stiffness), numbered by ElasticDofs and
 // laid out over the MPI ranks by DofLayout (dof_layout.hpp): contiguous blocks of whole grains,
-// each contact assembled by the owner of its lower node, ghost rows summed into their owners.
+// each rank's rows of K~ and L^T summed whole from the contacts touching its grains, k from the
+// contacts it owns (those of its lower nodes), all-reduced.
 #include <Eigen/Core>
 
 #include "granet/core/packing.hpp"

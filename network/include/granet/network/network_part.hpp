@@ -21,7 +21,7 @@ namespace granet::network {
 std::vector<bool> find_rattlers(MPI_Comm comm, const std::vector<bool>& home, const std::vector<Contact>& contacts);
 
 /// For ReadOptions::keep_contacts_of: the grains whose stored contacts this rank's part needs
-/// (its home grains), so that it reads only those. Not collective.
+/// (its home grains), so that it reads only those; empty (keep all) on one rank. Not collective.
 std::function<std::vector<bool>(const Packing&)> stored_contacts_of_part(MPI_Comm comm);
 
 /// This rank's part of the network of `packing`, whose grains every rank holds: the contacts of
