@@ -66,12 +66,17 @@ def without_live_readings(text):
 def assert_same_report(module, cli, path=""):
     """Every number of the CLI's JSON in the module's result, to 1e-12 relative (the same code
     on the same input: round-off at most); timings and the memory available, which differ from
-    run to run, excepted."""
+    run to run, excepted. The peak resident memory is a reading of two processes, not a result:
+    it agreed to the byte in most runs, once differed by 128 kB (24 December 2026), and is
+    compared to 25 %."""
     if isinstance(cli, dict):
         assert isinstance(module, dict), path
         assert set(module) == set(cli), f"{path}: keys differ: {set(module) ^ set(cli)}"
         for key, value in cli.items():
             if "seconds" in key:
+                continue
+            if "peak_bytes" in key:
+                assert module[key] == pytest.approx(value, rel=0.25), f"{path}.{key}"
                 continue
             assert_same_report(module[key], value, f"{path}.{key}")
     elif isinstance(cli, list) and cli and all(isinstance(v, (int, float)) or v is None for v in np.ravel(np.array(cli, dtype=object))):
