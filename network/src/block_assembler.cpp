@@ -16,19 +16,16 @@ bool is_listed(const std::vector<long long>& sorted, long long dof) {
   return std::binary_search(sorted.begin(), sorted.end(), dof);
 }
 
-/// For each row node (in row-map order), the nodes its rows couple to: itself, when any of
-/// `contacts` touches it, and the other node of each such contact; ascending, unique.
-std::vector<std::vector<std::size_t>> column_nodes(const std::vector<std::size_t>& row_nodes,
-                                                   const std::vector<ContactNodes>& contacts,
-                                                   const std::vector<std::size_t>& which, std::size_t n_nodes) {
-  std::vector<long long> row_of(n_nodes, -1);
-  for (std::size_t r = 0; r < row_nodes.size(); ++r) row_of[row_nodes[r]] = static_cast<long long>(r);
-  std::vector<std::vector<std::size_t>> columns(row_nodes.size());
-  for (const std::size_t c : which) {
+/// For each of this rank's nodes, in order, the nodes its rows couple to: itself, when a
+/// touching contact does, and the other node of each such contact; ascending, unique.
+std::vector<std::vector<std::size_t>> column_nodes(const DofLayout& layout, const std::vector<ContactNodes>& contacts) {
+  const NodeRange owned = layout.owned_nodes();
+  std::vector<std::vector<std::size_t>> columns(owned.size());
+  for (const std::size_t c : layout.touching_contacts()) {
     const ContactNodes& nodes = contacts[c];
     for (const auto& [row, other] : {std::pair{nodes.i, nodes.j}, std::pair{nodes.j, nodes.i}}) {
-      if (row_of[row] < 0) continue;
-      auto& list = columns[static_cast<std::size_t>(row_of[row])];
+      if (!owned.contains(row)) continue;
+      auto& list = columns[row - owned.begin];
       list.push_back(row);
       list.push_back(other);
     }
@@ -88,11 +85,7 @@ BlockAssembler::~BlockAssembler() = default;
 bool BlockAssembler::is_fixed(long long dof) const { return is_listed(fixed_, dof); }
 
 void BlockAssembler::build_graph(const std::vector<ContactNodes>& contacts) {
-  const NodeRange owned = layout_.owned_nodes();
-  std::vector<std::size_t> rows;
-  for (std::size_t node = owned.begin; node < owned.end; ++node) rows.push_back(node);
-  graph_ = block_graph(maps_.owned, layout_, column_nodes(rows, contacts, layout_.touching_contacts(), layout_.n_nodes()),
-                       fixed_);
+  graph_ = block_graph(maps_.owned, layout_, column_nodes(layout_, contacts), fixed_);
   // Local indices of each touching contact's dofs, so that a fill needs no global lookups.
   const int p = layout_.dofs_per_node();
   const auto row_map = graph_->getRowMap();

@@ -65,11 +65,15 @@ std::vector<Contact> find_contacts(const Packing& packing, const std::vector<boo
   return contacts;  // in (i, j) order, as the pairs
 }
 
+std::vector<std::pair<std::size_t, std::size_t>> grain_pairs(const std::vector<Contact>& contacts) {
+  std::vector<std::pair<std::size_t, std::size_t>> pairs;
+  pairs.reserve(contacts.size());
+  for (const Contact& c : contacts) pairs.emplace_back(c.i, c.j);
+  return pairs;
+}
+
 std::vector<bool> find_rattlers(std::size_t n_grains, const std::vector<Contact>& contacts) {
-  std::vector<std::pair<std::size_t, std::size_t>> edges;
-  edges.reserve(contacts.size());
-  for (const Contact& c : contacts) edges.emplace_back(c.i, c.j);
-  return granet::find_rattlers(n_grains, edges);
+  return granet::find_rattlers(n_grains, grain_pairs(contacts));
 }
 
 void add_forces(const Packing& packing, ContactNetwork& network) {

@@ -23,9 +23,6 @@ std::vector<bool> find_rattlers(MPI_Comm comm, const std::vector<bool>& home, co
   GRANET_REQUIRE(any_bad == 0, "find_rattlers: a rank's contacts must each touch one of its home grains (of " +
                                    std::to_string(n) + ", fewer than 2^31)");
 
-  std::vector<std::pair<std::size_t, std::size_t>> edges;
-  edges.reserve(contacts.size());
-  for (const Contact& c : contacts) edges.emplace_back(c.i, c.j);
   PeelExchange exchange;
   exchange.sum = [comm](std::uint64_t here) {
     std::uint64_t anywhere = 0;
@@ -37,7 +34,7 @@ std::vector<bool> find_rattlers(MPI_Comm comm, const std::vector<bool>& home, co
   exchange.merge = [comm](std::vector<unsigned char>& removed) {
     MPI_Allreduce(MPI_IN_PLACE, removed.data(), static_cast<int>(removed.size()), MPI_UNSIGNED_CHAR, MPI_MAX, comm);
   };
-  return granet::find_rattlers(n, edges, home, &exchange);
+  return granet::find_rattlers(n, grain_pairs(contacts), home, &exchange);
 }
 
 namespace {

@@ -9,8 +9,8 @@
 #include <algorithm>
 
 #include "block_assembler.hpp"
-#include "granet/core/error.hpp"
 #include "contact_blocks.hpp"
+#include "granet/core/error.hpp"
 
 namespace granet::network {
 namespace {
