@@ -21,3 +21,7 @@ if(ARPACK_INCLUDE_DIR AND ARPACK_LIBRARY)
   target_include_directories(modes_bench PRIVATE ${ARPACK_INCLUDE_DIR})
   target_link_libraries(modes_bench PRIVATE ${ARPACK_LIBRARY})
 endif()
+
+# The grains read whole by every rank against read in parts (network/grain_part.hpp).
+add_executable(grain_read_bench grain_read_bench.cpp)
+target_link_libraries(grain_read_bench PRIVATE granet::network nlohmann_json::nlohmann_json MPI::MPI_CXX)

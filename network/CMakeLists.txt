@@ -12,6 +12,7 @@ granet_add_module(NAME network
     src/contact_stiffness.cpp
     src/rigidity_block.cpp
     src/grain_partition.cpp
+    src/grain_part.cpp
     src/elastic_dofs.cpp
     src/dof_layout.cpp
     src/dof_maps.cpp

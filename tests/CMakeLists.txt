@@ -55,6 +55,7 @@ granet_add_gtest(NAME network_tests NP 1 2
           unit/network/test_state_summary.cpp
           unit/network/test_structural_projector.cpp
           unit/network/test_network_part.cpp
+          unit/network/test_grain_part.cpp
   LIBS granet::network)
 target_compile_definitions(network_tests PRIVATE GRANET_REGRESSION_DIR="${PROJECT_SOURCE_DIR}/tests/regression")
 

@@ -62,8 +62,10 @@ void write_state(const H5Location& states, std::size_t index, const PackingState
   detail::write_results(at);
 }
 
-/// With `grains_only`, no stored contacts (read_granet_hdf5_contacts reads them after).
-PackingState read_state(const H5Location& states, std::size_t index, bool grains_only = false) {
+/// With `grains_only`, no stored contacts (read_granet_hdf5_contacts reads them after); with
+/// `rows` as well, only those grains.
+PackingState read_state(const H5Location& states, std::size_t index, bool grains_only = false,
+                        const detail::RowRange* rows = nullptr) {
   const std::string name = detail::state_name(index);
   Hid group = detail::open_group(states, name);
   const H5Location at{group.get(), states.file, states.path + "/" + name};
@@ -74,7 +76,7 @@ PackingState read_state(const H5Location& states, std::size_t index, bool grains
   if (detail::has_attribute(group.get(), "time")) state.time = detail::read_double_attribute(group.get(), "time", where);
   detail::read_material(at, state.packing.material);
   state.packing.cell = detail::read_cell(at);
-  detail::read_grains(at, state.packing);
+  detail::read_grains(at, state.packing, rows);
   if (!grains_only) detail::read_contacts(at, state.packing);
   detail::read_loading(at, state);
   detail::read_run(at, state);
@@ -144,6 +146,33 @@ void read_granet_hdf5_contacts(const std::string& path, long index, Packing& pac
     detail::read_contacts(H5Location{group.get(), states.file, states.path + "/" + name}, packing, &keep);
     if (packing.has_contacts) packing.contacts_kept_for = keep;
     return 0;
+  });
+}
+
+std::size_t count_granet_hdf5_grains(const std::string& path, long index) {
+  return with_state(path, index, [&](const H5Location& states, std::size_t k) {
+    const std::string name = detail::state_name(k);
+    Hid group = detail::open_group(states, name);
+    const H5Location at{group.get(), states.file, states.path + "/" + name};
+    Hid grains = detail::open_group(at, "grains");
+    std::vector<hsize_t> dims{0};
+    detail::read_int64_rows(H5Location{grains.get(), at.file, at.path + "/grains"}, "id", dims, {0, 0});
+    return static_cast<std::size_t>(dims[0]);
+  });
+}
+
+PackingState read_granet_hdf5_grain_rows(const std::string& path, long index, std::size_t first, std::size_t count) {
+  return with_state(path, index, [&](const H5Location& states, std::size_t k) {
+    const detail::RowRange rows{first, count};
+    PackingState state = read_state(states, k, true, &rows);
+    const std::string name = detail::state_name(k);
+    Hid group = detail::open_group(states, name);
+    // Its stored contacts are read for the grains of a part (read_granet_hdf5_contacts).
+    if (detail::has_link(H5Location{group.get(), states.file, states.path + "/" + name}, "contacts")) {
+      state.packing.has_contacts = true;
+      state.packing.contacts_kept_for.assign(count, false);
+    }
+    return state;
   });
 }
 

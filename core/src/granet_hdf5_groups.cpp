@@ -59,14 +59,6 @@ void require_finite(const std::vector<double>& values, const std::string& where)
   for (double v : values) GRANET_REQUIRE(std::isfinite(v), where + ": contains a non-finite value");
 }
 
-/// An (n,3) dataset of finite values.
-std::vector<Eigen::Vector3d> read_vectors(const H5Location& at, const std::string& name, hsize_t n) {
-  std::vector<hsize_t> dims{n, 3};
-  const auto values = read_doubles(at, name, dims);
-  require_finite(values, at.where(name));
-  return unflatten(values);
-}
-
 std::vector<Eigen::Vector3d> read_vector_rows(const H5Location& at, const std::string& name, hsize_t n, RowRange rows,
                                               const std::string& which_rows) {
   std::vector<hsize_t> dims{n, 3};
@@ -132,24 +124,34 @@ void write_grains(const H5Location& state, const Packing& p) {
   if (!p.reported_force.empty()) write_doubles(g.at, "force", flatten(p.reported_force).data(), {n, 3});
 }
 
-void read_grains(const H5Location& state, Packing& p) {
+std::size_t read_grains(const H5Location& state, Packing& p, const RowRange* only) {
   const Group g = open(state, "grains");
   const H5Location& grains = g.at;
   std::vector<hsize_t> dn{0};
-  const auto ids = read_int64s(grains, "id", dn);
+  read_int64_rows(grains, "id", dn, {0, 0});
   const hsize_t n = dn[0];
   GRANET_REQUIRE(n > 0, grains.where("id") + ": no grains");
+  const RowRange rows = only ? *only : RowRange{0, n};
+  GRANET_ASSERT(rows.first <= n && rows.count <= n - rows.first, "read_grains: rows outside the grains");
+  // The rows, for the messages of the checks on whole datasets.
+  const std::string in_rows = only ? " (grains " + std::to_string(rows.first) + " to " +
+                                         std::to_string(rows.first + rows.count - 1) + ")"
+                                   : "";
+  std::vector<hsize_t> d1{n};
+  const auto ids = read_int64_rows(grains, "id", d1, rows);
   p.id.assign(ids.begin(), ids.end());
-  p.position = read_vectors(grains, "position", n);
-  std::vector<hsize_t> dn1{n};
-  p.diameter = read_doubles(grains, "diameter", dn1);
-  require_finite(p.diameter, grains.where("diameter"));
-  for (std::size_t k = 0; k < n; ++k)
-    GRANET_REQUIRE(p.diameter[k] > 0.0, grains.where("diameter") + ": entry " + std::to_string(k) + " is not positive");
-  const std::vector<Eigen::Vector3d> zero(n, Eigen::Vector3d::Zero());
-  p.velocity = has_link(grains, "velocity") ? read_vectors(grains, "velocity", n) : zero;
-  p.angular_velocity = has_link(grains, "angular_velocity") ? read_vectors(grains, "angular_velocity", n) : zero;
-  if (has_link(grains, "force")) p.reported_force = read_vectors(grains, "force", n);
+  p.position = read_vector_rows(grains, "position", n, rows, in_rows);
+  p.diameter = read_double_rows(grains, "diameter", d1, rows);
+  require_finite(p.diameter, grains.where("diameter") + in_rows);
+  for (std::size_t k = 0; k < rows.count; ++k)
+    GRANET_REQUIRE(p.diameter[k] > 0.0, grains.where("diameter") + ": entry " + std::to_string(rows.first + k) +
+                                            " is not positive");
+  const std::vector<Eigen::Vector3d> zero(rows.count, Eigen::Vector3d::Zero());
+  p.velocity = has_link(grains, "velocity") ? read_vector_rows(grains, "velocity", n, rows, in_rows) : zero;
+  p.angular_velocity =
+      has_link(grains, "angular_velocity") ? read_vector_rows(grains, "angular_velocity", n, rows, in_rows) : zero;
+  if (has_link(grains, "force")) p.reported_force = read_vector_rows(grains, "force", n, rows, in_rows);
+  return static_cast<std::size_t>(n);
 }
 
 // ---- contacts/ -------------------------------------------------------------------------------

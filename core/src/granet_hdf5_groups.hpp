@@ -21,7 +21,8 @@ Cell read_cell(const H5Location& state);
 /// grains/: id, position, diameter, velocity, angular_velocity (optional on read: zero), force
 /// (optional).
 void write_grains(const H5Location& state, const Packing& packing);
-void read_grains(const H5Location& state, Packing& packing);
+/// The grains, or with `rows` only those rows (HDF5 hyperslabs); returns how many the state stores.
+std::size_t read_grains(const H5Location& state, Packing& packing, const RowRange* rows = nullptr);
 
 /// contacts/ (when the packing has its contact state; needs the grains read first).
 void write_contacts(const H5Location& state, const Packing& packing);

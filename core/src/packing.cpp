@@ -22,7 +22,7 @@ void Packing::add_grain(std::int64_t grain_id, const Eigen::Vector3d& centre, do
   angular_velocity.push_back(Eigen::Vector3d::Zero());
 }
 
-void Packing::validate(const std::string& source) const {
+void Packing::validate(const std::string& source, std::size_t first_grain) const {
   const std::size_t n = n_grains();
   GRANET_REQUIRE(n > 0, source + ": the packing has no grains");
   GRANET_REQUIRE(id.size() == n && diameter.size() == n && velocity.size() == n &&
@@ -53,7 +53,7 @@ void Packing::validate(const std::string& source) const {
     GRANET_REQUIRE(reported_force.empty() || reported_force[k].allFinite(),
                    grain + ": force is not finite");
     const auto [it, inserted] = seen.emplace(id[k], k);
-    GRANET_REQUIRE(inserted, grain + ": duplicate id (also grain number " + std::to_string(it->second + 1) + ")");
+    GRANET_REQUIRE(inserted, grain + ": duplicate id (also grain number " + std::to_string(first_grain + it->second + 1) + ")");
   }
   for (std::size_t c = 0; c < contacts.size(); ++c) {
     const StoredContact& contact = contacts[c];

@@ -51,8 +51,10 @@ struct Packing {
   /// Appends a grain at rest.
   void add_grain(std::int64_t grain_id, const Eigen::Vector3d& centre, double grain_diameter);
   /// Checks sizes, finiteness, positive diameters, unique ids, contact indices and the
-  /// material; throws InputError with `source` as the location prefix.
-  void validate(const std::string& source = "packing") const;
+  /// material; throws InputError with `source` as the location prefix. A packing holding grains
+  /// [first_grain, ...) of a larger one (a reader's rows) names its grains by their numbers in
+  /// that one.
+  void validate(const std::string& source = "packing", std::size_t first_grain = 0) const;
   bool holds_every_stored_contact() const { return contacts_kept_for.empty(); }
   /// Throws InputError naming `what` (the operation) unless the packing holds every stored
   /// contact: writing or running a packing read in part would lose the contacts left out.

@@ -84,6 +84,15 @@ PackingState read_granet_hdf5_state(const std::string& path, long index = -1,
 /// (when the state stores contacts).
 /// Every stored contact is checked; they are read in blocks and only the kept ones held.
 void read_granet_hdf5_contacts(const std::string& path, long index, Packing& packing, const std::vector<bool>& keep);
+/// Number of grains of state `index` (negative from the end) without reading them.
+std::size_t count_granet_hdf5_grains(const std::string& path, long index = -1);
+/// Grains [first, first + count) of state `index` (0-based, negative from the end), read as
+/// HDF5 hyperslabs, so that each of several readers reads its own rows of a large packing (the
+/// MPI ranks of network/grain_part.hpp): the state with only those grains, as stored (neither
+/// validated nor wrapped), and none of its stored contacts. When it stores contacts, the packing
+/// has_contacts and keeps them for none of its grains (contacts_kept_for all false). The rows
+/// must lie inside [0, count_granet_hdf5_grains).
+PackingState read_granet_hdf5_grain_rows(const std::string& path, long index, std::size_t first, std::size_t count);
 /// Number of states without reading them.
 std::size_t count_granet_hdf5_states(const std::string& path);
 void write_granet_hdf5(const std::string& path, const std::vector<PackingState>& states);

@@ -1,0 +1,221 @@
+// A rank's grains read in parts (grain_part.hpp) against the whole read: the same home grains
+// as the whole packing's spatial order, every grain a home grain can touch held, the halo
+// exchange, and bad rows failing every rank. Run on one rank and on two (ctest runs both).
+#include <gtest/gtest.h>
+#include <mpi.h>
+
+#include <algorithm>
+#include <random>
+#include <string>
+
+#include "granet/core/error.hpp"
+#include "granet/core/packing_io.hpp"
+#include "granet/core/replicate.hpp"
+#include "granet/network/contact_network.hpp"
+#include "granet/network/dof_layout.hpp"
+#include "granet/network/grain_part.hpp"
+#include "granet/network/grain_partition.hpp"
+#include "lattice_factory.hpp"
+
+namespace granet::network {
+namespace {
+
+int rank() {
+  int r = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &r);
+  return r;
+}
+
+int n_ranks() {
+  int n = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &n);
+  return n;
+}
+
+/// 2400 grains with stored contacts; two of them stored outside the cell, one with a velocity.
+Packing stored_packing() {
+  Packing cell = read_granet_hdf5_state(std::string(GRANET_REGRESSION_DIR) + "/packings/dlo_100_frictional.h5").packing;
+  Packing p = replicate(cell, {6, 2, 2});
+  p.position[5] += p.cell.h() * Eigen::Vector3d(1, 0, 0);
+  p.position[609] -= p.cell.h() * Eigen::Vector3d(0, 2, 1);
+  p.velocity[17] = Eigen::Vector3d(0.5, -0.25, 2.0);
+  return p;
+}
+
+bool ends_with(const std::string& text, const std::string& end) {
+  return text.size() >= end.size() && text.compare(text.size() - end.size(), end.size(), end) == 0;
+}
+
+/// The message of the whole read of `path`, which must fail, after the path (each rank reads
+/// its own copy of the file, and the lowest failing rank speaks for all).
+std::string whole_read_error(const std::string& path) {
+  try {
+    read_packing(path);
+  } catch (const InputError& e) {
+    const std::string message = e.what();
+    EXPECT_EQ(message.rfind(path, 0), 0u) << message;
+    return message.substr(path.size());
+  }
+  ADD_FAILURE() << "the whole read of " << path << " did not fail";
+  return "";
+}
+
+TEST(GrainPart, HoldsTheHomeGrainsOfTheWholeSpatialOrderAsTheWholeReadGivesThem) {
+  const std::string path = testing::scratch_path("grain_part.h5");
+  write_granet_hdf5(path, stored_packing());
+  const ReadResult whole = read_packing(path);
+  std::size_t wrapped = 0;
+  const GrainPart part = read_grain_part(MPI_COMM_WORLD, path, -1, {}, &wrapped);
+  EXPECT_EQ(wrapped, 2u);
+  EXPECT_EQ(part.n_grains, 2400u);
+  EXPECT_TRUE(std::is_sorted(part.global.begin(), part.global.end()));
+  const std::vector<bool> home = home_grains(spatial_order(whole.packing), rank(), n_ranks());
+  std::size_t n_home = 0;
+  for (std::size_t k = 0; k < part.n_held(); ++k) {
+    const std::size_t g = part.global[k];
+    ASSERT_LT(g, whole.packing.n_grains());
+    EXPECT_EQ(part.home[k], home[g]) << "grain " << g;
+    EXPECT_EQ(part.owner[k] == rank(), home[g]);
+    n_home += part.home[k] ? 1 : 0;
+    EXPECT_EQ(part.packing.id[k], whole.packing.id[g]);
+    EXPECT_EQ(part.packing.position[k], whole.packing.position[g]);  // wrapped alike, to the bit
+    EXPECT_EQ(part.packing.diameter[k], whole.packing.diameter[g]);
+    EXPECT_EQ(part.packing.velocity[k], whole.packing.velocity[g]);
+    EXPECT_EQ(part.packing.angular_velocity[k], whole.packing.angular_velocity[g]);
+    const Eigen::Vector3i expected_shift = g == 5 ? Eigen::Vector3i(-1, 0, 0) : g == 609 ? Eigen::Vector3i(0, 2, 1)
+                                                                                         : Eigen::Vector3i::Zero();
+    EXPECT_EQ(part.shift[k], expected_shift) << "grain " << g;
+  }
+  EXPECT_EQ(n_home, static_cast<std::size_t>(std::count(home.begin(), home.end(), true)));
+  EXPECT_EQ(part.packing.material.youngs_modulus, whole.packing.material.youngs_modulus);
+  EXPECT_TRUE(part.packing.has_contacts);
+  EXPECT_FALSE(part.packing.holds_every_stored_contact());  // none read yet
+  if (n_ranks() == 1) {
+    EXPECT_EQ(part.n_held(), 2400u);
+    EXPECT_TRUE(part.neighbours.empty());
+  } else {
+    // A slab and its halo: more than its own grains, far fewer than all of them.
+    EXPECT_GT(part.n_held(), n_home);
+    EXPECT_LT(part.n_held(), 2400u);
+  }
+}
+
+TEST(GrainPart, ItsContactsAreTheWholeNetworksContactsOfItsHomeGrains) {
+  const std::string path = testing::scratch_path("grain_part_contacts.h5");
+  write_granet_hdf5(path, stored_packing());
+  const Packing whole = read_packing(path).packing;
+  const GrainPart part = read_grain_part(MPI_COMM_WORLD, path, -1, {});
+  std::vector<bool> home(whole.n_grains(), false);
+  for (std::size_t k = 0; k < part.n_held(); ++k) home[part.global[k]] = part.home[k];
+  const std::vector<Contact> expected = find_contacts(whole, &home);
+  const std::vector<Contact> found = find_contacts(part.packing, &part.home);
+  ASSERT_EQ(found.size(), expected.size());
+  ASSERT_GT(found.size(), 0u);
+  for (std::size_t c = 0; c < found.size(); ++c) {
+    EXPECT_EQ(part.global[found[c].i], expected[c].i);
+    EXPECT_EQ(part.global[found[c].j], expected[c].j);
+    EXPECT_EQ(found[c].image, expected[c].image);
+    EXPECT_EQ(found[c].branch, expected[c].branch);
+    EXPECT_EQ(found[c].overlap, expected[c].overlap);
+  }
+}
+
+TEST(GrainPart, ARandomPolydisperseGasSplitsLikeTheWholeOrder) {
+  // Rows given in memory, uneven diameters: bins split between ranks, grains near every face.
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  Packing whole;
+  whole.cell = Cell::orthogonal(9, 8, 11);
+  for (int k = 0; k < 700; ++k)
+    whole.add_grain(1000 - k, Eigen::Vector3d(9 * u(rng), 8 * u(rng), 11 * u(rng)), 0.5 + 0.4 * u(rng));
+  const std::vector<std::size_t> first = even_blocks(whole.n_grains(), n_ranks());
+  const std::size_t begin = first[static_cast<std::size_t>(rank())], end = first[static_cast<std::size_t>(rank()) + 1];
+  Packing rows = whole;
+  rows.id.assign(whole.id.begin() + begin, whole.id.begin() + end);
+  rows.position.assign(whole.position.begin() + begin, whole.position.begin() + end);
+  rows.diameter.assign(whole.diameter.begin() + begin, whole.diameter.begin() + end);
+  rows.velocity.assign(whole.velocity.begin() + begin, whole.velocity.begin() + end);
+  rows.angular_velocity.assign(whole.angular_velocity.begin() + begin, whole.angular_velocity.begin() + end);
+  const GrainPart part = distribute_grains(MPI_COMM_WORLD, rows, {}, begin, whole.n_grains());
+  const std::vector<bool> home = home_grains(spatial_order(whole), rank(), n_ranks());
+  std::vector<bool> held(whole.n_grains(), false);
+  for (std::size_t k = 0; k < part.n_held(); ++k) {
+    held[part.global[k]] = true;
+    EXPECT_EQ(part.home[k], home[part.global[k]]);
+    EXPECT_EQ(part.packing.position[k], whole.position[part.global[k]]);
+  }
+  for (std::size_t g = 0; g < home.size(); ++g) {
+    if (home[g]) {
+      EXPECT_TRUE(held[g]) << "home grain " << g;
+    }
+  }
+  // Every grain within reach of a home grain (the largest diameter) is held.
+  for (std::size_t a = 0; a < whole.n_grains(); ++a) {
+    if (!home[a]) continue;
+    for (std::size_t b = 0; b < whole.n_grains(); ++b) {
+      const Eigen::Vector3d r = whole.cell.min_image(whole.position[b] - whole.position[a]);
+      if (r.norm() < 0.9) {
+        EXPECT_TRUE(held[b]) << "grain " << b << " near home grain " << a;
+      }
+    }
+  }
+}
+
+TEST(GrainPart, TheHaloExchangeGivesEachHaloGrainItsOwnersValue) {
+  const std::string path = testing::scratch_path("grain_part_halo.h5");
+  write_granet_hdf5(path, stored_packing());
+  const GrainPart part = read_grain_part(MPI_COMM_WORLD, path, -1, {});
+  std::vector<long long> index(part.n_held(), -1);
+  std::vector<unsigned char> byte(part.n_held(), 255);
+  for (std::size_t k = 0; k < part.n_held(); ++k) {
+    if (!part.home[k]) continue;
+    index[k] = static_cast<long long>(part.global[k]);
+    byte[k] = static_cast<unsigned char>(part.global[k] % 251);
+  }
+  exchange_halo(MPI_COMM_WORLD, part, index);
+  exchange_halo(MPI_COMM_WORLD, part, byte);
+  for (std::size_t k = 0; k < part.n_held(); ++k) {
+    EXPECT_EQ(index[k], static_cast<long long>(part.global[k]));
+    EXPECT_EQ(byte[k], part.global[k] % 251);
+  }
+  std::size_t received = 0;
+  for (const GrainPart::Neighbour& n : part.neighbours) received += n.receive.size();
+  EXPECT_EQ(received, static_cast<std::size_t>(std::count(part.home.begin(), part.home.end(), false)));
+}
+
+TEST(GrainPart, ADuplicateIdFailsEveryRankAsTheWholeReadWordsIt) {
+  // Grains 3 and 1300 are read by different ranks (on two), which alone see nothing wrong; 1200
+  // and 1350 by one. The whole read names the first grain whose id an earlier one has: 1300.
+  Packing p = stored_packing();
+  p.id[1300] = p.id[3];
+  p.id[1350] = p.id[1200];
+  const std::string path = testing::scratch_path("grain_part_duplicate.h5");
+  write_granet_hdf5(path, p);
+  const std::string expected = whole_read_error(path);
+  ASSERT_NE(expected.find("duplicate id (also grain number 4)"), std::string::npos) << expected;
+  try {
+    read_grain_part(MPI_COMM_WORLD, path, -1, {});
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_TRUE(ends_with(e.what(), expected)) << e.what() << "\n  expected: " << expected;
+  }
+}
+
+TEST(GrainPart, ABadRowFailsEveryRankNamingIt) {
+  Packing p = stored_packing();
+  p.diameter[790] = -1.0;
+  const std::string path = testing::scratch_path("grain_part_bad_row.h5");
+  write_granet_hdf5(path, p);
+  const std::string expected = whole_read_error(path);
+  ASSERT_NE(expected.find("entry 790"), std::string::npos) << expected;
+  try {
+    read_grain_part(MPI_COMM_WORLD, path, -1, {});
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_TRUE(ends_with(e.what(), expected)) << e.what() << "\n  expected: " << expected;
+  }
+  EXPECT_THROW(read_grain_part(MPI_COMM_WORLD, path + ".missing", -1, {}), InputError);
+}
+
+}  // namespace
+}  // namespace granet::network
