@@ -149,6 +149,19 @@ void read_granet_hdf5_contacts(const std::string& path, long index, Packing& pac
   });
 }
 
+std::size_t read_granet_hdf5_contacts(const std::string& path, long index, Packing& packing,
+                                      const std::vector<bool>& keep, const HeldGrains& held) {
+  GRANET_ASSERT(held.global && held.global->size() == packing.n_grains(), "read_granet_hdf5_contacts: one index per held grain");
+  return with_state(path, index, [&](const H5Location& states, std::size_t k) {
+    const std::string name = detail::state_name(k);
+    Hid group = detail::open_group(states, name);
+    const std::size_t far =
+        detail::read_contacts(H5Location{group.get(), states.file, states.path + "/" + name}, packing, &keep, &held);
+    if (packing.has_contacts) packing.contacts_kept_for = keep;
+    return far;
+  });
+}
+
 std::size_t count_granet_hdf5_grains(const std::string& path, long index) {
   return with_state(path, index, [&](const H5Location& states, std::size_t k) {
     const std::string name = detail::state_name(k);

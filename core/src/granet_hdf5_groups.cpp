@@ -183,12 +183,21 @@ void write_contacts(const H5Location& state, const Packing& p) {
   write_doubles(g.at, "tangential_stiffness", stiffness.data(), {nc});
 }
 
-void read_contacts(const H5Location& state, Packing& p, const std::vector<bool>* keep) {
-  if (!has_link(state, "contacts")) return;
+std::size_t read_contacts(const H5Location& state, Packing& p, const std::vector<bool>* keep, const HeldGrains* held) {
+  if (!has_link(state, "contacts")) return 0;
   const Group g = open(state, "contacts");
   const H5Location& contacts = g.at;
-  const hsize_t n = p.n_grains();
-  GRANET_ASSERT(!keep || keep->size() == n, "read_contacts: one flag per grain");
+  GRANET_ASSERT(!held || (keep && held->global->size() == p.n_grains()), "read_contacts: held grains need flags");
+  const hsize_t n = held ? held->n_grains : p.n_grains();
+  GRANET_ASSERT(!keep || keep->size() == p.n_grains(), "read_contacts: one flag per grain");
+  // A held grain's index among the held ones (held->global ascending), or `none`.
+  const std::size_t none = p.n_grains();
+  const auto local_of = [&](std::size_t grain) {
+    if (!held) return grain;
+    const auto at = std::lower_bound(held->global->begin(), held->global->end(), grain);
+    return at != held->global->end() && *at == grain ? static_cast<std::size_t>(at - held->global->begin()) : none;
+  };
+  std::size_t far = 0;
   for (const char* name : {"i", "j", "image", "tangential_displacement", "normal_force", "tangential_force"})
     GRANET_REQUIRE(has_link(contacts, name), contacts.where(name) + ": missing dataset");
   std::vector<hsize_t> dc{0};
@@ -226,9 +235,15 @@ void read_contacts(const H5Location& state, Packing& p, const std::vector<bool>*
       // (Packing::validate checks these too, but of the kept contacts only: every row is checked
       // here so that every reader, whatever it keeps, fails on the same row.)
       StoredContact s;
-      s.i = static_cast<std::size_t>(i[r]);
-      s.j = static_cast<std::size_t>(j[r]);
-      if (keep && !(*keep)[s.i] && !(*keep)[s.j]) continue;
+      s.i = local_of(static_cast<std::size_t>(i[r]));
+      s.j = local_of(static_cast<std::size_t>(j[r]));
+      const bool keep_i = s.i != none && (!keep || (*keep)[s.i]), keep_j = s.j != none && (!keep || (*keep)[s.j]);
+      if (!keep_i && !keep_j) continue;
+      if (s.i == none || s.j == none) {
+        // Its other grain is not held: counted by the reader that keeps its lower grain.
+        if (std::min(i[r], j[r]) == (keep_i ? i[r] : j[r])) ++far;
+        continue;
+      }
       s.image = Eigen::Vector3i(image[3 * r], image[3 * r + 1], image[3 * r + 2]);
       s.tangential_displacement = displacement[r];
       s.tangential_force = tangential[r];
@@ -239,6 +254,7 @@ void read_contacts(const H5Location& state, Packing& p, const std::vector<bool>*
   }
   // A few of many kept: the vector's doubling would hold up to twice them for the whole run.
   if (keep) p.contacts.shrink_to_fit();
+  return far;
 }
 
 // ---- loading/ --------------------------------------------------------------------------------

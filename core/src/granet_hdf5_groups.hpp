@@ -2,6 +2,7 @@
 // The groups of one state of the granet HDF5 format (docs/hdf5_schema.md), a write/read pair
 // each; granet_hdf5_format.cpp puts them together into states and files. Private to core.
 #include "granet/core/packing.hpp"
+#include "granet/core/packing_io.hpp"
 #include "hdf5_handles.hpp"
 
 namespace granet::detail {
@@ -27,8 +28,12 @@ std::size_t read_grains(const H5Location& state, Packing& packing, const RowRang
 /// contacts/ (when the packing has its contact state; needs the grains read first).
 void write_contacts(const H5Location& state, const Packing& packing);
 /// Read in blocks of rows, each row checked; with `keep` (one flag per grain), only the contacts
-/// that touch a flagged grain are kept.
-void read_contacts(const H5Location& state, Packing& packing, const std::vector<bool>* keep = nullptr);
+/// that touch a flagged grain are kept. With `held`, `packing` holds only those grains of the
+/// state's (keep then required): contacts are kept in their indices, and those joining a flagged
+/// grain to one not held are left out, and counted when the flagged grain is the lower; returns
+/// that count.
+std::size_t read_contacts(const H5Location& state, Packing& packing, const std::vector<bool>* keep = nullptr,
+                          const HeldGrains* held = nullptr);
 
 /// loading/: imposed_stress, strain, cell_rate (optional on read: zero).
 void write_loading(const H5Location& state, const PackingState& values);

@@ -359,6 +359,15 @@ GrainPart read_grain_part(MPI_Comm comm, const std::string& path, long state, co
   return distribute_grains(comm, std::move(rows), shifts, begin, n);
 }
 
+void read_stored_contacts_of_part(MPI_Comm comm, const std::string& path, long state, GrainPart& part) {
+  agreed_step(comm, [&] {
+    std::vector<bool> home = part.home;
+    part.n_far_stored_contacts =
+        read_granet_hdf5_contacts(path, state, part.packing, home, HeldGrains{part.n_grains, &part.global});
+    shift_images(part.packing.contacts, part.shift);
+  });
+}
+
 void exchange_halo(MPI_Comm comm, const GrainPart& part, std::vector<long long>& values) { exchange(comm, part, values); }
 
 void exchange_halo(MPI_Comm comm, const GrainPart& part, std::vector<unsigned char>& values) {

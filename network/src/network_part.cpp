@@ -5,15 +5,21 @@
 
 #include "granet/core/error.hpp"
 #include "granet/core/rattlers.hpp"
+#include "granet/network/grain_part.hpp"
 #include "granet/network/grain_partition.hpp"
 #include "granet/network/rank_agreement.hpp"
 #include "network_building.hpp"
 
 namespace granet::network {
 
-std::vector<bool> find_rattlers(MPI_Comm comm, const std::vector<bool>& home, const std::vector<Contact>& contacts) {
-  const std::size_t n = home.size();
-  // Checked on every rank before the first exchange, so that a bad part fails all of them.
+namespace {
+
+/// The peel's exchange over `comm`: removals counted over the ranks, flags merged by `merge`.
+/// Checked first on every rank, so that a bad part fails all of them: each contact touches a
+/// home grain of the `n` (fewer than 2^31).
+PeelExchange checked_exchange(MPI_Comm comm, std::size_t n, const std::vector<bool>& home,
+                              const std::vector<Contact>& contacts,
+                              std::function<void(std::vector<unsigned char>&)> merge) {
   int bad = n >= static_cast<std::size_t>(INT_MAX) ? 1 : 0;
   for (const Contact& c : contacts) {
     if (c.i >= n || c.j >= n || !(home[c.i] || home[c.j])) bad = 1;
@@ -22,18 +28,44 @@ std::vector<bool> find_rattlers(MPI_Comm comm, const std::vector<bool>& home, co
   MPI_Allreduce(&bad, &any_bad, 1, MPI_INT, MPI_MAX, comm);
   GRANET_REQUIRE(any_bad == 0, "find_rattlers: a rank's contacts must each touch one of its home grains (of " +
                                    std::to_string(n) + ", fewer than 2^31)");
-
   PeelExchange exchange;
   exchange.sum = [comm](std::uint64_t here) {
     std::uint64_t anywhere = 0;
     MPI_Allreduce(&here, &anywhere, 1, MPI_UINT64_T, MPI_SUM, comm);
     return anywhere;
   };
-  // Whole flags, one byte a grain: simple, and small beside the grains each rank holds; a halo
-  // exchange would scale further.
-  exchange.merge = [comm](std::vector<unsigned char>& removed) {
-    MPI_Allreduce(MPI_IN_PLACE, removed.data(), static_cast<int>(removed.size()), MPI_UNSIGNED_CHAR, MPI_MAX, comm);
+  exchange.merge = std::move(merge);
+  return exchange;
+}
+
+/// A part's collectives and place among the ranks of `comm`.
+NetworkPart part_over(MPI_Comm comm) {
+  NetworkPart part;
+  part.sum = [comm](double* values, int count) {
+    MPI_Allreduce(MPI_IN_PLACE, values, count, MPI_DOUBLE, MPI_SUM, comm);
   };
+  part.max = [comm](double* values, int count) {
+    MPI_Allreduce(MPI_IN_PLACE, values, count, MPI_DOUBLE, MPI_MAX, comm);
+  };
+  MPI_Comm_rank(comm, &part.rank);
+  MPI_Comm_size(comm, &part.n_ranks);
+  return part;
+}
+
+std::size_t summed(MPI_Comm comm, std::size_t value) {
+  unsigned long long here = value, all = 0;
+  MPI_Allreduce(&here, &all, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm);
+  return static_cast<std::size_t>(all);
+}
+
+}  // namespace
+
+std::vector<bool> find_rattlers(MPI_Comm comm, const std::vector<bool>& home, const std::vector<Contact>& contacts) {
+  const std::size_t n = home.size();
+  // Whole flags, one byte a grain, merged by maximum: for parts whose grains are whole.
+  const PeelExchange exchange = checked_exchange(comm, n, home, contacts, [comm](std::vector<unsigned char>& removed) {
+    MPI_Allreduce(MPI_IN_PLACE, removed.data(), static_cast<int>(removed.size()), MPI_UNSIGNED_CHAR, MPI_MAX, comm);
+  });
   return granet::find_rattlers(n, grain_pairs(contacts), home, &exchange);
 }
 
@@ -57,14 +89,7 @@ std::function<std::vector<bool>(const Packing&)> stored_contacts_of_part(MPI_Com
 
 ContactNetwork build_network_part(MPI_Comm comm, const Packing& packing) {
   ContactNetwork network;
-  network.part.sum = [comm](double* values, int count) {
-    MPI_Allreduce(MPI_IN_PLACE, values, count, MPI_DOUBLE, MPI_SUM, comm);
-  };
-  network.part.max = [comm](double* values, int count) {
-    MPI_Allreduce(MPI_IN_PLACE, values, count, MPI_DOUBLE, MPI_MAX, comm);
-  };
-  MPI_Comm_rank(comm, &network.part.rank);
-  MPI_Comm_size(comm, &network.part.n_ranks);
+  network.part = part_over(comm);
   network.part.home = home_of_part(packing, network.part.rank, network.part.n_ranks);
   agreed_step(comm, [&] {
     if (!packing.holds_every_stored_contact()) {
@@ -77,11 +102,35 @@ ContactNetwork build_network_part(MPI_Comm comm, const Packing& packing) {
     network.contacts = find_contacts(packing, &network.part.home);
     add_forces(packing, network);
   });
-  unsigned long long stale = network.n_stale_stored_contacts, all_stale = 0;
-  MPI_Allreduce(&stale, &all_stale, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm);
-  network.n_stale_stored_contacts = static_cast<std::size_t>(all_stale);
+  network.n_stale_stored_contacts = summed(comm, network.n_stale_stored_contacts);
   network.is_rattler = find_rattlers(comm, network.part.home, network.contacts);
   set_backbone(network);
+  return network;
+}
+
+ContactNetwork build_network_part(MPI_Comm comm, const GrainPart& grains) {
+  ContactNetwork network;
+  network.part = part_over(comm);
+  network.part.home = grains.home;
+  const Packing& held = grains.packing;
+  agreed_step(comm, [&] {
+    GRANET_REQUIRE(!held.has_contacts || held.contacts_kept_for == grains.home,
+                   "the part's stored contacts were not read for its home grains (read_stored_contacts_of_part)");
+    network.contacts = find_contacts(held, &network.part.home);
+    add_forces(held, network);
+  });
+  network.n_stale_stored_contacts = summed(comm, network.n_stale_stored_contacts + grains.n_far_stored_contacts);
+  // The halo grains' removals come from their owners.
+  const PeelExchange exchange = checked_exchange(comm, grains.n_held(), grains.home, network.contacts,
+                                                 [comm, &grains](std::vector<unsigned char>& removed) {
+                                                   exchange_halo(comm, grains, removed);
+                                                 });
+  network.is_rattler = granet::find_rattlers(grains.n_held(), grain_pairs(network.contacts), grains.home, &exchange);
+  set_backbone(network);
+  // Of the whole network: each rattler counted by its owner.
+  std::size_t home_rattlers = 0;
+  for (std::size_t k = 0; k < grains.n_held(); ++k) home_rattlers += grains.home[k] && network.is_rattler[k] ? 1 : 0;
+  network.n_rattlers = summed(comm, home_rattlers);
   return network;
 }
 

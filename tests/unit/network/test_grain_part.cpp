@@ -5,6 +5,7 @@
 #include <mpi.h>
 
 #include <algorithm>
+#include <map>
 #include <random>
 #include <string>
 
@@ -15,6 +16,7 @@
 #include "granet/network/dof_layout.hpp"
 #include "granet/network/grain_part.hpp"
 #include "granet/network/grain_partition.hpp"
+#include "granet/network/network_part.hpp"
 #include "lattice_factory.hpp"
 
 namespace granet::network {
@@ -215,6 +217,63 @@ TEST(GrainPart, ABadRowFailsEveryRankNamingIt) {
     EXPECT_TRUE(ends_with(e.what(), expected)) << e.what() << "\n  expected: " << expected;
   }
   EXPECT_THROW(read_grain_part(MPI_COMM_WORLD, path + ".missing", -1, {}), InputError);
+}
+
+TEST(GrainPart, ItsNetworkIsTheWholeNetworksPartWithItsForcesRattlersAndStaleContacts) {
+  Packing p = stored_packing();
+  // Two stale stored contacts: grain 10 with the grain farthest from it (beyond any halo), and
+  // with its nearest grain it does not touch.
+  std::size_t farthest = 0, nearest_apart = 0;
+  double far = 0.0, near = 1e300;
+  for (std::size_t k = 0; k < p.n_grains(); ++k) {
+    if (k == 10) continue;
+    const double d = p.cell.min_image(p.position[k] - p.position[10]).norm();
+    if (d > far) far = d, farthest = k;
+    if (d > 0.5 * (p.diameter[k] + p.diameter[10]) && d < near) near = d, nearest_apart = k;
+  }
+  for (std::size_t other : {farthest, nearest_apart}) {
+    StoredContact stale;
+    stale.i = other;  // stored as (j, i) for the one, so that the lower grain is either
+    stale.j = 10;
+    stale.normal_force = 1.0;
+    p.contacts.push_back(stale);
+  }
+  const std::string path = testing::scratch_path("grain_part_network.h5");
+  write_granet_hdf5(path, p);
+  const Packing whole = read_packing(path).packing;
+  const ContactNetwork expected = build_contact_network(whole);
+  EXPECT_EQ(expected.n_stale_stored_contacts, build_contact_network(stored_packing()).n_stale_stored_contacts + 2);
+  ASSERT_GT(expected.n_rattlers, 0u);
+
+  GrainPart grains = read_grain_part(MPI_COMM_WORLD, path, -1, {});
+  // Its stored contacts must be read before its network is built, on every rank.
+  EXPECT_THROW(build_network_part(MPI_COMM_WORLD, grains), InputError);
+  read_stored_contacts_of_part(MPI_COMM_WORLD, path, -1, grains);
+  EXPECT_LT(grains.packing.contacts.size() * n_ranks(), whole.contacts.size() * (n_ranks() == 1 ? 1 : 2) + 1);
+  const ContactNetwork part = build_network_part(MPI_COMM_WORLD, grains);
+
+  std::map<std::pair<std::size_t, std::size_t>, std::size_t> index;
+  std::size_t touching_home = 0;
+  std::vector<bool> home(whole.n_grains(), false);
+  for (std::size_t k = 0; k < grains.n_held(); ++k) home[grains.global[k]] = grains.home[k];
+  for (std::size_t c = 0; c < expected.contacts.size(); ++c) {
+    index[{expected.contacts[c].i, expected.contacts[c].j}] = c;
+    touching_home += home[expected.contacts[c].i] || home[expected.contacts[c].j] ? 1 : 0;
+  }
+  ASSERT_EQ(part.contacts.size(), touching_home);
+  std::size_t with_tangential = 0;
+  for (std::size_t c = 0; c < part.contacts.size(); ++c) {
+    const auto found = index.find({grains.global[part.contacts[c].i], grains.global[part.contacts[c].j]});
+    ASSERT_NE(found, index.end());
+    EXPECT_EQ(part.normal_force[c], expected.normal_force[found->second]);
+    EXPECT_EQ(part.tangential_force[c], expected.tangential_force[found->second]);
+    with_tangential += part.tangential_force[c].norm() > 0.0 ? 1 : 0;
+  }
+  EXPECT_GT(with_tangential, 0u);
+  for (std::size_t k = 0; k < grains.n_held(); ++k)
+    EXPECT_EQ(part.is_rattler[k], expected.is_rattler[grains.global[k]]) << "grain " << grains.global[k];
+  EXPECT_EQ(part.n_rattlers, expected.n_rattlers);
+  EXPECT_EQ(part.n_stale_stored_contacts, expected.n_stale_stored_contacts);
 }
 
 }  // namespace

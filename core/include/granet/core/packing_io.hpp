@@ -84,6 +84,19 @@ PackingState read_granet_hdf5_state(const std::string& path, long index = -1,
 /// (when the state stores contacts).
 /// Every stored contact is checked; they are read in blocks and only the kept ones held.
 void read_granet_hdf5_contacts(const std::string& path, long index, Packing& packing, const std::vector<bool>& keep);
+/// Some grains of a packing, as a reader that holds only those sees them (the MPI ranks of
+/// network/grain_part.hpp): their indices in the whole packing.
+struct HeldGrains {
+  std::size_t n_grains = 0;                          ///< of the whole packing
+  const std::vector<std::size_t>* global = nullptr;  ///< each held grain's index, ascending
+};
+/// The same for a reader that holds the grains `held` (in `packing`, in that order): the stored
+/// contacts that touch a grain flagged in `keep` (one flag per held grain) and whose two grains
+/// are held, in the held grains' indices, images as stored. Returns how many stored contacts
+/// were left out because a flagged grain, the lower of the two, is joined to a grain not held.
+/// Every stored contact is checked against the whole packing's grains.
+std::size_t read_granet_hdf5_contacts(const std::string& path, long index, Packing& packing,
+                                      const std::vector<bool>& keep, const HeldGrains& held);
 /// Number of grains of state `index` (negative from the end) without reading them.
 std::size_t count_granet_hdf5_grains(const std::string& path, long index = -1);
 /// Grains [first, first + count) of state `index` (0-based, negative from the end), read as

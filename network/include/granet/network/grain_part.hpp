@@ -37,6 +37,9 @@ struct GrainPart {
     std::vector<std::size_t> send, receive;
   };
   std::vector<Neighbour> neighbours;      ///< ascending rank
+  /// Stored contacts of home grains, the lower of the two, to grains not held: too far apart
+  /// to touch (stale), and not read (read_stored_contacts_of_part).
+  std::size_t n_far_stored_contacts = 0;
 
   std::size_t n_held() const { return global.size(); }
   /// The local index of grain `global_index` of the whole packing, or n_held() when not held.
@@ -66,6 +69,12 @@ GrainPart distribute_grains(MPI_Comm comm, Packing rows, const std::vector<Eigen
 /// cell. Collective; an error on one rank (a bad row, a duplicate id) is thrown on every rank.
 GrainPart read_grain_part(MPI_Comm comm, const std::string& path, long state, const MaterialOverride& material,
                           std::size_t* wrapped = nullptr);
+
+/// Reads into `part.packing` the stored contacts of its home grains from state `state` of
+/// `path` (the file and state read_grain_part read), in the held grains' indices, their images
+/// moved with the wrap of their grains; n_far_stored_contacts counts those left out. Every
+/// stored contact is checked, in blocks of rows. Collective; an error is thrown on every rank.
+void read_stored_contacts_of_part(MPI_Comm comm, const std::string& path, long state, GrainPart& part);
 
 /// Sets each held halo grain's entry of `values` (one per held grain) to its owner's entry:
 /// the halo exchange. Collective.

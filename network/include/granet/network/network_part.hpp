@@ -11,6 +11,10 @@
 #include "granet/network/contact_network.hpp"
 
 namespace granet::network {
+struct GrainPart;
+}
+
+namespace granet::network {
 
 /// The rattlers of the whole packing, the same flags on every rank as find_rattlers on every
 /// contact, from each rank's `home` flags and `contacts`: every contact that touches one of its
@@ -31,5 +35,15 @@ std::function<std::vector<bool>(const Packing&)> stored_contacts_of_part(MPI_Com
 /// stored_contacts_of_part). Collective; an error on one rank (coinciding grains, a cell too
 /// small, the stored contacts of another part) is thrown on every rank.
 ContactNetwork build_network_part(MPI_Comm comm, const Packing& packing);
+
+/// This rank's part of the network from the grains it holds (read_grain_part, with the stored
+/// contacts of its home grains read by read_stored_contacts_of_part when the file has them):
+/// the contacts of its home grains in the held grains' indices (GrainPart::global gives each
+/// one's index in the whole packing) with their forces, the rattler flags of the held grains
+/// (its home grains peeled here, its halo's from their owners), and of the whole network the
+/// counts of rattlers and stale stored contacts. The part's grains are `grains.packing`, which
+/// goes with the network wherever a packing does. Collective; an error on one rank is thrown on
+/// every rank.
+ContactNetwork build_network_part(MPI_Comm comm, const GrainPart& grains);
 
 }  // namespace granet::network
