@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "granet/core/error.hpp"
 #include "granet/network/dof_layout.hpp"
 #include "granet/network/grain_partition.hpp"
 
@@ -9,17 +10,23 @@ namespace granet::network {
 
 ElasticDofs number_elastic_dofs(const Packing& packing, const ContactNetwork& network) {
   ElasticDofs dofs;
-  const std::vector<std::size_t> order = spatial_order(packing);
-  // A part's ranks own the nodes of their home grains: blocks of the order.
-  std::vector<std::size_t> first_grain;
-  if (network.is_part()) first_grain = even_blocks(order.size(), network.part.n_ranks);
-  for (std::size_t position = 0, rank = 0; position <= order.size(); ++position) {
-    while (rank < first_grain.size() && first_grain[rank] == position) {
-      dofs.first_node_of_rank.push_back(dofs.grain_of_node.size());
-      ++rank;
-    }
-    if (position < order.size() && !network.is_rattler[order[position]]) dofs.grain_of_node.push_back(order[position]);
+  if (network.is_part()) {
+    // The ranks numbered their nodes together when the part was built.
+    const NetworkPart& part = network.part;
+    GRANET_ASSERT(part.node_of_grain.size() == packing.n_grains() &&
+                      part.first_node_of_rank.size() == static_cast<std::size_t>(part.n_ranks) + 1,
+                  "number_elastic_dofs: a part must be build_network_part's");
+    dofs.node_of_grain = part.node_of_grain;
+    dofs.first_node_of_rank = part.first_node_of_rank;
+    dofs.first_held_node = part.first_node_of_rank[static_cast<std::size_t>(part.rank)];
+    dofs.grain_of_node.resize(part.first_node_of_rank[static_cast<std::size_t>(part.rank) + 1] - dofs.first_held_node);
+    for (std::size_t k = 0; k < packing.n_grains(); ++k)
+      if (network.is_home(k) && dofs.node_of_grain[k] >= 0)
+        dofs.grain_of_node[static_cast<std::size_t>(dofs.node_of_grain[k]) - dofs.first_held_node] = k;
+    return dofs;
   }
+  for (const std::size_t grain : spatial_order(packing))
+    if (!network.is_rattler[grain]) dofs.grain_of_node.push_back(grain);
   dofs.node_of_grain.assign(packing.n_grains(), -1);
   for (std::size_t node = 0; node < dofs.grain_of_node.size(); ++node)
     dofs.node_of_grain[dofs.grain_of_node[node]] = static_cast<long long>(node);

@@ -39,7 +39,7 @@ DofLayout layout_of(const Teuchos::Comm<int>& comm, const ElasticDofs& dofs, con
   // The rank owns the nodes of its home grains (their contacts are all here), as
   // number_elastic_dofs numbers them from the part's blocks of the spatial order.
   for (std::size_t node = layout.owned_nodes().begin; node < layout.owned_nodes().end; ++node)
-    GRANET_ASSERT(network.is_home(dofs.grain_of_node[node]), "assembly: a part must be build_network_part's");
+    GRANET_ASSERT(dofs.holds_node(node) && network.is_home(dofs.grain_of(node)), "assembly: a part must be build_network_part's");
   return layout;
 }
 

@@ -125,7 +125,7 @@ namespace {
 class Placement {
 public:
   Placement(MPI_Comm comm, const Packing& rows, std::size_t first, std::size_t n_grains)
-      : bins_(rows.cell, largest_diameter(comm, rows)), first_of_rank_(even_blocks(n_grains, size_of(comm))) {
+      : largest_(largest_diameter(comm, rows)), bins_(rows.cell, largest_), first_of_rank_(even_blocks(n_grains, size_of(comm))) {
     bin_.resize(rows.n_grains());
     for (std::size_t k = 0; k < rows.n_grains(); ++k) bin_[k] = bins_.bin_of(rows.cell, rows.position[k]);
     // The first position of each bin in the spatial order: its grains counted over the ranks.
@@ -150,6 +150,7 @@ public:
   }
 
   long long bin_of_row(std::size_t row) const { return bin_[row]; }
+  double largest_diameter() const { return largest_; }
 
   /// The home rank of the grain `grain` in bin `bin`.
   int owner(long long bin, std::size_t grain) const {
@@ -193,6 +194,7 @@ private:
     return end > begin && rank_at(begin) != rank_at(end - 1);
   }
 
+  double largest_;
   SpatialBins bins_;
   std::vector<std::size_t> first_of_rank_;
   std::vector<long long> bin_;
@@ -295,6 +297,7 @@ GrainPart distribute_grains(MPI_Comm comm, Packing rows, const std::vector<Eigen
 
   GrainPart part;
   part.n_grains = n_grains;
+  part.largest_diameter = placement.largest_diameter();
   part.packing = std::move(frame);
   const std::size_t n = held.size();
   part.packing.id.resize(n);

@@ -1,5 +1,6 @@
 #include "granet/network/network_part.hpp"
 
+#include <algorithm>
 #include <climits>
 #include <cstdint>
 
@@ -52,6 +53,25 @@ NetworkPart part_over(MPI_Comm comm) {
   return part;
 }
 
+/// The part's node numbering (NetworkPart): its home backbone grains, `home_order` listing its
+/// home grains in the spatial order, numbered after the other ranks' in rank order; then
+/// `complete` gives the other held grains their owners' numbers (collective).
+void number_nodes(MPI_Comm comm, ContactNetwork& network, std::size_t n_held, const std::vector<std::size_t>& home_order,
+                  const std::function<void(std::vector<long long>&)>& complete) {
+  NetworkPart& part = network.part;
+  unsigned long long mine = 0;
+  for (std::size_t k : home_order) mine += network.is_rattler[k] ? 0 : 1;
+  std::vector<unsigned long long> counts(static_cast<std::size_t>(part.n_ranks));
+  MPI_Allgather(&mine, 1, MPI_UNSIGNED_LONG_LONG, counts.data(), 1, MPI_UNSIGNED_LONG_LONG, comm);
+  part.first_node_of_rank.assign(counts.size() + 1, 0);
+  for (std::size_t r = 0; r < counts.size(); ++r) part.first_node_of_rank[r + 1] = part.first_node_of_rank[r] + counts[r];
+  part.node_of_grain.assign(n_held, -1);
+  long long next = static_cast<long long>(part.first_node_of_rank[static_cast<std::size_t>(part.rank)]);
+  for (std::size_t k : home_order)
+    if (!network.is_rattler[k]) part.node_of_grain[k] = next++;
+  complete(part.node_of_grain);
+}
+
 std::size_t summed(MPI_Comm comm, std::size_t value) {
   unsigned long long here = value, all = 0;
   MPI_Allreduce(&here, &all, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm);
@@ -90,7 +110,8 @@ std::function<std::vector<bool>(const Packing&)> stored_contacts_of_part(MPI_Com
 ContactNetwork build_network_part(MPI_Comm comm, const Packing& packing) {
   ContactNetwork network;
   network.part = part_over(comm);
-  network.part.home = home_of_part(packing, network.part.rank, network.part.n_ranks);
+  const std::vector<std::size_t> order = spatial_order(packing);
+  network.part.home = home_grains(order, network.part.rank, network.part.n_ranks);
   agreed_step(comm, [&] {
     if (!packing.holds_every_stored_contact()) {
       // Read for a part (stored_contacts_of_part): it must be this rank's, or forces are lost.
@@ -105,6 +126,13 @@ ContactNetwork build_network_part(MPI_Comm comm, const Packing& packing) {
   network.n_stale_stored_contacts = summed(comm, network.n_stale_stored_contacts);
   network.is_rattler = find_rattlers(comm, network.part.home, network.contacts);
   set_backbone(network);
+  std::vector<std::size_t> home_order;
+  for (std::size_t k : order)
+    if (network.part.home[k]) home_order.push_back(k);
+  // Every grain is held: the owners' numbers merged by maximum over the whole array.
+  number_nodes(comm, network, packing.n_grains(), home_order, [comm](std::vector<long long>& node) {
+    MPI_Allreduce(MPI_IN_PLACE, node.data(), static_cast<int>(node.size()), MPI_LONG_LONG, MPI_MAX, comm);
+  });
   return network;
 }
 
@@ -131,6 +159,18 @@ ContactNetwork build_network_part(MPI_Comm comm, const GrainPart& grains) {
   std::size_t home_rattlers = 0;
   for (std::size_t k = 0; k < grains.n_held(); ++k) home_rattlers += grains.home[k] && network.is_rattler[k] ? 1 : 0;
   network.n_rattlers = summed(comm, home_rattlers);
+  network.part.n_whole_grains = grains.n_grains;
+  // The home grains in the whole packing's spatial order: by bin, then by index.
+  const SpatialBins bins(held.cell, grains.largest_diameter);
+  std::vector<std::pair<long long, std::size_t>> keyed;
+  for (std::size_t k = 0; k < grains.n_held(); ++k)
+    if (grains.home[k]) keyed.emplace_back(bins.bin_of(held.cell, held.position[k]), grains.global[k]);
+  std::sort(keyed.begin(), keyed.end());
+  std::vector<std::size_t> home_order;
+  home_order.reserve(keyed.size());
+  for (const auto& [bin, global] : keyed) home_order.push_back(grains.local_of(global));
+  number_nodes(comm, network, grains.n_held(), home_order,
+               [comm, &grains](std::vector<long long>& node) { exchange_halo(comm, grains, node); });
   return network;
 }
 

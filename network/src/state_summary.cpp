@@ -91,10 +91,10 @@ double force_anisotropy(const std::vector<double>& normalised_force, const std::
 }
 
 StateSummary summarize(const Packing& packing, const ContactNetwork& network) {
-  // Of a part of the network, every sum over contacts runs over the contacts it counts and is
-  // summed over the ranks; the grains are whole on every rank.
+  // Of a part of the network, every sum over contacts runs over the contacts it counts, every
+  // sum over grains over its home grains, and each is summed over the ranks.
   StateSummary s;
-  const std::size_t n = packing.n_grains();
+  const std::size_t n = network.n_whole_grains(packing);
   s.n_grains = n;
   double counts[2] = {0.0, 0.0};  // geometric, backbone contacts
   for (std::size_t c = 0; c < network.contacts.size(); ++c) counts[0] += network.counts(c) ? 1.0 : 0.0;
@@ -109,8 +109,10 @@ StateSummary summarize(const Packing& packing, const ContactNetwork& network) {
   s.rattler_fraction = static_cast<double>(s.n_rattlers) / static_cast<double>(n);
   s.backbone_coordination = s.n_rattlers < n ? s.coordination / (1.0 - s.rattler_fraction) : kNaN;
 
-  double solid = 0.0, diameter_sum = 0.0, kinetic = 0.0;
-  for (std::size_t k = 0; k < n; ++k) {
+  double grain_sums[3] = {0.0, 0.0, 0.0};  // solid volume, diameters, kinetic energy
+  double &solid = grain_sums[0], &diameter_sum = grain_sums[1], &kinetic = grain_sums[2];
+  for (std::size_t k = 0; k < packing.n_grains(); ++k) {
+    if (!network.is_home(k)) continue;
     const double d = packing.diameter[k];
     const double mass = grain_mass(d, packing.material.density);
     solid += grain_volume(d);
@@ -118,6 +120,7 @@ StateSummary summarize(const Packing& packing, const ContactNetwork& network) {
     kinetic += 0.5 * mass * packing.velocity[k].squaredNorm() +
                0.5 * grain_moment_of_inertia(mass, d) * packing.angular_velocity[k].squaredNorm();
   }
+  sum_over_parts(network, grain_sums, 3);
   s.solid_fraction = solid / s.volume;
   s.mean_diameter = diameter_sum / static_cast<double>(n);
   s.kinetic_energy_per_grain = kinetic / static_cast<double>(n);

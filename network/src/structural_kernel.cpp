@@ -5,6 +5,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
 
+#include "granet/core/error.hpp"
 #include "granet/network/rigidity_block.hpp"
 
 namespace granet::network {
@@ -29,22 +30,25 @@ StructuralKernel structural_kernel(const Packing& packing, const ContactNetwork&
   const int rows_per_contact = options.frictionless ? 1 : 3;
   kernel.dofs_per_grain = per_grain;
   kernel.springless = springs.n_rattlers;  // spring_network(): the grains without a spring
-  const std::size_t n_nodes = dofs.n_nodes();
+  // The nodes whose grains dofs knows: every node, or a part's own (its home grains', whose
+  // contacts are all here).
+  const std::size_t first_node = dofs.first_held_node, n_nodes = dofs.grain_of_node.size();
+  kernel.first_node = first_node;
 
   // Each grain's rows of G, in scaled coordinates (columns divided by S).
   std::vector<std::vector<std::size_t>> contacts_of(n_nodes);
   for (std::size_t b = 0; b < springs.backbone.size(); ++b) {
     const Contact& c = springs.contacts[springs.backbone[b]];
-    contacts_of[static_cast<std::size_t>(dofs.node_of_grain[c.i])].push_back(b);
-    contacts_of[static_cast<std::size_t>(dofs.node_of_grain[c.j])].push_back(b);
+    for (const std::size_t grain : {c.i, c.j}) {
+      const auto node = static_cast<std::size_t>(dofs.node_of_grain[grain]);
+      if (dofs.holds_node(node)) contacts_of[node - first_node].push_back(b);
+    }
   }
   kernel.translation_blocks.assign(n_nodes, Eigen::MatrixXd());
   Eigen::Matrix3d gram = Eigen::Matrix3d::Zero();
-  for (std::size_t node = 0; node < n_nodes; ++node) {
-    const std::size_t grain = dofs.grain_of_node[node];
-    // A part of the network holds all the contacts of its home grains only.
-    if (!springs.is_home(grain)) continue;
-    const auto& mine = contacts_of[node];
+  for (std::size_t held = 0; held < n_nodes; ++held) {
+    const std::size_t node = first_node + held, grain = dofs.grain_of_node[held];
+    const auto& mine = contacts_of[held];
     if (mine.size() == 1) ++kernel.one_contact;
     if (mine.size() == 2) ++kernel.two_contact;
     Eigen::MatrixXd rows(rows_per_contact * mine.size(), per_grain);
@@ -55,7 +59,7 @@ StructuralKernel structural_kernel(const Packing& packing, const ContactNetwork&
       rows.middleRows(rows_per_contact * k, rows_per_contact) =
           g.grains.block(0, first_column, rows_per_contact, per_grain);
     }
-    for (int col = 0; col < per_grain; ++col) rows.col(col) /= scale[node * per_grain + col];
+    for (int col = 0; col < per_grain; ++col) rows.col(col) /= scale[held * per_grain + col];
     Eigen::JacobiSVD<Eigen::MatrixXd> svd(rows, Eigen::ComputeFullV);
     const Eigen::VectorXd& s = svd.singularValues();
     const double largest = s.size() > 0 ? s[0] : 0.0;
@@ -64,10 +68,10 @@ StructuralKernel structural_kernel(const Packing& packing, const ContactNetwork&
     Eigen::MatrixXd basis = svd.matrixV().rightCols(per_grain - rank);
     // Translations of this grain, less their part in its local modes.
     Eigen::MatrixXd t = Eigen::MatrixXd::Zero(per_grain, 3);
-    for (int d = 0; d < 3; ++d) t(d, d) = scale[node * per_grain + d];
+    for (int d = 0; d < 3; ++d) t(d, d) = scale[held * per_grain + d];
     t -= basis * (basis.transpose() * t);
     gram += t.transpose() * t;
-    kernel.translation_blocks[node] = t;
+    kernel.translation_blocks[held] = t;
     if (basis.cols() > 0) kernel.local.push_back({node, mine.size(), std::move(basis)});
   }
   double counts[2] = {static_cast<double>(kernel.one_contact), static_cast<double>(kernel.two_contact)};
@@ -94,6 +98,7 @@ namespace granet::network {
 
 StructuralProjector::StructuralProjector(const StructuralKernel& kernel)
     : kernel_(kernel), local_of_node_(kernel.translation_blocks.size(), -1) {
+  GRANET_ASSERT(kernel.first_node == 0, "StructuralProjector: the kernel of the whole network");
   for (std::size_t k = 0; k < kernel.local.size(); ++k) local_of_node_[kernel.local[k].node] = static_cast<long long>(k);
 }
 

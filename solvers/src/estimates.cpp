@@ -27,14 +27,17 @@ ClosedFormEstimates closed_form_estimates(const Packing& packing, const network:
   }
   const Material& material = packing.material;
   const double alpha = material.stiffness_ratio(), e_tilde = material.effective_modulus();
-  // Diameter moments over all grains.
-  double d1 = 0, d3 = 0;
-  for (double d : packing.diameter) {
-    d1 += d;
-    d3 += d * d * d;
+  // Diameter moments over all grains (of a part, its home grains', summed over the ranks).
+  double moments[2] = {0.0, 0.0};
+  for (std::size_t k = 0; k < packing.n_grains(); ++k) {
+    if (!network.is_home(k)) continue;
+    const double d = packing.diameter[k];
+    moments[0] += d;
+    moments[1] += d * d * d;
   }
-  d1 /= static_cast<double>(packing.n_grains());
-  d3 /= static_cast<double>(packing.n_grains());
+  network::sum_over_parts(network, moments, 2);
+  const double d1 = moments[0] / static_cast<double>(network.n_whole_grains(packing));
+  const double d3 = moments[1] / static_cast<double>(network.n_whole_grains(packing));
   // Contact averages over the backbone.
   double f_mean = 0, f13 = 0, d73 = 0, dm13 = 0;
   Eigen::Vector3d a = Eigen::Vector3d::Zero();

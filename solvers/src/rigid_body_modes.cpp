@@ -31,16 +31,16 @@ RigidBodyModes rigid_body_modes(const Cell& cell, const std::vector<Eigen::Vecto
   modes.coordinates = Teuchos::rcp(new tpetra::MultiVector(node_map, 3));
   if (owned.size() == 0) return modes;
   // The rank's centre: the mean of its grains' minimum images about its first grain.
-  const Eigen::Vector3d first = position[dofs.grain_of_node[owned.begin]];
+  const Eigen::Vector3d first = position[dofs.grain_of(owned.begin)];
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
   for (std::size_t node = owned.begin; node < owned.end; ++node)
-    centre += cell.min_image(position[dofs.grain_of_node[node]] - first);
+    centre += cell.min_image(position[dofs.grain_of(node)] - first);
   centre = first + centre / static_cast<double>(owned.size());
   auto z = modes.null_space->getLocalViewHost(Tpetra::Access::OverwriteAll);
   auto xyz = modes.coordinates->getLocalViewHost(Tpetra::Access::OverwriteAll);
   for (std::size_t node = owned.begin; node < owned.end; ++node) {
     const std::size_t local = node - owned.begin, row = static_cast<std::size_t>(per_node) * local;
-    const Eigen::Vector3d d = cell.min_image(position[dofs.grain_of_node[node]] - centre);
+    const Eigen::Vector3d d = cell.min_image(position[dofs.grain_of(node)] - centre);
     for (int a = 0; a < 3; ++a) xyz(local, a) = centre[a] + d[a];
     for (int r = 0; r < per_node; ++r)
       for (int k = 0; k < per_node; ++k) z(row + r, k) = 0.0;

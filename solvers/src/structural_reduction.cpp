@@ -20,16 +20,18 @@ StructuralReduction::StructuralReduction(const Packing& packing, const network::
     : first_node_(system.layout.owned_nodes().begin), index_of_node_(system.dofs.n_nodes(), -1) {
   // The kernel is found in the scaled coordinates (u, R theta), where a grain's rows of G are O(1)
   // in every column, and brought back to (u, theta) before it is orthonormalised.
-  std::vector<double> scale(6 * system.dofs.n_nodes(), 1.0);
-  for (std::size_t node = 0; node < system.dofs.n_nodes(); ++node)
-    for (int c = 3; c < 6; ++c) scale[6 * node + c] = 0.5 * packing.diameter[system.dofs.grain_of_node[node]];
+  // Of the nodes whose grains the numbering holds (a part's own), from first_held_node on.
+  const std::size_t first_held = system.dofs.first_held_node, n_held = system.dofs.grain_of_node.size();
+  std::vector<double> scale(6 * n_held, 1.0);
+  for (std::size_t held = 0; held < n_held; ++held)
+    for (int c = 3; c < 6; ++c) scale[6 * held + c] = 0.5 * packing.diameter[system.dofs.grain_of_node[held]];
   // The backbone's springs are the network's own contacts (spring_network would copy them).
   const network::StructuralKernel kernel =
       network::structural_kernel(packing, network, system.dofs, network::VibrationOptions{}, scale);
   for (const network::LocalKernel& local : kernel.local) {
     if (system.grounded && local.node == system.dofs.grounded_node) continue;
     Eigen::MatrixXd n = local.basis;
-    for (int c = 3; c < 6; ++c) n.row(c) /= scale[6 * local.node + c];
+    for (int c = 3; c < 6; ++c) n.row(c) /= scale[6 * (local.node - first_held) + c];
     const Eigen::HouseholderQR<Eigen::MatrixXd> qr(n);
     add_basis(local.node, qr.householderQ() * Matrix6::Identity(), static_cast<int>(n.cols()));
     removed_ += static_cast<std::size_t>(n.cols());

@@ -8,6 +8,7 @@
 #include <Tpetra_Core.hpp>
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <array>
 #include <string>
 
@@ -15,6 +16,7 @@
 #include "granet/core/replicate.hpp"
 #include "granet/network/contact_network.hpp"
 #include "granet/network/elastic_system.hpp"
+#include "granet/network/grain_part.hpp"
 #include "granet/network/network_part.hpp"
 #include "granet/network/state_summary.hpp"
 #include "granet/solvers/direct_estimates.hpp"
@@ -47,13 +49,18 @@ TEST(NetworkParts, AssembleTheWholeNetworksSystemAndReduction) {
   const auto comm = Tpetra::getDefaultComm();
   const network::ElasticSystem a = network::assemble_elastic_system(comm, p, part, {});
   const network::ElasticSystem b = network::assemble_elastic_system(comm, p, whole, {});
-  ASSERT_EQ(a.dofs.grain_of_node, b.dofs.grain_of_node);
+  // The same numbering: every grain's node, and each rank's own nodes' grains.
+  ASSERT_EQ(a.dofs.node_of_grain, b.dofs.node_of_grain);
+  ASSERT_EQ(a.dofs.n_nodes(), b.dofs.n_nodes());
   EXPECT_EQ(a.n_contacts, b.n_contacts);
   EXPECT_EQ(a.n_two_coordinated, b.n_two_coordinated);
   EXPECT_GT(b.n_two_coordinated, 0u);
-  // Each rank owns the nodes of its home grains.
-  for (std::size_t node = a.layout.owned_nodes().begin; node < a.layout.owned_nodes().end; ++node)
-    EXPECT_TRUE(part.is_home(a.dofs.grain_of_node[node]));
+  // Each rank owns the nodes of its home grains, and knows the grains of those only.
+  EXPECT_EQ(a.dofs.grain_of_node.size(), a.layout.owned_nodes().size());
+  for (std::size_t node = a.layout.owned_nodes().begin; node < a.layout.owned_nodes().end; ++node) {
+    EXPECT_EQ(a.dofs.grain_of(node), b.dofs.grain_of_node[node]);
+    EXPECT_TRUE(part.is_home(a.dofs.grain_of(node)));
+  }
   const long n = static_cast<long>(b.dofs.n_dofs());
   const Eigen::MatrixXd ka = to_dense(*a.k_tilde, n, n), kb = to_dense(*b.k_tilde, n, n);
   EXPECT_LT(relative_difference(ka, kb), 1e-14);
@@ -124,6 +131,58 @@ TEST(NetworkParts, GiveTheWholeNetworksEstimates) {
   EXPECT_LT(relative_difference(da.voigt_common_spin, db.voigt_common_spin), 1e-12);
   EXPECT_GT(db.reuss_compliance, 0.0);
   EXPECT_NEAR(da.reuss_compliance, db.reuss_compliance, 1e-12 * db.reuss_compliance);
+}
+
+TEST(NetworkParts, OfTheGrainsEachRankHoldsGiveTheWholeNetworksSummaryEstimatesAndModuli) {
+  // Read in parts: each rank holds its slab of grains and a halo (three quarters of them on two
+  // ranks), numbers them its own way, and the results are the whole read's.
+  const std::string path = testing::scratch_path("held_grains.h5");
+  write_granet_hdf5(path, stored_replica({6, 2, 2}));
+  const Packing p = read_packing(path).packing;
+  const network::ContactNetwork whole = network::build_contact_network(p);
+  network::GrainPart grains = network::read_grain_part(MPI_COMM_WORLD, path, -1, {});
+  network::read_stored_contacts_of_part(MPI_COMM_WORLD, path, -1, grains);
+  const network::ContactNetwork part = network::build_network_part(MPI_COMM_WORLD, grains);
+  const Packing& held = grains.packing;
+  int n_ranks = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &n_ranks);
+  if (n_ranks > 1) {
+    EXPECT_LT(held.n_grains(), p.n_grains());
+  }
+
+  const network::StateSummary sa = network::summarize(held, part), sb = network::summarize(p, whole);
+  EXPECT_EQ(sa.n_grains, sb.n_grains);
+  EXPECT_EQ(sa.n_rattlers, sb.n_rattlers);
+  EXPECT_EQ(sa.n_geometric_contacts, sb.n_geometric_contacts);
+  EXPECT_EQ(sa.n_backbone_contacts, sb.n_backbone_contacts);
+  EXPECT_EQ(sa.n_stale_stored_contacts, sb.n_stale_stored_contacts);
+  EXPECT_NEAR(sa.solid_fraction, sb.solid_fraction, 1e-12 * sb.solid_fraction);
+  EXPECT_NEAR(sa.mean_diameter, sb.mean_diameter, 1e-12 * sb.mean_diameter);
+  EXPECT_NEAR(sa.coordination, sb.coordination, 1e-12 * sb.coordination);
+  EXPECT_LT(relative_difference(sa.stress, sb.stress), 1e-12);
+  EXPECT_LT(relative_difference(sa.fabric, sb.fabric), 1e-12);
+  EXPECT_NEAR(sa.f2, sb.f2, 1e-12);
+  EXPECT_NEAR(sa.force_imbalance, sb.force_imbalance, 1e-12 * std::max(1.0, sb.force_imbalance));
+
+  const ClosedFormEstimates ea = closed_form_estimates(held, part, sa), eb = closed_form_estimates(p, whole, sb);
+  EXPECT_GT(eb.c0, 0.0);
+  EXPECT_NEAR(ea.c0, eb.c0, 1e-12 * eb.c0);
+  EXPECT_NEAR(ea.proportional_compliance, eb.proportional_compliance, 1e-12 * eb.proportional_compliance);
+  const DirectEstimates da = direct_estimates(held, part, {}, sa.stress), db = direct_estimates(p, whole, {}, sb.stress);
+  EXPECT_LT(relative_difference(da.voigt, db.voigt), 1e-12);
+  EXPECT_NEAR(da.reuss_compliance, db.reuss_compliance, 1e-12 * db.reuss_compliance);
+
+  for (const char* method : {"direct", "multigrid"}) {
+    ModuliOptions options;
+    options.method = method;
+    const ModuliReport a = compute_moduli(MPI_COMM_WORLD, held, part, options);
+    const ModuliReport b = compute_moduli(MPI_COMM_WORLD, p, whole, options);
+    EXPECT_LT(relative_difference(a.moduli, b.moduli), 1e-10) << method;
+    EXPECT_EQ(a.n_nodes, b.n_nodes) << method;
+    EXPECT_EQ(a.n_contacts, b.n_contacts) << method;
+    EXPECT_EQ(a.n_two_coordinated, b.n_two_coordinated) << method;
+    EXPECT_GT(a.n_two_coordinated, 0u) << method;
+  }
 }
 
 }  // namespace

@@ -34,10 +34,21 @@ std::vector<Contact> find_contacts(const Packing& packing, const std::vector<boo
 std::vector<bool> find_rattlers(std::size_t n_grains, const std::vector<Contact>& contacts);
 
 /// Which part of the network a rank holds (network_part.hpp); the whole network by default.
+///
+/// A part's grains are those of the packing it goes with: every grain of the whole packing
+/// (read whole), or only those the rank holds (grain_part.hpp: its home grains and their halo,
+/// `n_whole_grains` of the whole packing), in either case indexed as that packing indexes them.
 struct NetworkPart {
   int rank = 0, n_ranks = 1;
   /// The grains this part is for (grain_partition.hpp's home_grains); empty: every grain.
   std::vector<bool> home;
+  /// Grains of the whole packing when the part's packing holds only some; 0: all of them.
+  std::size_t n_whole_grains = 0;
+  /// The backbone's node numbering over the ranks, decided when the part was built: each held
+  /// grain's node (-1 for a rattler), and rank r's nodes [first_node_of_rank[r],
+  /// first_node_of_rank[r + 1]), those of its home backbone grains in the spatial order.
+  std::vector<long long> node_of_grain;
+  std::vector<std::size_t> first_node_of_rank;
   /// Sum, or maximum, of values over the ranks whose parts make the network, in place
   /// (collectives over their communicator, which the data model does not name).
   std::function<void(double*, int)> sum, max;
@@ -48,7 +59,8 @@ struct NetworkPart {
 ///
 /// A part of the network (built by build_network_part) holds the contacts that touch its home
 /// grains: each home grain's contacts are all there, and a contact between two ranks' grains
-/// is on both. Its per-grain and count fields are whole (the same on every rank).
+/// is on both. Its per-grain fields are of its packing's grains (NetworkPart), its counts are
+/// of the whole network (the same on every rank).
 struct ContactNetwork {
   std::vector<Contact> contacts;                  ///< every geometric contact (of the part)
   std::vector<double> normal_force;               ///< Hertz F_N of each contact [N]
@@ -61,6 +73,10 @@ struct ContactNetwork {
   NetworkPart part;
 
   bool is_part() const { return !part.home.empty(); }
+  /// Grains of the whole packing, of which `packing` (the network's) holds all or a part's.
+  std::size_t n_whole_grains(const Packing& packing) const {
+    return part.n_whole_grains ? part.n_whole_grains : packing.n_grains();
+  }
   /// Whether this rank holds every contact: the whole network, or a part on one rank.
   bool holds_every_contact() const { return !is_part() || part.n_ranks == 1; }
   bool is_home(std::size_t grain) const { return part.home.empty() || part.home[grain]; }

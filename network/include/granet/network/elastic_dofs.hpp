@@ -11,8 +11,11 @@
 namespace granet::network {
 
 struct ElasticDofs {
-  std::vector<std::size_t> grain_of_node;  ///< node -> grain index in the packing
-  std::vector<long long> node_of_grain;    ///< grain -> node, or -1 for a rattler
+  /// Node -> grain index in the packing, for nodes [first_held_node, first_held_node + size):
+  /// every node of the whole network; of a part, only its own nodes (grain_of gives them).
+  std::vector<std::size_t> grain_of_node;
+  std::size_t first_held_node = 0;
+  std::vector<long long> node_of_grain;    ///< grain (of the packing) -> node, or -1 for a rattler
   /// The node whose translations are fixed (grounded) to remove the global translations.
   std::size_t grounded_node = 0;
   /// For a part of the network: rank r owns the nodes of its home grains, nodes
@@ -20,14 +23,22 @@ struct ElasticDofs {
   /// Empty for the whole network, which any layout may split.
   std::vector<std::size_t> first_node_of_rank;
 
-  std::size_t n_nodes() const { return grain_of_node.size(); }
+  /// Nodes of the whole network, on every rank.
+  std::size_t n_nodes() const { return first_node_of_rank.empty() ? grain_of_node.size() : first_node_of_rank.back(); }
   std::size_t n_dofs() const { return 6 * n_nodes(); }
   long long dof(std::size_t node, int component) const { return 6 * static_cast<long long>(node) + component; }
   bool is_grounded(long long dof_index) const {
     return dof_index >= dof(grounded_node, 0) && dof_index < dof(grounded_node, 3);
   }
+  /// Whether grain_of knows `node`.
+  bool holds_node(std::size_t node) const {
+    return node >= first_held_node && node - first_held_node < grain_of_node.size();
+  }
+  std::size_t grain_of(std::size_t node) const { return grain_of_node[node - first_held_node]; }
 };
 
+/// The numbering of the whole network (grains in spatial_order), or a part's from its
+/// NetworkPart (built with it by build_network_part).
 ElasticDofs number_elastic_dofs(const Packing& packing, const ContactNetwork& network);
 
 /// Backbone grains with exactly two backbone contacts: each has one floppy mode (a rigid

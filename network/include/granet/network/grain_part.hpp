@@ -29,6 +29,7 @@ struct GrainPart {
   std::vector<int> owner;                 ///< the rank each held grain is a home grain of
   std::vector<Eigen::Vector3i> shift;     ///< its wrap into the cell: x = x_stored + h shift
   std::size_t n_grains = 0;               ///< of the whole packing
+  double largest_diameter = 0.0;          ///< of the whole packing (its SpatialBins')
   /// The halo exchange with another rank: the held home grains it holds as halo (`send`) and the
   /// held halo grains that are its home grains (`receive`), local indices in ascending global
   /// index on both sides.

@@ -37,8 +37,10 @@ struct StructuralKernel {
   std::size_t two_contact = 0;       ///< ... with exactly two
   std::size_t translations = 0;      ///< independent global translations (3 as a rule)
   std::vector<LocalKernel> local;    ///< grains of K~ with a local zero mode
-  /// Orthonormalised translations: one dofs_per_grain x translations block per node.
+  /// Orthonormalised translations: one dofs_per_grain x translations block per node, of nodes
+  /// [first_node, first_node + size): every node, or a part's own.
   std::vector<Eigen::MatrixXd> translation_blocks;
+  std::size_t first_node = 0;
 
   std::size_t springless_modes() const { return springless * static_cast<std::size_t>(dofs_per_grain); }
   std::size_t local_modes() const;
@@ -47,9 +49,10 @@ struct StructuralKernel {
 };
 
 /// `springs` from spring_network(), `dofs` from number_elastic_dofs(packing, springs), `scale`
-/// from coordinate_scale(). Of a part of the network (network_part.hpp), the local modes and
-/// translation blocks of its home grains only (the other blocks empty), with the counts and the
-/// translations of the whole; local_modes() then counts this rank's. Collective for a part.
+/// of the nodes dofs holds (dofs_per_grain entries each, from dofs.first_held_node on) from
+/// coordinate_scale(). Of a part of the network (network_part.hpp), the local modes and
+/// translation blocks of its own nodes only, with the counts and the translations of the
+/// whole; local_modes() then counts this rank's. Collective for a part.
 StructuralKernel structural_kernel(const Packing& packing, const ContactNetwork& springs, const ElasticDofs& dofs,
                                    const VibrationOptions& options, const std::vector<double>& scale);
 
