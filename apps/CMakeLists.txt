@@ -9,6 +9,7 @@ add_library(granet_apps STATIC
   granet/packing_options.cpp
   granet/json_output.cpp
   granet/state_checks.cpp
+  granet/part_read.cpp
   granet/provenance.cpp
   granet/info_command.cpp
   granet/moduli_analysis.cpp

@@ -79,8 +79,9 @@ NetworkHeld network_held(const AnalysisOptions& options) {
   return options.moduli.export_directory.empty() ? NetworkHeld::part : NetworkHeld::whole;
 }
 
-Analysis analyse(const std::string& path, const ReadResult& read, AnalysisOptions& options, bool strict, bool warn) {
-  CheckedNetwork checked = checked_network(path, read, strict, warn, network_held(options));
+Analysis analyse(const std::string& path, const ReadResult& read, AnalysisOptions& options, bool strict, bool warn,
+                 network::ContactNetwork* built) {
+  CheckedNetwork checked = checked_network(path, read, strict, warn, network_held(options), built);
   const network::ContactNetwork& net = checked.network;
   Analysis a;
   a.state = checked.summary;

@@ -43,8 +43,10 @@ NetworkHeld network_held(const AnalysisOptions& options);
 
 /// Analyses one state (collective over MPI_COMM_WORLD). `path` names it in messages; `strict`:
 /// failed physical checks are bad input; `warn`: print them (rank 0). Sets the contact law of
-/// `options.moduli` from `law` and `linear_normal_stiffness`.
-Analysis analyse(const std::string& path, const ReadResult& read, AnalysisOptions& options, bool strict, bool warn);
+/// `options.moduli` from `law` and `linear_normal_stiffness`. With `built`, the network part
+/// read in parts with `read` (part_read.hpp).
+Analysis analyse(const std::string& path, const ReadResult& read, AnalysisOptions& options, bool strict, bool warn,
+                 network::ContactNetwork* built = nullptr);
 
 /// The object of `granet moduli --json` (without its "source" and "contact_law").
 nlohmann::json to_json(const Analysis& analysis);

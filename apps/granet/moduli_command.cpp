@@ -8,6 +8,7 @@
 #include "json_output.hpp"
 #include "moduli_analysis.hpp"
 #include "packing_options.hpp"
+#include "part_read.hpp"
 #include "peak_memory.hpp"
 #include "provenance.hpp"
 #include "state_checks.hpp"
@@ -62,8 +63,12 @@ nlohmann::json run_moduli_all_states(ModuliCommandOptions& options, bool root, b
   for (std::size_t k = 0; k < n; ++k) {
     PackingOptions one = options.packing;
     one.state = static_cast<long>(k);
-    const ReadResult read = one.read();
-    const Analysis a = analyse(one.path + " state " + std::to_string(k), read, options.analysis, options.packing.strict, root && print);
+    PartRead part;
+    const bool in_parts = reads_in_parts(one, network_held(options.analysis), false);
+    if (in_parts) part = read_in_parts(one);
+    const ReadResult read = in_parts ? std::move(part.read) : one.read();
+    const Analysis a = analyse(one.path + " state " + std::to_string(k), read, options.analysis, options.packing.strict,
+                               root && print, in_parts ? &part.network : nullptr);
     if (!root) continue;
     const std::string& label = read.label;
     nlohmann::json row = to_json(a);
@@ -94,8 +99,13 @@ nlohmann::json run_moduli(ModuliCommandOptions& options, bool root, const ReadRe
   // Each rank reads only the stored contacts of the network it will hold.
   options.packing.keep_contacts_of = stored_contacts_for(network_held(options.analysis));
   if (options.packing.all_states && !in_memory) return run_moduli_all_states(options, root, print);
-  const ReadResult read = options.packing.read(in_memory);
-  const Analysis a = analyse(options.packing.path, read, options.analysis, options.packing.strict, root && print);
+  // On two or more ranks, each reads its own grains of a granet HDF5 file only.
+  PartRead part;
+  const bool in_parts = reads_in_parts(options.packing, network_held(options.analysis), in_memory != nullptr);
+  if (in_parts) part = read_in_parts(options.packing);
+  const ReadResult read = in_parts ? std::move(part.read) : options.packing.read(in_memory);
+  const Analysis a = analyse(options.packing.path, read, options.analysis, options.packing.strict, root && print,
+                             in_parts ? &part.network : nullptr);
   // Collective, as the analysis was (on the communicator of compute_moduli).
   const PeakMemory memory = peak_memory(MPI_COMM_WORLD);
   if (!root) return nullptr;

@@ -44,11 +44,14 @@ std::function<std::vector<bool>(const Packing&)> stored_contacts_for(NetworkHeld
 }
 
 CheckedNetwork checked_network(const std::string& path, const ReadResult& read, bool strict, bool warn,
-                               NetworkHeld held) {
+                               NetworkHeld held, network::ContactNetwork* built) {
   CheckedNetwork out;
   try {
-    out.network = held == NetworkHeld::part ? network::build_network_part(MPI_COMM_WORLD, read.packing)
-                                            : network::build_contact_network(read.packing);
+    if (built)
+      out.network = std::move(*built);
+    else
+      out.network = held == NetworkHeld::part ? network::build_network_part(MPI_COMM_WORLD, read.packing)
+                                              : network::build_contact_network(read.packing);
   } catch (const InputError& e) {
     throw InputError(path + ": " + e.what());
   }

@@ -32,9 +32,10 @@ enum class NetworkHeld {
 std::function<std::vector<bool>(const Packing&)> stored_contacts_for(NetworkHeld held);
 
 /// Builds the network of `read` (a failure names `path`), summarizes and checks it. `warn`:
-/// print the failed checks on stderr. `strict`: throw InputError if any failed.
+/// print the failed checks on stderr. `strict`: throw InputError if any failed. With `built`,
+/// the network of `read` already built (a part read in parts, part_read.hpp), taken from it.
 CheckedNetwork checked_network(const std::string& path, const ReadResult& read, bool strict, bool warn,
-                               NetworkHeld held = NetworkHeld::whole);
+                               NetworkHeld held = NetworkHeld::whole, network::ContactNetwork* built = nullptr);
 
 /// For a report line: "all passed", or "FAILED: name, name (see the warnings)".
 std::string checks_line(const std::vector<network::PhysicalCheck>& checks);

@@ -61,20 +61,22 @@ EquilibriumMeasures measure_equilibrium(const std::vector<ContactLoad>& contacts
   // velocity: a uniform translation of a periodic packing does not take it out of equilibrium,
   // and Cundall's damping, which does not conserve momentum, can leave one behind after the
   // forces have vanished (docs/equilibrium.md).
-  Eigen::Vector3d momentum = Eigen::Vector3d::Zero();
-  double carried_mass = 0.0;
+  // Sums over grains run over the home grains of a part, and over the parts.
+  double motion[4] = {0.0, 0.0, 0.0, 0.0};  // momentum, mass
   for (std::size_t k = 0; k < n; ++k) {
-    if (rattler[k]) continue;
-    momentum += grains.mass[k] * grains.velocity[k];
-    carried_mass += grains.mass[k];
+    if (rattler[k] || !is_home(k)) continue;
+    for (int d = 0; d < 3; ++d) motion[d] += grains.mass[k] * grains.velocity[k][d];
+    motion[3] += grains.mass[k];
   }
-  const Eigen::Vector3d drift = carried_mass > 0.0 ? Eigen::Vector3d(momentum / carried_mass) : Eigen::Vector3d::Zero();
-  double sum_diameter = 0.0, kinetic = 0.0, largest_force = 0.0, largest_torque = 0.0;
+  if (share.sum) share.sum(motion, 4);
+  const Eigen::Vector3d drift =
+      motion[3] > 0.0 ? Eigen::Vector3d(Eigen::Vector3d(motion[0], motion[1], motion[2]) / motion[3]) : Eigen::Vector3d::Zero();
+  double carrying = 0.0, sum_diameter = 0.0, kinetic = 0.0, largest_force = 0.0, largest_torque = 0.0;
   for (std::size_t k = 0; k < n; ++k) {
-    if (rattler[k]) continue;
-    ++out.force_carrying_grains;
+    // A part's other grains: their contacts, which set the spin axis and net force, are elsewhere.
+    if (rattler[k] || !is_home(k)) continue;
+    carrying += 1.0;
     sum_diameter += 2.0 * grains.radius[k];
-    if (!is_home(k)) continue;  // its contacts, which set its spin axis and net force, are elsewhere
     const Eigen::Vector3d resisted_spin = grains.spin[k] - grains.spin[k].dot(axis[k]) * axis[k];
     kinetic += 0.5 * grains.mass[k] * (grains.velocity[k] - drift).squaredNorm() +
                0.5 * grains.moment_of_inertia[k] * resisted_spin.squaredNorm();
@@ -82,10 +84,12 @@ EquilibriumMeasures measure_equilibrium(const std::vector<ContactLoad>& contacts
     largest_torque = std::max(largest_torque, net_torque[k].norm());
   }
   if (share.sum) {
-    double sums[4] = {counted, sum_fn, sum_energy, kinetic};
-    share.sum(sums, 4);
-    counted = sums[0], sum_fn = sums[1], sum_energy = sums[2], kinetic = sums[3];
+    double sums[6] = {counted, sum_fn, sum_energy, kinetic, carrying, sum_diameter};
+    share.sum(sums, 6);
+    counted = sums[0], sum_fn = sums[1], sum_energy = sums[2], kinetic = sums[3], carrying = sums[4];
+    sum_diameter = sums[5];
   }
+  out.force_carrying_grains = static_cast<std::size_t>(carrying);
   if (share.max) {
     double largest[2] = {largest_force, largest_torque};
     share.max(largest, 2);

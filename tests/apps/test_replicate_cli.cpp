@@ -62,8 +62,17 @@ void expect_cell_moduli(const std::string& protocol, double z_low, double z_high
   EXPECT_EQ(read_granet_hdf5_state(p.replica).packing.n_grains(), 8u * read_granet_hdf5_state(p.cell).packing.n_grains());
   const nlohmann::json cell = moduli(p.cell, "direct");
   const double scale = max_abs(cell["C"]);
+  nlohmann::json one_rank;
   for (int ranks : {1, 2}) {
     const nlohmann::json big = moduli(p.replica, "multigrid", ranks);
+    // On two ranks each reads its own grains (network/grain_part.hpp): the same state as one.
+    if (ranks == 1) one_rank = big;
+    for (const char* field : {"N", "Nc", "n_rattlers", "n_geometric_contacts", "n_stale_stored_contacts"})
+      EXPECT_EQ(big["state"][field], one_rank["state"][field]) << field << " on " << ranks << " ranks";
+    for (const char* field : {"phi", "z_star", "K0", "f2", "force_imbalance", "torque_imbalance", "kinetic_ratio"})
+      EXPECT_NEAR(big["state"][field].get<double>(), one_rank["state"][field].get<double>(),
+                  1e-12 * std::abs(one_rank["state"][field].get<double>()))
+          << field << " on " << ranks << " ranks";
     EXPECT_EQ(big["solver"]["ranks"], ranks);
     EXPECT_EQ(big["solver"]["choice"], "multigrid");
     EXPECT_EQ(big["solver"]["name"].get<std::string>().rfind("multigrid:Block CG+muelu", 0), 0u) << big["solver"]["name"];
@@ -80,6 +89,22 @@ void expect_cell_moduli(const std::string& protocol, double z_low, double z_high
 TEST(ReplicateCli, FrictionlessAssembledReplicaHasTheCellsModuli) { expect_cell_moduli("DHi", 5.5, 6.5); }
 
 TEST(ReplicateCli, FrictionalReplicaHasTheCellsModuli) { expect_cell_moduli("LLi", 4.0, 5.2); }
+
+TEST(ReplicateCli, ABadGrainInTheLastRanksRowsFailsEveryRankNamingIt) {
+  // Two ranks read the replica's grains in halves: the bad row is rank 1's alone.
+  Packing p = read_granet_hdf5_state(prepared("DHi").replica).packing;
+  const std::size_t bad = p.n_grains() - 3;
+  p.diameter[bad] = 0.0;
+  const std::string path = testing::scratch_path("replicate-bad-row.h5");
+  write_granet_hdf5(path, p);
+  const CommandResult r = run(std::string(GRANET_MPIEXEC) + " -np 2 --oversubscribe " +
+                                  granet_command("moduli --solver multigrid " + path),
+                              true);
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_NE(r.out.find(path + ": /states/000000/grains/diameter: entry " + std::to_string(bad) + " is not positive"),
+            std::string::npos)
+      << r.out;
+}
 
 TEST(ReplicateCli, AutoChoosesCholmodForASmallNetworkAndSaysWhy) {
   const nlohmann::json j = moduli(prepared("LLi").cell, "auto");

@@ -163,6 +163,11 @@ TEST(NetworkParts, OfTheGrainsEachRankHoldsGiveTheWholeNetworksSummaryEstimatesA
   EXPECT_LT(relative_difference(sa.fabric, sb.fabric), 1e-12);
   EXPECT_NEAR(sa.f2, sb.f2, 1e-12);
   EXPECT_NEAR(sa.force_imbalance, sb.force_imbalance, 1e-12 * std::max(1.0, sb.force_imbalance));
+  EXPECT_GT(sb.torque_imbalance, 0.0);
+  EXPECT_NEAR(sa.torque_imbalance, sb.torque_imbalance, 1e-12 * sb.torque_imbalance);
+  EXPECT_GT(sb.kinetic_ratio, 0.0);
+  EXPECT_NEAR(sa.kinetic_ratio, sb.kinetic_ratio, 1e-10 * sb.kinetic_ratio);
+  EXPECT_NEAR(sa.kinetic_energy_per_grain, sb.kinetic_energy_per_grain, 1e-12 * sb.kinetic_energy_per_grain);
 
   const ClosedFormEstimates ea = closed_form_estimates(held, part, sa), eb = closed_form_estimates(p, whole, sb);
   EXPECT_GT(eb.c0, 0.0);

@@ -50,10 +50,11 @@ struct EquilibriumMeasures {
 };
 
 /// One MPI rank's share of the measures (granet::network's parts of a network): the contacts
-/// given are every contact of its `home` grains, the `rattler` flags are the whole network's,
-/// and `sum` and `max` combine values over the ranks, in place. Each contact counts on the rank
-/// of its lower grain; the net forces are measured on the home grains. The default share
-/// measures the contacts given alone, their rattlers found from them.
+/// given are every contact of its `home` grains, the `rattler` flags are the whole network's
+/// for the grains given (all of them, or those the rank holds), and `sum` and `max` combine
+/// values over the ranks, in place. Each contact counts on the rank of its lower grain; each
+/// grain, its net force and its motion, on its home rank. The default share measures the
+/// contacts given alone, their rattlers found from them.
 struct EquilibriumShare {
   const std::vector<bool>* home = nullptr;
   const std::vector<bool>* rattler = nullptr;
