@@ -50,7 +50,7 @@ add_test(NAME protocol_checkpoints COMMAND preparation_tests --gtest_filter=Prot
 set_tests_properties(preparation_isotropic preparation_oedometric protocol_checkpoints PROPERTIES
   ENVIRONMENT "${GRANET_MPI_TEST_ENV}" TIMEOUT 600)
 
-granet_add_gtest(NAME network_tests NP 1 2
+granet_add_gtest(NAME network_tests NP 1 2 3
   SOURCES unit/network/test_contacts.cpp
           unit/network/test_state_summary.cpp
           unit/network/test_structural_projector.cpp

@@ -2,6 +2,8 @@
 
 #include <mpi.h>
 
+#include <filesystem>
+
 #include "granet/core/error.hpp"
 #include "granet/network/grain_part.hpp"
 #include "granet/network/network_part.hpp"
@@ -14,6 +16,8 @@ bool reads_in_parts(const PackingOptions& options, NetworkHeld held, bool in_mem
   MPI_Comm_size(MPI_COMM_WORLD, &n_ranks);
   if (in_memory || held != NetworkHeld::part || n_ranks < 2) return false;
   return agreed([&] {
+    // A file that is not there is the whole read's to report.
+    if (!std::filesystem::is_regular_file(options.path)) return false;
     const ReadOptions read = options.read_options();
     if (read.format != PackingFormat::automatic) return read.format == PackingFormat::granet_hdf5;
     return detect_format(options.path) == PackingFormat::granet_hdf5;

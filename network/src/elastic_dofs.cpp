@@ -10,7 +10,7 @@ namespace granet::network {
 
 ElasticDofs number_elastic_dofs(const Packing& packing, const ContactNetwork& network) {
   ElasticDofs dofs;
-  if (network.is_part()) {
+  if (network.is_part() && network.part.n_ranks > 1) {
     // The ranks numbered their nodes together when the part was built.
     const NetworkPart& part = network.part;
     GRANET_ASSERT(part.node_of_grain.size() == packing.n_grains() &&
@@ -25,11 +25,14 @@ ElasticDofs number_elastic_dofs(const Packing& packing, const ContactNetwork& ne
         dofs.grain_of_node[static_cast<std::size_t>(dofs.node_of_grain[k]) - dofs.first_held_node] = k;
     return dofs;
   }
+  // The whole network, or a part on one rank (the same numbering, from its own rattler flags,
+  // which spring_network may have changed).
   for (const std::size_t grain : spatial_order(packing))
     if (!network.is_rattler[grain]) dofs.grain_of_node.push_back(grain);
   dofs.node_of_grain.assign(packing.n_grains(), -1);
   for (std::size_t node = 0; node < dofs.grain_of_node.size(); ++node)
     dofs.node_of_grain[dofs.grain_of_node[node]] = static_cast<long long>(node);
+  if (network.is_part()) dofs.first_node_of_rank = {0, dofs.grain_of_node.size()};
   return dofs;
 }
 

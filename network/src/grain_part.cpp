@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "granet/core/error.hpp"
+#include "granet/core/test_failure.hpp"
 #include "granet/network/dof_layout.hpp"
 #include "granet/network/grain_partition.hpp"
 #include "granet/network/rank_agreement.hpp"
@@ -125,7 +126,7 @@ namespace {
 class Placement {
 public:
   Placement(MPI_Comm comm, const Packing& rows, std::size_t first, std::size_t n_grains)
-      : largest_(largest_diameter(comm, rows)), bins_(rows.cell, largest_), first_of_rank_(even_blocks(n_grains, size_of(comm))) {
+      : largest_(largest_of(comm, rows)), bins_(rows.cell, largest_), first_of_rank_(even_blocks(n_grains, size_of(comm))) {
     bin_.resize(rows.n_grains());
     for (std::size_t k = 0; k < rows.n_grains(); ++k) bin_[k] = bins_.bin_of(rows.cell, rows.position[k]);
     // The first position of each bin in the spatial order: its grains counted over the ranks.
@@ -177,7 +178,7 @@ public:
   }
 
 private:
-  static double largest_diameter(MPI_Comm comm, const Packing& rows) {
+  static double largest_of(MPI_Comm comm, const Packing& rows) {
     double largest = 0.0;
     for (double d : rows.diameter) largest = std::max(largest, d);
     MPI_Allreduce(MPI_IN_PLACE, &largest, 1, MPI_DOUBLE, MPI_MAX, comm);
@@ -338,7 +339,10 @@ GrainPart read_grain_part(MPI_Comm comm, const std::string& path, long state, co
   const std::vector<std::size_t> first = even_blocks(n, size);
   const std::size_t begin = first[static_cast<std::size_t>(rank)], end = first[static_cast<std::size_t>(rank) + 1];
   Packing rows;
-  agreed_step(comm, [&] { rows = read_granet_hdf5_grain_rows(path, state, begin, end - begin).packing; });
+  agreed_step(comm, [&] {
+    inject_test_failure("read");
+    rows = read_granet_hdf5_grain_rows(path, state, begin, end - begin).packing;
+  });
   // Ids first, over the whole packing, so that a duplicate is named as the whole read names it.
   check_unique_ids(comm, rows, begin, path);
   std::vector<Eigen::Vector3i> shifts;

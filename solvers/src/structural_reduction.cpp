@@ -17,7 +17,7 @@ namespace granet::solvers::detail {
 
 StructuralReduction::StructuralReduction(const Packing& packing, const network::ContactNetwork& network,
                                          const network::ElasticSystem& system)
-    : first_node_(system.layout.owned_nodes().begin), index_of_node_(system.dofs.n_nodes(), -1) {
+    : first_node_(system.layout.owned_nodes().begin) {
   // The kernel is found in the scaled coordinates (u, R theta), where a grain's rows of G are O(1)
   // in every column, and brought back to (u, theta) before it is orthonormalised.
   // Of the nodes whose grains the numbering holds (a part's own), from first_held_node on.
@@ -41,10 +41,26 @@ StructuralReduction::StructuralReduction(const Packing& packing, const network::
   // A part found the bases of its own grains: its neighbours' come from their owners.
   if (network.is_part() && network.part.n_ranks > 1) import_neighbour_bases(system);
   removed_ = static_cast<std::size_t>(removed);
+  // Bases in node order, for the lookups by node: the own ones came ascending (the kernel's
+  // order, which import_neighbour_bases relies on), the neighbours' after them.
+  std::vector<std::size_t> order(nodes_with_basis_.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return nodes_with_basis_[a] < nodes_with_basis_[b]; });
+  std::vector<std::size_t> nodes;
+  std::vector<Matrix6> bases;
+  std::vector<int> sizes;
+  for (std::size_t k : order) {
+    nodes.push_back(nodes_with_basis_[k]);
+    bases.push_back(bases_[k]);
+    sizes.push_back(kernel_size_[k]);
+  }
+  nodes_with_basis_ = std::move(nodes);
+  bases_ = std::move(bases);
+  kernel_size_ = std::move(sizes);
 }
 
 void StructuralReduction::add_basis(std::size_t node, const Matrix6& q, int kernel_size) {
-  index_of_node_[node] = static_cast<int>(bases_.size());
+  nodes_with_basis_.push_back(node);
   bases_.push_back(q);
   kernel_size_.push_back(kernel_size);
 }
@@ -62,7 +78,7 @@ void StructuralReduction::import_neighbour_bases(const network::ElasticSystem& s
       const std::size_t row = 6 * (node - nodes.begin);
       for (int r = 0; r < 6; ++r)
         for (int c = 0; c < 6; ++c) view(row + r, c) = (*q)(r, c);
-      view(row, 6) = kernel_size_[static_cast<std::size_t>(index_of_node_[node])];
+      view(row, 6) = kernel_size_[static_cast<std::size_t>(index_of(node))];
     }
   }
   // The other grains K~'s owned rows couple to: the columns of its column map beyond the owned
@@ -98,13 +114,18 @@ void StructuralReduction::import_neighbour_bases(const network::ElasticSystem& s
   }
 }
 
+int StructuralReduction::index_of(std::size_t node) const {
+  const auto at = std::lower_bound(nodes_with_basis_.begin(), nodes_with_basis_.end(), node);
+  return at != nodes_with_basis_.end() && *at == node ? static_cast<int>(at - nodes_with_basis_.begin()) : -1;
+}
+
 const StructuralReduction::Matrix6* StructuralReduction::basis(std::size_t node) const {
-  const int k = index_of_node_[node];
+  const int k = index_of(node);
   return k < 0 ? nullptr : &bases_[static_cast<std::size_t>(k)];
 }
 
 bool StructuralReduction::is_removed(std::size_t node, int component) const {
-  const int k = index_of_node_[node];
+  const int k = index_of(node);
   return k >= 0 && component < kernel_size_[static_cast<std::size_t>(k)];
 }
 

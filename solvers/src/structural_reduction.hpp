@@ -39,12 +39,15 @@ public:
 
 private:
   const Matrix6* basis(std::size_t node) const;  ///< Q, or null for Q = I
+  int index_of(std::size_t node) const;           ///< into bases_ and kernel_size_, or -1
   void transform(tpetra::MultiVector& v, bool transpose) const;
   void add_basis(std::size_t node, const Matrix6& q, int kernel_size);
   void import_neighbour_bases(const network::ElasticSystem& system);
 
   std::size_t first_node_ = 0;
-  std::vector<int> index_of_node_;  ///< into bases_ and kernel_size_, or -1
+  /// The nodes with a basis (this rank's and its neighbours', a few in a hundred), ascending
+  /// once built: none of the whole network's size is held on each rank.
+  std::vector<std::size_t> nodes_with_basis_;
   std::vector<Matrix6> bases_;
   std::vector<int> kernel_size_;
   std::size_t removed_ = 0;  ///< of the whole network

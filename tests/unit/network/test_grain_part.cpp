@@ -16,7 +16,11 @@
 #include "granet/network/dof_layout.hpp"
 #include "granet/network/grain_part.hpp"
 #include "granet/network/grain_partition.hpp"
+#include "granet/network/elastic_dofs.hpp"
 #include "granet/network/network_part.hpp"
+#include "granet/network/physical_checks.hpp"
+#include "granet/network/state_summary.hpp"
+#include "granet/core/grain_inertia.hpp"
 #include "lattice_factory.hpp"
 
 namespace granet::network {
@@ -249,7 +253,11 @@ TEST(GrainPart, ItsNetworkIsTheWholeNetworksPartWithItsForcesRattlersAndStaleCon
   // Its stored contacts must be read before its network is built, on every rank.
   EXPECT_THROW(build_network_part(MPI_COMM_WORLD, grains), InputError);
   read_stored_contacts_of_part(MPI_COMM_WORLD, path, -1, grains);
-  EXPECT_LT(grains.packing.contacts.size() * n_ranks(), whole.contacts.size() * (n_ranks() == 1 ? 1 : 2) + 1);
+  if (n_ranks() > 1) {
+    EXPECT_LT(grains.packing.contacts.size(), whole.contacts.size());
+  } else {
+    EXPECT_EQ(grains.packing.contacts.size(), whole.contacts.size());  // every grain is held
+  }
   const ContactNetwork part = build_network_part(MPI_COMM_WORLD, grains);
 
   std::map<std::pair<std::size_t, std::size_t>, std::size_t> index;
@@ -274,6 +282,28 @@ TEST(GrainPart, ItsNetworkIsTheWholeNetworksPartWithItsForcesRattlersAndStaleCon
     EXPECT_EQ(part.is_rattler[k], expected.is_rattler[grains.global[k]]) << "grain " << grains.global[k];
   EXPECT_EQ(part.n_rattlers, expected.n_rattlers);
   EXPECT_EQ(part.n_stale_stored_contacts, expected.n_stale_stored_contacts);
+}
+
+TEST(GrainPart, RanksWithoutGrainsJoinEveryCollective) {
+  // One grain: on two or three ranks, all but one hold nothing, and must still take part in the
+  // network's, the summary's and the checks' sums (or the others would wait for them).
+  Packing one;
+  one.cell = Cell::orthogonal(5e-3, 5e-3, 5e-3);
+  one.add_grain(7, Eigen::Vector3d(1e-3, 2e-3, 3e-3), 1e-3);
+  const std::string path = testing::scratch_path("grain_part_one.h5");
+  write_granet_hdf5(path, one);
+  const GrainPart grains = read_grain_part(MPI_COMM_WORLD, path, -1, {});
+  EXPECT_EQ(grains.n_held(), rank() == 0 ? 1u : 0u);
+  const ContactNetwork part = build_network_part(MPI_COMM_WORLD, grains);
+  EXPECT_TRUE(part.is_part());
+  EXPECT_EQ(part.n_rattlers, 1u);
+  const StateSummary s = summarize(grains.packing, part);
+  EXPECT_EQ(s.n_grains, 1u);
+  EXPECT_EQ(s.n_backbone_contacts, 0u);
+  EXPECT_NEAR(s.solid_fraction, grain_volume(1e-3) / 1.25e-7, 1e-15);
+  const ElasticDofs dofs = number_elastic_dofs(grains.packing, part);
+  EXPECT_EQ(dofs.n_nodes(), 0u);
+  EXPECT_FALSE(check_physics(grains.packing, part, s, {}).empty());
 }
 
 }  // namespace

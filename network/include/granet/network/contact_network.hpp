@@ -40,7 +40,8 @@ std::vector<bool> find_rattlers(std::size_t n_grains, const std::vector<Contact>
 /// `n_whole_grains` of the whole packing), in either case indexed as that packing indexes them.
 struct NetworkPart {
   int rank = 0, n_ranks = 1;
-  /// The grains this part is for (grain_partition.hpp's home_grains); empty: every grain.
+  /// The grains this part is for (grain_partition.hpp's home_grains), one flag per grain of
+  /// its packing; empty for the whole network (every grain home).
   std::vector<bool> home;
   /// Grains of the whole packing when the part's packing holds only some; 0: all of them.
   std::size_t n_whole_grains = 0;
@@ -72,7 +73,8 @@ struct ContactNetwork {
   std::size_t n_stale_stored_contacts = 0;
   NetworkPart part;
 
-  bool is_part() const { return !part.home.empty(); }
+  /// A part on several ranks may hold no grain (more ranks than grains): its home is empty.
+  bool is_part() const { return part.n_ranks > 1 || !part.home.empty(); }
   /// Grains of the whole packing, of which `packing` (the network's) holds all or a part's.
   std::size_t n_whole_grains(const Packing& packing) const {
     return part.n_whole_grains ? part.n_whole_grains : packing.n_grains();
