@@ -7,7 +7,7 @@
 //   rows      rank r reads grains [first[r], first[r + 1]) of the file, even_blocks(n, P)
 //   home      rank r's block of the spatial order (by bin of SpatialBins, then by index)
 //   halo      the other ranks' grains in the bins adjacent to the bins of r's home grains:
-//             every grain that may touch one of them (bins are two largest diameters wide)
+//             every grain that may touch one of them (bins at least two largest diameters wide)
 //   held      home and halo, in ascending index of the whole packing
 #include <cstddef>
 #include <string>

@@ -1,8 +1,8 @@
 #pragma once
 // A rank's part of the contact network: the contacts that touch its home grains
 // (grain_partition.hpp), from which the ranks together find what the whole network gives.
-// Each rank holds the grains whole but only its part of the contacts, stored ones included.
-// MPI, no Trilinos.
+// Each rank holds only its part of the contacts, stored ones included, and either every grain
+// (a packing read whole) or its own and their halo (grain_part.hpp). MPI, no Trilinos.
 #include <functional>
 #include <vector>
 
