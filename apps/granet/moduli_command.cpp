@@ -63,12 +63,10 @@ nlohmann::json run_moduli_all_states(ModuliCommandOptions& options, bool root, b
   for (std::size_t k = 0; k < n; ++k) {
     PackingOptions one = options.packing;
     one.state = static_cast<long>(k);
-    PartRead part;
-    const bool in_parts = reads_in_parts(one, network_held(options.analysis), false);
-    if (in_parts) part = read_in_parts(one);
-    const ReadResult read = in_parts ? std::move(part.read) : one.read();
+    PartRead part = read_for_network(one, network_held(options.analysis));
+    const ReadResult& read = part.read;
     const Analysis a = analyse(one.path + " state " + std::to_string(k), read, options.analysis, options.packing.strict,
-                               root && print, in_parts ? &part.network : nullptr);
+                               root && print, part.built_network());
     if (!root) continue;
     const std::string& label = read.label;
     nlohmann::json row = to_json(a);
@@ -100,12 +98,10 @@ nlohmann::json run_moduli(ModuliCommandOptions& options, bool root, const ReadRe
   options.packing.keep_contacts_of = stored_contacts_for(network_held(options.analysis));
   if (options.packing.all_states && !in_memory) return run_moduli_all_states(options, root, print);
   // On two or more ranks, each reads its own grains of a granet HDF5 file only.
-  PartRead part;
-  const bool in_parts = reads_in_parts(options.packing, network_held(options.analysis), in_memory != nullptr);
-  if (in_parts) part = read_in_parts(options.packing);
-  const ReadResult read = in_parts ? std::move(part.read) : options.packing.read(in_memory);
+  PartRead part = read_for_network(options.packing, network_held(options.analysis), in_memory);
+  const ReadResult& read = part.read;
   const Analysis a = analyse(options.packing.path, read, options.analysis, options.packing.strict, root && print,
-                             in_parts ? &part.network : nullptr);
+                             part.built_network());
   // Collective, as the analysis was (on the communicator of compute_moduli).
   const PeakMemory memory = peak_memory(MPI_COMM_WORLD);
   if (!root) return nullptr;

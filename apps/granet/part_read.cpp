@@ -11,6 +11,10 @@
 
 namespace granet::apps {
 
+namespace {
+
+/// Whether to read in parts: a granet HDF5 file, not in memory, its network held in parts on
+/// two or more ranks. Collective (agreed).
 bool reads_in_parts(const PackingOptions& options, NetworkHeld held, bool in_memory) {
   int n_ranks = 1;
   MPI_Comm_size(MPI_COMM_WORLD, &n_ranks);
@@ -24,8 +28,11 @@ bool reads_in_parts(const PackingOptions& options, NetworkHeld held, bool in_mem
   });
 }
 
+/// Reads state `options.state` of the file in parts and builds the part of the network (errors
+/// name the file).
 PartRead read_in_parts(const PackingOptions& options) {
   PartRead out;
+  out.built = true;
   // The state's record (label, run/ attributes), without its grains.
   const PackingState record = agreed([&] { return read_granet_hdf5_grain_rows(options.path, options.state, 0, 0); });
   std::size_t wrapped = 0;
@@ -43,6 +50,15 @@ PartRead read_in_parts(const PackingOptions& options) {
   if (equilibrium != record.run_texts.end()) out.read.equilibrium = equilibrium->second;
   out.read.run_numbers = record.run_numbers;
   if (wrapped > 0) out.read.notes.push_back(std::to_string(wrapped) + " grain(s) outside the cell were wrapped into it");
+  return out;
+}
+
+}  // namespace
+
+PartRead read_for_network(const PackingOptions& options, NetworkHeld held, const ReadResult* in_memory) {
+  if (reads_in_parts(options, held, in_memory != nullptr)) return read_in_parts(options);
+  PartRead out;
+  out.read = options.read(in_memory);
   return out;
 }
 

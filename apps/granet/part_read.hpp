@@ -12,14 +12,14 @@ namespace granet::apps {
 struct PartRead {
   ReadResult read;                  ///< the held grains as the packing, with the state's record
   network::ContactNetwork network;  ///< this rank's part, in the held grains' indices
+  bool built = false;               ///< whether `network` was built (read in parts)
+  /// The network to pass to analyse (null when it builds the network itself).
+  network::ContactNetwork* built_network() { return built ? &network : nullptr; }
 };
 
-/// Whether to read the packing of `options` in parts: a granet HDF5 file, not given in memory,
-/// for a network held in parts on two or more ranks. Collective (agreed).
-bool reads_in_parts(const PackingOptions& options, NetworkHeld held, bool in_memory);
-
-/// Reads state `options.state` of the file in parts and builds the part of the network (errors
-/// name the file). Collective on MPI_COMM_WORLD.
-PartRead read_in_parts(const PackingOptions& options);
+/// The packing of `options` for a network held as `held`: read in parts, its network part
+/// built, when it is a granet HDF5 file not given `in_memory` and held in parts on two or more
+/// ranks; otherwise read as PackingOptions::read reads it. Collective on MPI_COMM_WORLD.
+PartRead read_for_network(const PackingOptions& options, NetworkHeld held, const ReadResult* in_memory = nullptr);
 
 }  // namespace granet::apps

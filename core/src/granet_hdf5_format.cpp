@@ -78,6 +78,11 @@ PackingState read_state(const H5Location& states, std::size_t index, bool grains
   state.packing.cell = detail::read_cell(at);
   detail::read_grains(at, state.packing, rows);
   if (!grains_only) detail::read_contacts(at, state.packing);
+  // Some grains' stored contacts are read for them afterwards (read_granet_hdf5_contacts).
+  if (rows && detail::has_link(at, "contacts")) {
+    state.packing.has_contacts = true;
+    state.packing.contacts_kept_for.assign(rows->count, false);
+  }
   detail::read_loading(at, state);
   detail::read_run(at, state);
   return state;
@@ -131,6 +136,16 @@ auto with_state(const std::string& path, long index, const Read& read) {
   return read(H5Location{states_group.get(), path, "/states"}, static_cast<std::size_t>(k));
 }
 
+/// Opens `path`'s state `index` (negative from the end) and gives `read` its group.
+template <class Read>
+auto with_state_group(const std::string& path, long index, const Read& read) {
+  return with_state(path, index, [&](const H5Location& states, std::size_t k) {
+    const std::string name = detail::state_name(k);
+    Hid group = detail::open_group(states, name);
+    return read(H5Location{group.get(), states.file, states.path + "/" + name});
+  });
+}
+
 }  // namespace
 
 PackingState read_granet_hdf5_state(const std::string& path, long index, StoredContactsRead contacts) {
@@ -140,10 +155,8 @@ PackingState read_granet_hdf5_state(const std::string& path, long index, StoredC
 }
 
 void read_granet_hdf5_contacts(const std::string& path, long index, Packing& packing, const std::vector<bool>& keep) {
-  with_state(path, index, [&](const H5Location& states, std::size_t k) {
-    const std::string name = detail::state_name(k);
-    Hid group = detail::open_group(states, name);
-    detail::read_contacts(H5Location{group.get(), states.file, states.path + "/" + name}, packing, &keep);
+  with_state_group(path, index, [&](const H5Location& state) {
+    detail::read_contacts(state, packing, &keep);
     if (packing.has_contacts) packing.contacts_kept_for = keep;
     return 0;
   });
@@ -152,40 +165,26 @@ void read_granet_hdf5_contacts(const std::string& path, long index, Packing& pac
 std::size_t read_granet_hdf5_contacts(const std::string& path, long index, Packing& packing,
                                       const std::vector<bool>& keep, const HeldGrains& held) {
   GRANET_ASSERT(held.global && held.global->size() == packing.n_grains(), "read_granet_hdf5_contacts: one index per held grain");
-  return with_state(path, index, [&](const H5Location& states, std::size_t k) {
-    const std::string name = detail::state_name(k);
-    Hid group = detail::open_group(states, name);
-    const std::size_t far =
-        detail::read_contacts(H5Location{group.get(), states.file, states.path + "/" + name}, packing, &keep, &held);
+  return with_state_group(path, index, [&](const H5Location& state) {
+    const std::size_t far = detail::read_contacts(state, packing, &keep, &held);
     if (packing.has_contacts) packing.contacts_kept_for = keep;
     return far;
   });
 }
 
 std::size_t count_granet_hdf5_grains(const std::string& path, long index) {
-  return with_state(path, index, [&](const H5Location& states, std::size_t k) {
-    const std::string name = detail::state_name(k);
-    Hid group = detail::open_group(states, name);
-    const H5Location at{group.get(), states.file, states.path + "/" + name};
-    Hid grains = detail::open_group(at, "grains");
-    std::vector<hsize_t> dims{0};
-    detail::read_int64_rows(H5Location{grains.get(), at.file, at.path + "/grains"}, "id", dims, {0, 0});
-    return static_cast<std::size_t>(dims[0]);
+  return with_state_group(path, index, [&](const H5Location& state) {
+    // No rows: the datasets' shapes checked, their number of grains returned.
+    Packing none;
+    const detail::RowRange rows{0, 0};
+    return detail::read_grains(state, none, &rows);
   });
 }
 
 PackingState read_granet_hdf5_grain_rows(const std::string& path, long index, std::size_t first, std::size_t count) {
   return with_state(path, index, [&](const H5Location& states, std::size_t k) {
     const detail::RowRange rows{first, count};
-    PackingState state = read_state(states, k, true, &rows);
-    const std::string name = detail::state_name(k);
-    Hid group = detail::open_group(states, name);
-    // Its stored contacts are read for the grains of a part (read_granet_hdf5_contacts).
-    if (detail::has_link(H5Location{group.get(), states.file, states.path + "/" + name}, "contacts")) {
-      state.packing.has_contacts = true;
-      state.packing.contacts_kept_for.assign(count, false);
-    }
-    return state;
+    return read_state(states, k, true, &rows);
   });
 }
 

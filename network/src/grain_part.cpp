@@ -99,13 +99,12 @@ void check_unique_ids(MPI_Comm comm, const Packing& rows, std::size_t first, con
             [](const IdOfGrain& a, const IdOfGrain& b) { return a.id != b.id ? a.id < b.id : a.grain < b.grain; });
   constexpr std::uint64_t none = std::numeric_limits<std::uint64_t>::max();
   std::uint64_t later = none, earlier = 0;
-  for (std::size_t k = 0; k < here.size(); ++k) {
-    // The first of an id's grains is the earlier; each next one a duplicate of it.
-    std::size_t start = k;
-    while (start > 0 && here[start - 1].id == here[k].id) --start;
-    if (start != k && here[k].grain < later) {
+  // The first of an id's grains is the earlier; the next one (by index) its first duplicate.
+  for (std::size_t k = 1; k < here.size(); ++k) {
+    if (here[k].id != here[k - 1].id || (k > 1 && here[k - 2].id == here[k].id)) continue;
+    if (here[k].grain < later) {
       later = here[k].grain;
-      earlier = here[start].grain;
+      earlier = here[k - 1].grain;
     }
   }
   std::uint64_t first_duplicate = none;
@@ -223,10 +222,14 @@ GrainRecord record_of(const Packing& rows, const std::vector<Eigen::Vector3i>& s
 /// Who sends each held halo grain and to whom the home grains go: each rank asks the owners of
 /// its halo grains for them, in ascending index.
 void plan_halo_exchange(MPI_Comm comm, GrainPart& part) {
-  const int rank = rank_of(comm), size = size_of(comm);
-  std::vector<std::vector<std::uint64_t>> requests(static_cast<std::size_t>(size));
+  const int size = size_of(comm);
+  // What each rank receives from each owner: its halo grains of that owner, ascending.
+  std::vector<std::vector<std::size_t>> receive(static_cast<std::size_t>(size));
   for (std::size_t k = 0; k < part.n_held(); ++k)
-    if (!part.home[k]) requests[static_cast<std::size_t>(part.owner[k])].push_back(part.global[k]);
+    if (!part.home[k]) receive[static_cast<std::size_t>(part.owner[k])].push_back(k);
+  std::vector<std::vector<std::uint64_t>> requests(static_cast<std::size_t>(size));
+  for (int r = 0; r < size; ++r)
+    for (std::size_t k : receive[static_cast<std::size_t>(r)]) requests[static_cast<std::size_t>(r)].push_back(part.global[k]);
   std::vector<std::size_t> from;
   const std::vector<std::uint64_t> asked = all_to_all(comm, requests, &from);
   for (int r = 0; r < size; ++r) {
@@ -237,9 +240,9 @@ void plan_halo_exchange(MPI_Comm comm, GrainPart& part) {
       GRANET_ASSERT(local < part.n_held() && part.home[local], "grain part: a halo grain asked of a rank not its owner");
       neighbour.send.push_back(local);
     }
-    for (std::size_t k = 0; k < part.n_held(); ++k)
-      if (!part.home[k] && part.owner[k] == r) neighbour.receive.push_back(k);
-    if (r != rank && (!neighbour.send.empty() || !neighbour.receive.empty())) part.neighbours.push_back(std::move(neighbour));
+    neighbour.receive = std::move(receive[static_cast<std::size_t>(r)]);
+    // A rank asks nothing of itself: its own grains are all home.
+    if (!neighbour.send.empty() || !neighbour.receive.empty()) part.neighbours.push_back(std::move(neighbour));
   }
 }
 
@@ -368,9 +371,8 @@ GrainPart read_grain_part(MPI_Comm comm, const std::string& path, long state, co
 
 void read_stored_contacts_of_part(MPI_Comm comm, const std::string& path, long state, GrainPart& part) {
   agreed_step(comm, [&] {
-    std::vector<bool> home = part.home;
     part.n_far_stored_contacts =
-        read_granet_hdf5_contacts(path, state, part.packing, home, HeldGrains{part.n_grains, &part.global});
+        read_granet_hdf5_contacts(path, state, part.packing, part.home, HeldGrains{part.n_grains, &part.global});
     shift_images(part.packing.contacts, part.shift);
   });
 }

@@ -89,22 +89,13 @@ std::vector<bool> find_rattlers(MPI_Comm comm, const std::vector<bool>& home, co
   return granet::find_rattlers(n, grain_pairs(contacts), home, &exchange);
 }
 
-namespace {
-
-/// The one rule of what a rank's part is for: its block of the spatial order.
-std::vector<bool> home_of_part(const Packing& packing, int rank, int n_ranks) {
-  return home_grains(spatial_order(packing), rank, n_ranks);
-}
-
-}  // namespace
-
 std::function<std::vector<bool>(const Packing&)> stored_contacts_of_part(MPI_Comm comm) {
   int rank = 0, n_ranks = 1;
   MPI_Comm_rank(comm, &rank);
   MPI_Comm_size(comm, &n_ranks);
   // One rank's part is the whole network: it keeps every stored contact, and the packing stays whole.
   if (n_ranks == 1) return {};
-  return [rank, n_ranks](const Packing& packing) { return home_of_part(packing, rank, n_ranks); };
+  return [rank, n_ranks](const Packing& packing) { return home_grains(spatial_order(packing), rank, n_ranks); };
 }
 
 ContactNetwork build_network_part(MPI_Comm comm, const Packing& packing) {
@@ -160,15 +151,16 @@ ContactNetwork build_network_part(MPI_Comm comm, const GrainPart& grains) {
   for (std::size_t k = 0; k < grains.n_held(); ++k) home_rattlers += grains.home[k] && network.is_rattler[k] ? 1 : 0;
   network.n_rattlers = summed(comm, home_rattlers);
   network.part.n_whole_grains = grains.n_grains;
-  // The home grains in the whole packing's spatial order: by bin, then by index.
+  // The home grains in the whole packing's spatial order: by bin, then by index (the held
+  // grains' order is the whole packing's).
   const SpatialBins bins(held.cell, grains.largest_diameter);
   std::vector<std::pair<long long, std::size_t>> keyed;
   for (std::size_t k = 0; k < grains.n_held(); ++k)
-    if (grains.home[k]) keyed.emplace_back(bins.bin_of(held.cell, held.position[k]), grains.global[k]);
+    if (grains.home[k]) keyed.emplace_back(bins.bin_of(held.cell, held.position[k]), k);
   std::sort(keyed.begin(), keyed.end());
   std::vector<std::size_t> home_order;
   home_order.reserve(keyed.size());
-  for (const auto& [bin, global] : keyed) home_order.push_back(grains.local_of(global));
+  for (const auto& [bin, local] : keyed) home_order.push_back(local);
   number_nodes(comm, network, grains.n_held(), home_order,
                [comm, &grains](std::vector<long long>& node) { exchange_halo(comm, grains, node); });
   return network;

@@ -41,28 +41,13 @@ StructuralReduction::StructuralReduction(const Packing& packing, const network::
   // A part found the bases of its own grains: its neighbours' come from their owners.
   if (network.is_part() && network.part.n_ranks > 1) import_neighbour_bases(system);
   removed_ = static_cast<std::size_t>(removed);
-  // Bases in node order, for the lookups by node: the own ones came ascending (the kernel's
-  // order, which import_neighbour_bases relies on), the neighbours' after them.
-  std::vector<std::size_t> order(nodes_with_basis_.size());
-  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return nodes_with_basis_[a] < nodes_with_basis_[b]; });
-  std::vector<std::size_t> nodes;
-  std::vector<Matrix6> bases;
-  std::vector<int> sizes;
-  for (std::size_t k : order) {
-    nodes.push_back(nodes_with_basis_[k]);
-    bases.push_back(bases_[k]);
-    sizes.push_back(kernel_size_[k]);
-  }
-  nodes_with_basis_ = std::move(nodes);
-  bases_ = std::move(bases);
-  kernel_size_ = std::move(sizes);
+  // In node order, for the lookups by node: the own bases came ascending (the kernel's order,
+  // which import_neighbour_bases relies on), the neighbours' after them.
+  std::sort(bases_.begin(), bases_.end(), [](const NodeBasis& a, const NodeBasis& b) { return a.node < b.node; });
 }
 
 void StructuralReduction::add_basis(std::size_t node, const Matrix6& q, int kernel_size) {
-  nodes_with_basis_.push_back(node);
-  bases_.push_back(q);
-  kernel_size_.push_back(kernel_size);
+  bases_.push_back({node, q, kernel_size});
 }
 
 void StructuralReduction::import_neighbour_bases(const network::ElasticSystem& system) {
@@ -78,7 +63,7 @@ void StructuralReduction::import_neighbour_bases(const network::ElasticSystem& s
       const std::size_t row = 6 * (node - nodes.begin);
       for (int r = 0; r < 6; ++r)
         for (int c = 0; c < 6; ++c) view(row + r, c) = (*q)(r, c);
-      view(row, 6) = kernel_size_[static_cast<std::size_t>(index_of(node))];
+      view(row, 6) = basis_of(node)->kernel_size;
     }
   }
   // The other grains K~'s owned rows couple to: the columns of its column map beyond the owned
@@ -114,19 +99,20 @@ void StructuralReduction::import_neighbour_bases(const network::ElasticSystem& s
   }
 }
 
-int StructuralReduction::index_of(std::size_t node) const {
-  const auto at = std::lower_bound(nodes_with_basis_.begin(), nodes_with_basis_.end(), node);
-  return at != nodes_with_basis_.end() && *at == node ? static_cast<int>(at - nodes_with_basis_.begin()) : -1;
+const StructuralReduction::NodeBasis* StructuralReduction::basis_of(std::size_t node) const {
+  const auto at = std::lower_bound(bases_.begin(), bases_.end(), node,
+                                   [](const NodeBasis& b, std::size_t n) { return b.node < n; });
+  return at != bases_.end() && at->node == node ? &*at : nullptr;
 }
 
 const StructuralReduction::Matrix6* StructuralReduction::basis(std::size_t node) const {
-  const int k = index_of(node);
-  return k < 0 ? nullptr : &bases_[static_cast<std::size_t>(k)];
+  const NodeBasis* b = basis_of(node);
+  return b ? &b->q : nullptr;
 }
 
 bool StructuralReduction::is_removed(std::size_t node, int component) const {
-  const int k = index_of(node);
-  return k >= 0 && component < kernel_size_[static_cast<std::size_t>(k)];
+  const NodeBasis* b = basis_of(node);
+  return b && component < b->kernel_size;
 }
 
 Teuchos::RCP<tpetra::CrsMatrix> StructuralReduction::reduce(const tpetra::CrsMatrix& k_tilde) const {

@@ -38,18 +38,23 @@ public:
   bool is_removed(std::size_t node, int component) const;
 
 private:
-  const Matrix6* basis(std::size_t node) const;  ///< Q, or null for Q = I
-  int index_of(std::size_t node) const;           ///< into bases_ and kernel_size_, or -1
+  /// A grain's Q and how many of its columns span its kernel.
+  struct NodeBasis {
+    std::size_t node = 0;
+    Matrix6 q;
+    int kernel_size = 0;
+  };
+
+  const NodeBasis* basis_of(std::size_t node) const;  ///< null for Q = I
+  const Matrix6* basis(std::size_t node) const;       ///< Q, or null for Q = I
   void transform(tpetra::MultiVector& v, bool transpose) const;
   void add_basis(std::size_t node, const Matrix6& q, int kernel_size);
   void import_neighbour_bases(const network::ElasticSystem& system);
 
   std::size_t first_node_ = 0;
-  /// The nodes with a basis (this rank's and its neighbours', a few in a hundred), ascending
-  /// once built: none of the whole network's size is held on each rank.
-  std::vector<std::size_t> nodes_with_basis_;
-  std::vector<Matrix6> bases_;
-  std::vector<int> kernel_size_;
+  /// The grains with a basis (this rank's and its neighbours', a few in a hundred), ascending
+  /// by node once built: none of the whole network's size is held on each rank.
+  std::vector<NodeBasis> bases_;
   std::size_t removed_ = 0;  ///< of the whole network
 };
 

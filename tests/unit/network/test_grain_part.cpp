@@ -22,21 +22,13 @@
 #include "granet/network/state_summary.hpp"
 #include "granet/core/grain_inertia.hpp"
 #include "lattice_factory.hpp"
+#include "world.hpp"
 
 namespace granet::network {
 namespace {
 
-int rank() {
-  int r = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &r);
-  return r;
-}
-
-int n_ranks() {
-  int n = 1;
-  MPI_Comm_size(MPI_COMM_WORLD, &n);
-  return n;
-}
+using testing::world_rank;
+using testing::world_size;
 
 /// 2400 grains with stored contacts; two of them stored outside the cell, one with a velocity.
 Packing stored_packing() {
@@ -66,6 +58,16 @@ std::string whole_read_error(const std::string& path) {
   return "";
 }
 
+/// The read in parts of `path` fails on every rank with the whole read's message, `expected`.
+void expect_part_read_fails_as(const std::string& path, const std::string& expected) {
+  try {
+    read_grain_part(MPI_COMM_WORLD, path, -1, {});
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_TRUE(ends_with(e.what(), expected)) << e.what() << "\n  expected: " << expected;
+  }
+}
+
 TEST(GrainPart, HoldsTheHomeGrainsOfTheWholeSpatialOrderAsTheWholeReadGivesThem) {
   const std::string path = testing::scratch_path("grain_part.h5");
   write_granet_hdf5(path, stored_packing());
@@ -75,13 +77,13 @@ TEST(GrainPart, HoldsTheHomeGrainsOfTheWholeSpatialOrderAsTheWholeReadGivesThem)
   EXPECT_EQ(wrapped, 2u);
   EXPECT_EQ(part.n_grains, 2400u);
   EXPECT_TRUE(std::is_sorted(part.global.begin(), part.global.end()));
-  const std::vector<bool> home = home_grains(spatial_order(whole.packing), rank(), n_ranks());
+  const std::vector<bool> home = home_grains(spatial_order(whole.packing), world_rank(), world_size());
   std::size_t n_home = 0;
   for (std::size_t k = 0; k < part.n_held(); ++k) {
     const std::size_t g = part.global[k];
     ASSERT_LT(g, whole.packing.n_grains());
     EXPECT_EQ(part.home[k], home[g]) << "grain " << g;
-    EXPECT_EQ(part.owner[k] == rank(), home[g]);
+    EXPECT_EQ(part.owner[k] == world_rank(), home[g]);
     n_home += part.home[k] ? 1 : 0;
     EXPECT_EQ(part.packing.id[k], whole.packing.id[g]);
     EXPECT_EQ(part.packing.position[k], whole.packing.position[g]);  // wrapped alike, to the bit
@@ -96,7 +98,7 @@ TEST(GrainPart, HoldsTheHomeGrainsOfTheWholeSpatialOrderAsTheWholeReadGivesThem)
   EXPECT_EQ(part.packing.material.youngs_modulus, whole.packing.material.youngs_modulus);
   EXPECT_TRUE(part.packing.has_contacts);
   EXPECT_FALSE(part.packing.holds_every_stored_contact());  // none read yet
-  if (n_ranks() == 1) {
+  if (world_size() == 1) {
     EXPECT_EQ(part.n_held(), 2400u);
     EXPECT_TRUE(part.neighbours.empty());
   } else {
@@ -134,8 +136,8 @@ TEST(GrainPart, ARandomPolydisperseGasSplitsLikeTheWholeOrder) {
   whole.cell = Cell::orthogonal(9, 8, 11);
   for (int k = 0; k < 700; ++k)
     whole.add_grain(1000 - k, Eigen::Vector3d(9 * u(rng), 8 * u(rng), 11 * u(rng)), 0.5 + 0.4 * u(rng));
-  const std::vector<std::size_t> first = even_blocks(whole.n_grains(), n_ranks());
-  const std::size_t begin = first[static_cast<std::size_t>(rank())], end = first[static_cast<std::size_t>(rank()) + 1];
+  const std::vector<std::size_t> first = even_blocks(whole.n_grains(), world_size());
+  const std::size_t begin = first[static_cast<std::size_t>(world_rank())], end = first[static_cast<std::size_t>(world_rank()) + 1];
   Packing rows = whole;
   rows.id.assign(whole.id.begin() + begin, whole.id.begin() + end);
   rows.position.assign(whole.position.begin() + begin, whole.position.begin() + end);
@@ -143,7 +145,7 @@ TEST(GrainPart, ARandomPolydisperseGasSplitsLikeTheWholeOrder) {
   rows.velocity.assign(whole.velocity.begin() + begin, whole.velocity.begin() + end);
   rows.angular_velocity.assign(whole.angular_velocity.begin() + begin, whole.angular_velocity.begin() + end);
   const GrainPart part = distribute_grains(MPI_COMM_WORLD, rows, {}, begin, whole.n_grains());
-  const std::vector<bool> home = home_grains(spatial_order(whole), rank(), n_ranks());
+  const std::vector<bool> home = home_grains(spatial_order(whole), world_rank(), world_size());
   std::vector<bool> held(whole.n_grains(), false);
   for (std::size_t k = 0; k < part.n_held(); ++k) {
     held[part.global[k]] = true;
@@ -199,12 +201,7 @@ TEST(GrainPart, ADuplicateIdFailsEveryRankAsTheWholeReadWordsIt) {
   write_granet_hdf5(path, p);
   const std::string expected = whole_read_error(path);
   ASSERT_NE(expected.find("duplicate id (also grain number 4)"), std::string::npos) << expected;
-  try {
-    read_grain_part(MPI_COMM_WORLD, path, -1, {});
-    ADD_FAILURE() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_TRUE(ends_with(e.what(), expected)) << e.what() << "\n  expected: " << expected;
-  }
+  expect_part_read_fails_as(path, expected);
 }
 
 TEST(GrainPart, ABadRowFailsEveryRankNamingIt) {
@@ -214,12 +211,7 @@ TEST(GrainPart, ABadRowFailsEveryRankNamingIt) {
   write_granet_hdf5(path, p);
   const std::string expected = whole_read_error(path);
   ASSERT_NE(expected.find("entry 790"), std::string::npos) << expected;
-  try {
-    read_grain_part(MPI_COMM_WORLD, path, -1, {});
-    ADD_FAILURE() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_TRUE(ends_with(e.what(), expected)) << e.what() << "\n  expected: " << expected;
-  }
+  expect_part_read_fails_as(path, expected);
   EXPECT_THROW(read_grain_part(MPI_COMM_WORLD, path + ".missing", -1, {}), InputError);
 }
 
@@ -253,7 +245,7 @@ TEST(GrainPart, ItsNetworkIsTheWholeNetworksPartWithItsForcesRattlersAndStaleCon
   // Its stored contacts must be read before its network is built, on every rank.
   EXPECT_THROW(build_network_part(MPI_COMM_WORLD, grains), InputError);
   read_stored_contacts_of_part(MPI_COMM_WORLD, path, -1, grains);
-  if (n_ranks() > 1) {
+  if (world_size() > 1) {
     EXPECT_LT(grains.packing.contacts.size(), whole.contacts.size());
   } else {
     EXPECT_EQ(grains.packing.contacts.size(), whole.contacts.size());  // every grain is held
@@ -293,7 +285,7 @@ TEST(GrainPart, RanksWithoutGrainsJoinEveryCollective) {
   const std::string path = testing::scratch_path("grain_part_one.h5");
   write_granet_hdf5(path, one);
   const GrainPart grains = read_grain_part(MPI_COMM_WORLD, path, -1, {});
-  EXPECT_EQ(grains.n_held(), rank() == 0 ? 1u : 0u);
+  EXPECT_EQ(grains.n_held(), world_rank() == 0 ? 1u : 0u);
   const ContactNetwork part = build_network_part(MPI_COMM_WORLD, grains);
   EXPECT_TRUE(part.is_part());
   EXPECT_EQ(part.n_rattlers, 1u);

@@ -18,21 +18,13 @@
 #include "granet/network/physical_checks.hpp"
 #include "granet/network/state_summary.hpp"
 #include "lattice_factory.hpp"
+#include "world.hpp"
 
 namespace granet::network {
 namespace {
 
-int rank() {
-  int r = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &r);
-  return r;
-}
-
-int n_ranks() {
-  int n = 1;
-  MPI_Comm_size(MPI_COMM_WORLD, &n);
-  return n;
-}
+using testing::world_rank;
+using testing::world_size;
 
 /// A random polydisperse gas, loose enough (z about 3) to leave rattlers and dangling chains.
 Packing loose_gas(unsigned seed) {
@@ -94,7 +86,7 @@ TEST(GrainPartition, BlocksOfTheSpatialOrderCoverEveryGrainOnce) {
 TEST(NetworkPart, EachRankFindsTheContactsOfItsGrainsAndTogetherAll) {
   const Packing p = loose_gas(2);
   const auto whole = find_contacts(p);
-  const auto home = home_grains(spatial_order(p), rank(), n_ranks());
+  const auto home = home_grains(spatial_order(p), world_rank(), world_size());
   const auto part = find_contacts(p, &home);
   const auto expected = part_of(whole, home);
   ASSERT_EQ(part.size(), expected.size());
@@ -122,8 +114,8 @@ TEST(NetworkPart, RattlersAreThoseOfTheWholePeel) {
     ASSERT_LT(n_expected, 540);
     // Slabs, and grains dealt out in turn (every contact crossing ranks on two ranks).
     std::vector<bool> dealt(p.n_grains());
-    for (std::size_t k = 0; k < dealt.size(); ++k) dealt[k] = static_cast<int>(k % static_cast<std::size_t>(n_ranks())) == rank();
-    for (const auto& home : {home_grains(spatial_order(p), rank(), n_ranks()), dealt}) {
+    for (std::size_t k = 0; k < dealt.size(); ++k) dealt[k] = static_cast<int>(k % static_cast<std::size_t>(world_size())) == world_rank();
+    for (const auto& home : {home_grains(spatial_order(p), world_rank(), world_size()), dealt}) {
       EXPECT_EQ(find_rattlers(MPI_COMM_WORLD, home, find_contacts(p, &home)), expected) << "seed " << seed;
     }
   }
@@ -142,7 +134,7 @@ TEST(NetworkPart, ADanglingChainAcrossRanksIsPeeledToItsEnd) {
   expected[31] = true;
   ASSERT_EQ(find_rattlers(32, contacts), expected);
   std::vector<bool> home(32);
-  for (std::size_t k = 0; k < 32; ++k) home[k] = static_cast<int>(k % static_cast<std::size_t>(n_ranks())) == rank();
+  for (std::size_t k = 0; k < 32; ++k) home[k] = static_cast<int>(k % static_cast<std::size_t>(world_size())) == world_rank();
   EXPECT_EQ(find_rattlers(MPI_COMM_WORLD, home, part_of(contacts, home)), expected);
 }
 
@@ -245,8 +237,8 @@ TEST(NetworkPart, ReadWithOnlyItsStoredContactsItIsThePartOfTheWholeRead) {
   ReadOptions own;
   own.keep_contacts_of = stored_contacts_of_part(MPI_COMM_WORLD);
   const Packing part_read = read_packing(path, own).packing;
-  if (n_ranks() > 1) {
-    EXPECT_EQ(part_read.contacts_kept_for, home_grains(spatial_order(whole_read), rank(), n_ranks()));
+  if (world_size() > 1) {
+    EXPECT_EQ(part_read.contacts_kept_for, home_grains(spatial_order(whole_read), world_rank(), world_size()));
     EXPECT_LT(part_read.contacts.size(), whole_read.contacts.size());
   } else {
     EXPECT_TRUE(part_read.holds_every_stored_contact());  // one rank's part is the whole
@@ -263,7 +255,7 @@ TEST(NetworkPart, ReadWithOnlyItsStoredContactsItIsThePartOfTheWholeRead) {
   EXPECT_EQ(part.is_rattler, expected.is_rattler);
   EXPECT_EQ(part.n_stale_stored_contacts, expected.n_stale_stored_contacts);
   // The whole network cannot be built from a part of the stored contacts (on two ranks).
-  if (n_ranks() > 1) {
+  if (world_size() > 1) {
     EXPECT_THROW(build_contact_network(part_read), InputError);
   }
 }
@@ -275,8 +267,8 @@ TEST(NetworkPart, AnotherPartsStoredContactsFailEveryRank) {
   write_granet_hdf5(path, stored_packing());
   ReadOptions other;
   other.keep_contacts_of = [](const Packing& grains) {
-    if (n_ranks() == 1) return std::vector<bool>(grains.n_grains(), false);
-    return home_grains(spatial_order(grains), (rank() + 1) % n_ranks(), n_ranks());
+    if (world_size() == 1) return std::vector<bool>(grains.n_grains(), false);
+    return home_grains(spatial_order(grains), (world_rank() + 1) % world_size(), world_size());
   };
   const Packing read = read_packing(path, other).packing;
   EXPECT_THROW(build_network_part(MPI_COMM_WORLD, read), InputError);
@@ -286,8 +278,8 @@ TEST(NetworkPart, AContactOutsideTheRanksGrainsFailsEveryRank) {
   // Rank 0 passes a contact of two grains it does not hold; the other ranks' parts are sound,
   // and they must fail too rather than wait for rank 0 in the exchange.
   std::vector<bool> home(4, false);
-  home[rank() == 0 ? 0 : 1] = true;
-  const auto contacts = rank() == 0 ? edges({{2, 3}}) : edges({{0, 1}});
+  home[world_rank() == 0 ? 0 : 1] = true;
+  const auto contacts = world_rank() == 0 ? edges({{2, 3}}) : edges({{0, 1}});
   EXPECT_THROW(find_rattlers(MPI_COMM_WORLD, home, contacts), InputError);
 }
 

@@ -1,0 +1,19 @@
+#pragma once
+// This process's place in MPI_COMM_WORLD, for tests that run on one rank and on several.
+#include <mpi.h>
+
+namespace granet::testing {
+
+inline int world_rank() {
+  int r = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &r);
+  return r;
+}
+
+inline int world_size() {
+  int n = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &n);
+  return n;
+}
+
+}  // namespace granet::testing
